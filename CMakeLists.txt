@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.25)
+project(tarn VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TARN_WERROR "Treat compiler warnings as errors" OFF)
+option(TARN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TARN_UNIT_TESTS_ONLY "Build only the pure libraries and their unit tests (no GL)" OFF)
+
+include(cmake/TarnWarnings.cmake)
+include(cmake/TarnDependencies.cmake)
+
+enable_testing()
+
+add_subdirectory(runtime)
+add_subdirectory(editor)
+add_subdirectory(tests)

@@ -1,0 +1,51 @@
+# Thin wrapper over CMake presets. `make run` and `make test` are the two set-up commands.
+JOBS ?= $(shell nproc)
+LEVEL ?= levels/twin-lakes
+DEPS_STAMP := build/.deps-ok
+
+.PHONY: all deps configure build run test test-asan unit bless format levels clean
+
+all: build
+
+# Installing is idempotent and quiet when everything is present; the stamp skips even the
+# package query on later runs (delete it, or `make deps`, to re-check).
+$(DEPS_STAMP): scripts/install-deps.sh
+	@scripts/install-deps.sh
+	@mkdir -p build && touch $@
+
+deps:
+	@scripts/install-deps.sh
+
+configure: $(DEPS_STAMP)
+	@cmake --preset default >/dev/null
+
+build: configure
+	@cmake --build --preset default -j $(JOBS)
+
+# Opens the editor on the default sample level (the viewer until the editor exists). On a
+# machine with no display it renders the level headless and prints where the PNG went.
+run: build
+	@scripts/run.sh $(LEVEL)
+
+test: build test-asan
+	@ctest --preset default -j $(JOBS)
+
+# The pure libraries' unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
+test-asan: $(DEPS_STAMP)
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS)
+
+# Re-renders the golden images and traces. Look at every changed PNG before committing.
+bless: build
+	@scripts/bless-goldens.sh
+
+# Regenerates the sample levels from their generator (the committed files are its output).
+levels: build
+	@build/bin/tarn-levelgen levels
+
+format:
+	@git ls-files '*.cpp' '*.h' | xargs clang-format -i
+
+clean:
+	@rm -rf build build-asan

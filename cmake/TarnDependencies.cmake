@@ -1,0 +1,29 @@
+# Every dependency comes from a Debian package (scripts/install-deps.sh installs them).
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+# OpenImageIO's CMake config lists /usr/include/opencv4, which Debian does not ship unless
+# OpenCV is installed; pkg-config gives the same library without that stray directory.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(GTest REQUIRED)
+
+if(NOT TARN_UNIT_TESTS_ONLY)
+  find_package(benchmark REQUIRED)
+  find_package(TinyGLTF REQUIRED)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+
+  # Debian's libimgui-dev ships libimgui.a and the headers; the GLFW and OpenGL3 backends
+  # are only sources, so they are compiled here, with epoxy as the GL loader.
+  set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
+  find_library(IMGUI_LIBRARY NAMES imgui REQUIRED)
+  find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+  add_library(imgui_backends STATIC
+    ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+    ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+  target_include_directories(imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_BACKENDS_DIR})
+  target_compile_definitions(imgui_backends PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
+  target_compile_options(imgui_backends PRIVATE -include epoxy/gl.h)
+  target_link_libraries(imgui_backends PUBLIC ${IMGUI_LIBRARY} PkgConfig::EPOXY PkgConfig::GLFW)
+endif()

@@ -1,0 +1,60 @@
+#include "level/level.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tarn {
+
+double Terrain::sample_height_m(int i, int j) const {
+  return height_m.x + (height_m.y - height_m.x) * static_cast<double>(heightmap.at(i, j));
+}
+
+double Terrain::height_at_m(double x_m, double z_m) const {
+  const int w = heightmap.width;
+  const int h = heightmap.height;
+  const double u = std::clamp(x_m / size_m.x, 0.0, 1.0) * (w - 1);
+  const double v = std::clamp(z_m / size_m.y, 0.0, 1.0) * (h - 1);
+  const int i0 = std::min(static_cast<int>(u), w - 2);
+  const int j0 = std::min(static_cast<int>(v), h - 2);
+  const double fu = u - i0;
+  const double fv = v - j0;
+  const double top = std::lerp(sample_height_m(i0, j0), sample_height_m(i0 + 1, j0), fu);
+  const double bottom = std::lerp(sample_height_m(i0, j0 + 1), sample_height_m(i0 + 1, j0 + 1), fu);
+  return std::lerp(top, bottom, fv);
+}
+
+const WaterSurface* Water::find(int id) const {
+  auto it = std::find_if(surfaces.begin(), surfaces.end(),
+                         [id](const WaterSurface& s) { return s.id == id; });
+  return it == surfaces.end() ? nullptr : &*it;
+}
+
+const char* to_string(SimModel model) {
+  switch (model) {
+    case SimModel::kWave: return "wave";
+    case SimModel::kColumns: return "columns";
+  }
+  return "?";
+}
+
+const char* to_string(SchedulePolicy policy) {
+  switch (policy) {
+    case SchedulePolicy::kGraded: return "graded";
+    case SchedulePolicy::kEveryFrame: return "every-frame";
+    case SchedulePolicy::kRoundRobin: return "round-robin";
+    case SchedulePolicy::kNearest: return "nearest";
+  }
+  return "?";
+}
+
+const char* to_string(SampleFormat format) {
+  switch (format) {
+    case SampleFormat::kUint8: return "uint8";
+    case SampleFormat::kUint16: return "uint16";
+    case SampleFormat::kHalf: return "half";
+    case SampleFormat::kFloat: return "float";
+  }
+  return "?";
+}
+
+}  // namespace tarn

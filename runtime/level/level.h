@@ -1,0 +1,153 @@
+#pragma once
+// The level model shared by the editor and the runtime: plain data, no GL, no file IO
+// (see level_io.h). Units are metres, +Y up, right-handed; the terrain spans
+// x in [0, size_x], z in [0, size_z]. Scalars read from JSON are doubles so that a value
+// written as 42.1 is saved as 42.1 again.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace tarn {
+
+// How the heightmap's samples are stored on disk; kept so a save writes the same format.
+enum class SampleFormat { kUint8, kUint16, kHalf, kFloat };
+
+// A grid of samples over the terrain extent: sample (i, j) lies at
+// x = i * size_x / (width - 1), z = j * size_z / (height - 1); image row j is z.
+struct Heightmap {
+  int width = 0;
+  int height = 0;
+  std::vector<float> values;  // normalised 0..1 (any value for float formats), row-major
+  SampleFormat format = SampleFormat::kUint16;
+
+  float at(int i, int j) const { return values[static_cast<size_t>(j) * width + i]; }
+  bool operator==(const Heightmap&) const = default;
+};
+
+// 16-bit surface ids per sample, same grid as the heightmap: 0 = dry, k = surface id k.
+struct WaterMask {
+  int width = 0;
+  int height = 0;
+  std::vector<uint16_t> ids;
+
+  uint16_t at(int i, int j) const { return ids[static_cast<size_t>(j) * width + i]; }
+  bool operator==(const WaterMask&) const = default;
+};
+
+struct Terrain {
+  std::string heightmap_file = "terrain.png";  // relative to the level folder
+  glm::dvec2 size_m{512.0, 512.0};             // extent along x and z
+  glm::dvec2 height_m{0.0, 80.0};              // world height of sample value 0 and 1
+  Heightmap heightmap;
+
+  // World height of sample (i, j).
+  double sample_height_m(int i, int j) const;
+  // Bilinear height at a world point, clamped to the terrain extent.
+  double height_at_m(double x_m, double z_m) const;
+  bool operator==(const Terrain&) const = default;
+};
+
+struct FogSettings {
+  glm::dvec3 color{0.05, 0.22, 0.25};  // linear RGB, 0..1
+  double density = 0.12;               // per metre of water travelled
+  bool operator==(const FogSettings&) const = default;
+};
+
+enum class SimModel { kWave, kColumns };
+
+struct SimSettings {
+  SimModel model = SimModel::kWave;
+  double cell_m = 1.0;      // grid spacing h
+  double wave_speed = 5.0;  // c, metres per second
+  double damping = 0.99;    // velocity factor per step, in (0, 1]
+  bool operator==(const SimSettings&) const = default;
+};
+
+struct ReflectionSettings {
+  double scale = 0.5;       // capture resolution relative to the view, in (0, 1]
+  double importance = 1.0;  // grade multiplier, >= 0
+  bool operator==(const ReflectionSettings&) const = default;
+};
+
+struct WaterSurface {
+  int id = 1;  // 1..65535, the value painted into the mask
+  std::string name;
+  double level_m = 0.0;  // world height of the still surface
+  FogSettings fog;
+  SimSettings sim;
+  ReflectionSettings reflection;
+  bool operator==(const WaterSurface&) const = default;
+};
+
+struct Water {
+  std::string mask_file = "water.png";
+  WaterMask mask;
+  std::vector<WaterSurface> surfaces;
+
+  const WaterSurface* find(int id) const;
+  bool operator==(const Water&) const = default;
+};
+
+struct Prop {
+  std::string asset;  // glTF/GLB path relative to the level folder
+  glm::dvec3 position_m{0.0};
+  double yaw_deg = 0.0;
+  double scale = 1.0;
+  bool floating = false;
+  bool obstacle = false;
+  bool operator==(const Prop&) const = default;
+};
+
+enum class SchedulePolicy { kGraded, kEveryFrame, kRoundRobin, kNearest };
+
+struct ScheduleWeights {
+  double distance = 1.0;
+  double angle = 1.0;
+  double area = 1.0;
+  double staleness = 1.0;
+  bool operator==(const ScheduleWeights&) const = default;
+};
+
+struct ScheduleSettings {
+  SchedulePolicy policy = SchedulePolicy::kGraded;
+  int captures_per_frame = 2;
+  double budget_ms = 0.0;  // 0 = no time budget, only the capture count
+  ScheduleWeights weights;
+  bool interpolate = true;
+  bool operator==(const ScheduleSettings&) const = default;
+};
+
+struct CameraKey {
+  double t_s = 0.0;
+  glm::dvec3 position_m{0.0};
+  glm::dvec3 look_at_m{0.0};
+  bool operator==(const CameraKey&) const = default;
+};
+
+// A named camera path: keys at strictly increasing times, sampled with camera_path.h.
+struct CameraPath {
+  std::vector<CameraKey> keys;
+  double fov_deg = 55.0;  // vertical field of view
+  bool loop = false;      // wrap around after the last key instead of holding it
+  bool operator==(const CameraPath&) const = default;
+};
+
+struct Level {
+  std::string name;
+  Terrain terrain;
+  Water water;
+  std::vector<Prop> props;
+  ScheduleSettings schedule;
+  std::map<std::string, CameraPath> cameras;  // sorted by name, so saves are stable
+  bool operator==(const Level&) const = default;
+};
+
+const char* to_string(SimModel model);
+const char* to_string(SchedulePolicy policy);
+const char* to_string(SampleFormat format);
+
+}  // namespace tarn

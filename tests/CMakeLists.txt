@@ -1,0 +1,5 @@
+add_subdirectory(unit)
+if(NOT TARN_UNIT_TESTS_ONLY)
+  add_subdirectory(golden)
+  add_subdirectory(cli)
+endif()

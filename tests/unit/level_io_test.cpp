@@ -1,0 +1,186 @@
+// Level format v1: save/load round trips, byte-stable saves, backups, image formats and
+// the failure paths of saving.
+
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "level/level_io.h"
+#include "level_fixture.h"
+
+namespace tarn {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::make_small_level;
+using testing::read_text;
+using testing::ScratchDir;
+
+TEST(LevelIo, SaveThenLoadGivesAnEqualLevel) {
+  ScratchDir dir;
+  const Level level = make_small_level();
+  ASSERT_TRUE(save_level(level, dir.path()).ok());
+  auto loaded = load_level(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level, level);
+  EXPECT_EQ(loaded->folder, dir.path());
+}
+
+TEST(LevelIo, LoadAcceptsTheFolderOrItsLevelJson) {
+  ScratchDir dir;
+  ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
+  auto from_folder = load_level(dir.path());
+  auto from_json = load_level(dir / "level.json");
+  ASSERT_TRUE(from_folder.ok());
+  ASSERT_TRUE(from_json.ok()) << from_json.error().message();
+  EXPECT_EQ(from_folder->level, from_json->level);
+}
+
+TEST(LevelIo, LoadSaveLoadRoundTripsAndSavingTwiceGivesIdenticalBytes) {
+  ScratchDir a, b;
+  ASSERT_TRUE(save_level(make_small_level(), a.path()).ok());
+  auto first = load_level(a.path());
+  ASSERT_TRUE(first.ok());
+  ASSERT_TRUE(save_level(first->level, b.path()).ok());
+  auto second = load_level(b.path());
+  ASSERT_TRUE(second.ok());
+  EXPECT_EQ(first->level, second->level);
+  for (const char* name : {"level.json", "terrain.png", "water.png"}) {
+    EXPECT_EQ(read_text(a / name), read_text(b / name)) << name;
+  }
+  // Saving again over the same folder writes the very same bytes.
+  const std::string json_before = read_text(a / "level.json");
+  const std::string mask_before = read_text(a / "water.png");
+  ASSERT_TRUE(save_level(first->level, a.path()).ok());
+  EXPECT_EQ(read_text(a / "level.json"), json_before);
+  EXPECT_EQ(read_text(a / "water.png"), mask_before);
+}
+
+TEST(LevelIo, SavedJsonKeepsDecimalValuesAsWritten) {
+  Level level = make_small_level();
+  level.water.surfaces[0].level_m = 42.1;
+  const std::string text = level_to_json_text(level);
+  EXPECT_NE(text.find("\"level_m\": 42.1,"), std::string::npos) << text;
+}
+
+TEST(LevelIo, SaveKeepsThePreviousVersionAsBackup) {
+  ScratchDir dir;
+  Level level = make_small_level();
+  ASSERT_TRUE(save_level(level, dir.path()).ok());
+  const std::string old_json = read_text(dir / "level.json");
+  level.name = "Renamed";
+  ASSERT_TRUE(save_level(level, dir.path()).ok());
+  EXPECT_EQ(read_text(dir / "level.json.bak"), old_json);
+  EXPECT_NE(read_text(dir / "level.json"), old_json);
+  EXPECT_TRUE(fs::exists(dir / "water.png.bak"));
+  EXPECT_TRUE(fs::exists(dir / "terrain.png.bak"));
+}
+
+TEST(LevelIo, SaveLeavesNoTemporaryFiles) {
+  ScratchDir dir;
+  ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
+  ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
+  for (const auto& entry : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(LevelIo, SaveIntoSubfoldersOfTheLevel) {
+  ScratchDir dir;
+  Level level = make_small_level();
+  level.terrain.heightmap_file = "images/terrain.png";
+  level.water.mask_file = "images/water.png";
+  ASSERT_TRUE(save_level(level, dir.path()).ok());
+  auto loaded = load_level(dir.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level, level);
+}
+
+TEST(LevelIo, FailedSaveWithAFolderInTheWayKeepsTheOldLevelIntact) {
+  ScratchDir dir;
+  ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
+  const std::string json_before = read_text(dir / "level.json");
+  const std::string mask_before = read_text(dir / "water.png");
+  Level changed = make_small_level();
+  changed.name = "Changed";
+  changed.water.mask.ids[0] = 1;
+  changed.water.mask_file = "blocked.png";
+  fs::create_directory(dir / "blocked.png");  // a folder where the mask should go
+  Status saved = save_level(changed, dir.path());
+  ASSERT_FALSE(saved.ok());
+  EXPECT_NE(saved.error().message().find("blocked.png"), std::string::npos);
+  EXPECT_EQ(read_text(dir / "level.json"), json_before);
+  EXPECT_EQ(read_text(dir / "water.png"), mask_before);
+  auto loaded = load_level(dir.path());
+  ASSERT_TRUE(loaded.ok());
+  EXPECT_EQ(loaded->level.name, "Small");
+}
+
+TEST(LevelIo, FailedSaveIntoAFileInsteadOfAFolderReportsIt) {
+  ScratchDir dir;
+  testing::write_text(dir / "not-a-folder", "x");
+  Status saved = save_level(make_small_level(), dir / "not-a-folder");
+  ASSERT_FALSE(saved.ok());
+  EXPECT_EQ(read_text(dir / "not-a-folder"), "x");
+}
+
+TEST(LevelIo, SaveRefusesAnInvalidLevelAndWritesNothing) {
+  ScratchDir dir;
+  Level level = make_small_level();
+  level.water.surfaces[0].level_m = std::numeric_limits<double>::quiet_NaN();
+  Status saved = save_level(level, dir.path());
+  ASSERT_FALSE(saved.ok());
+  EXPECT_EQ(saved.error().place, "water.surfaces[0].level_m");
+  EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+// Heightmaps in any format OpenImageIO writes: each is read and saved back in its format.
+class HeightmapFormat : public ::testing::TestWithParam<std::tuple<const char*, SampleFormat>> {};
+
+TEST_P(HeightmapFormat, LoadsAndRoundTrips) {
+  const auto [file, format] = GetParam();
+  ScratchDir dir, copy;
+  Level level = make_small_level();
+  level.terrain.heightmap_file = file;
+  level.terrain.heightmap.format = format;
+  ASSERT_TRUE(save_level(level, dir.path()).ok());
+  auto first = load_level(dir.path());
+  ASSERT_TRUE(first.ok()) << first.error().message();
+  EXPECT_EQ(first->level.terrain.heightmap.format, format);
+  // Stored at the format's precision: 8-bit and half quantise, 16-bit and float are exact.
+  const float step = format == SampleFormat::kUint8 ? 1.0f / 255.0f
+                     : format == SampleFormat::kHalf ? 1.0f / 2048.0f
+                                                     : 0.0f;
+  const auto& original = level.terrain.heightmap.values;
+  const auto& read = first->level.terrain.heightmap.values;
+  ASSERT_EQ(read.size(), original.size());
+  for (size_t k = 0; k < read.size(); ++k) ASSERT_NEAR(read[k], original[k], step * 0.5f + 1e-7f);
+  // From then on the level round-trips exactly, byte for byte.
+  ASSERT_TRUE(save_level(first->level, copy.path()).ok());
+  auto second = load_level(copy.path());
+  ASSERT_TRUE(second.ok());
+  EXPECT_EQ(second->level, first->level);
+  EXPECT_EQ(read_text(dir / file), read_text(copy / file));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Formats, HeightmapFormat,
+    ::testing::Values(std::tuple{"terrain.png", SampleFormat::kUint16},
+                      std::tuple{"terrain8.png", SampleFormat::kUint8},
+                      std::tuple{"terrain.exr", SampleFormat::kHalf},
+                      std::tuple{"terrain-float.exr", SampleFormat::kFloat},
+                      std::tuple{"terrain.tif", SampleFormat::kUint16}));
+
+TEST(LevelIo, HeightsAreScaledIntoTheHeightRange) {
+  Level level = make_small_level();
+  const Heightmap& map = level.terrain.heightmap;
+  EXPECT_DOUBLE_EQ(level.terrain.sample_height_m(3, 2), -2.0 + 12.0 * map.at(3, 2));
+  // Bilinear between samples: halfway along x between samples 0 and 1 of row 0.
+  const double dx = level.terrain.size_m.x / (map.width - 1);
+  EXPECT_NEAR(level.terrain.height_at_m(0.5 * dx, 0.0),
+              0.5 * (level.terrain.sample_height_m(0, 0) + level.terrain.sample_height_m(1, 0)),
+              1e-9);
+}
+
+}  // namespace
+}  // namespace tarn

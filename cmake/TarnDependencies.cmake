@@ -17,13 +17,13 @@ if(NOT TARN_UNIT_TESTS_ONLY)
   # Debian's libimgui-dev ships libimgui.a and the headers; the GLFW and OpenGL3 backends
   # are only sources, so they are compiled here, with epoxy as the GL loader.
   set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
-  find_library(IMGUI_LIBRARY NAMES imgui REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # brings libstb, which it needs
   find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
   add_library(imgui_backends STATIC
     ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
     ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
-  target_include_directories(imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_BACKENDS_DIR})
+  target_include_directories(imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
   target_compile_definitions(imgui_backends PUBLIC IMGUI_IMPL_OPENGL_LOADER_CUSTOM GLFW_INCLUDE_NONE)
   target_compile_options(imgui_backends PRIVATE -include epoxy/gl.h)
-  target_link_libraries(imgui_backends PUBLIC ${IMGUI_LIBRARY} PkgConfig::EPOXY PkgConfig::GLFW)
+  target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI PkgConfig::EPOXY PkgConfig::GLFW)
 endif()

@@ -8,6 +8,7 @@ target_link_libraries(tarn_core PUBLIC glm::glm PRIVATE tarn_warnings)
 add_library(tarn_level STATIC
   level/atomic_file.cpp
   level/camera_path.cpp
+  level/framing.cpp
   level/level.cpp
   level/level_images.cpp
   level/level_io.cpp)

@@ -71,7 +71,8 @@ Result<std::string> read_file(const fs::path& path) {
   return out.str();
 }
 
-FileTransaction::FileTransaction(fs::path folder) : folder_(std::move(folder)) {}
+FileTransaction::FileTransaction(fs::path folder, Backups backups)
+    : folder_(std::move(folder)), backups_(backups) {}
 
 FileTransaction::~FileTransaction() {
   if (committed_) return;
@@ -110,7 +111,7 @@ Status FileTransaction::commit() {
   for (const Staged& s : staged_) {
     const fs::path target = folder_ / s.name;
     std::error_code ec;
-    if (fs::exists(target, ec)) {
+    if (backups_ == Backups::kKeep && fs::exists(target, ec)) {
       const fs::path backup = folder_ / (s.name + ".bak");
       fs::remove(backup, ec);
       // A hard link keeps the old bytes under the backup name without a moment where the

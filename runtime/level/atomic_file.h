@@ -17,7 +17,8 @@ namespace tarn {
 // removes its temporary files.
 class FileTransaction {
  public:
-  explicit FileTransaction(std::filesystem::path folder);
+  enum class Backups { kKeep, kNone };
+  explicit FileTransaction(std::filesystem::path folder, Backups backups = Backups::kKeep);
   ~FileTransaction();
   FileTransaction(const FileTransaction&) = delete;
   FileTransaction& operator=(const FileTransaction&) = delete;
@@ -29,7 +30,7 @@ class FileTransaction {
   Status stage_bytes(const std::string& name, const std::string& bytes);
 
   // For each staged file in order: keep the current one as `<name>.bak` (hard link, or a
-  // copy where links are not supported), then rename the staged file over it; then fsync
+  // copy where links are not supported) unless backups are off, then rename the staged file over it; then fsync
   // the folder.
   Status commit();
 
@@ -39,6 +40,7 @@ class FileTransaction {
     std::filesystem::path temp;
   };
   std::filesystem::path folder_;
+  Backups backups_;
   std::vector<Staged> staged_;
   bool committed_ = false;
 };

@@ -1,0 +1,95 @@
+#include "viewer/viewer_options.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace tarn::viewer {
+
+namespace {
+
+template <typename T>
+std::optional<T> parse_number(const std::string& text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::string viewer_usage() {
+  return R"(usage: tarn-viewer LEVEL [options]
+  LEVEL                 a level folder or its level.json
+  --headless            render without a window (EGL, no display needed)
+  --size WxH            frame size in pixels (default 1280x720)
+  --camera NAME         follow the level's camera path NAME (default: a view of the whole terrain)
+  --frames N            render N frames and stop (headless default 1)
+  --dt S                fixed time step in seconds (headless default 1/60; window: real time)
+  --screenshot FILE.png write the last frame to FILE.png
+  --help                this text
+)";
+}
+
+Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args) {
+  ViewerOptions options;
+  auto fail = [](const std::string& option, const std::string& reason) {
+    return Error{"", option, reason};
+  };
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& arg = args[k];
+    auto value = [&]() -> std::optional<std::string> {
+      if (k + 1 >= args.size()) return std::nullopt;
+      return args[++k];
+    };
+    if (arg == "--help" || arg == "-h") {
+      options.show_help = true;
+    } else if (arg == "--headless") {
+      options.headless = true;
+    } else if (arg == "--size") {
+      auto v = value();
+      if (!v) return fail(arg, "needs a value like 1280x720");
+      const size_t x = v->find('x');
+      auto w = x == std::string::npos ? std::nullopt : parse_number<int>(v->substr(0, x));
+      auto h = x == std::string::npos ? std::nullopt : parse_number<int>(v->substr(x + 1));
+      if (!w || !h) return fail(arg, "expected WxH like 1280x720, got '" + *v + "'");
+      if (*w < 16 || *h < 16 || *w > 8192 || *h > 8192) {
+        return fail(arg, "each side must be between 16 and 8192 pixels, got '" + *v + "'");
+      }
+      options.width = *w;
+      options.height = *h;
+    } else if (arg == "--camera") {
+      auto v = value();
+      if (!v || v->empty()) return fail(arg, "needs a camera path name");
+      options.camera = *v;
+    } else if (arg == "--frames") {
+      auto v = value();
+      auto n = v ? parse_number<int>(*v) : std::nullopt;
+      if (!n || *n < 1) return fail(arg, "needs a whole number of frames, at least 1");
+      options.frames = *n;
+    } else if (arg == "--dt") {
+      auto v = value();
+      auto dt = v ? parse_number<double>(*v) : std::nullopt;
+      if (!dt || !std::isfinite(*dt) || *dt <= 0.0 || *dt > 1.0) {
+        return fail(arg, "needs a time step in seconds, in (0, 1]");
+      }
+      options.dt_s = *dt;
+    } else if (arg == "--screenshot") {
+      auto v = value();
+      if (!v || v->size() < 5 || !v->ends_with(".png")) return fail(arg, "needs a FILE.png path");
+      options.screenshot_png = *v;
+    } else if (arg.starts_with("-")) {
+      return fail(arg, "unknown option (see --help)");
+    } else if (options.level_path.empty()) {
+      options.level_path = arg;
+    } else {
+      return fail(arg, "only one LEVEL may be given");
+    }
+  }
+  if (!options.show_help && options.level_path.empty()) {
+    return fail("LEVEL", "missing: give a level folder or its level.json (see --help)");
+  }
+  return options;
+}
+
+}  // namespace tarn::viewer

@@ -1,0 +1,30 @@
+#pragma once
+// tarn-viewer's command line, parsed into a value (no GL here, so it is unit-tested).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace tarn::viewer {
+
+struct ViewerOptions {
+  std::string level_path;
+  bool headless = false;
+  int width = 1280;
+  int height = 720;
+  std::optional<std::string> camera;  // named camera path; default view when absent
+  std::optional<int> frames;          // headless default 1; window default: until closed
+  std::optional<double> dt_s;         // fixed time step; headless default 1/60
+  std::optional<std::string> screenshot_png;
+  bool show_help = false;
+};
+
+inline constexpr double kDefaultHeadlessDtS = 1.0 / 60.0;
+
+// Parses argv[1..]; an Error names the option and the reason.
+Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args);
+std::string viewer_usage();
+
+}  // namespace tarn::viewer

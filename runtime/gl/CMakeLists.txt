@@ -1,0 +1,29 @@
+set(TARN_SHADER_FILES
+  common/lighting.glsl
+  sky.frag
+  sky.vert
+  terrain.frag
+  terrain.vert
+  water_placeholder.frag
+  water_placeholder.vert)
+set(TARN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
+list(TRANSFORM TARN_SHADER_FILES PREPEND ${TARN_SHADER_DIR}/ OUTPUT_VARIABLE TARN_SHADER_PATHS)
+# A list cannot cross the command line as is: its ';' would split the argument.
+string(REPLACE ";" "|" TARN_SHADER_LIST "${TARN_SHADER_FILES}")
+set(EMBEDDED_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${EMBEDDED_SHADERS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${TARN_SHADER_DIR} -DOUTPUT=${EMBEDDED_SHADERS_CPP}
+          -DFILES=${TARN_SHADER_LIST} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${TARN_SHADER_PATHS} ${PROJECT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding shaders"
+  VERBATIM)
+
+add_library(tarn_gl STATIC
+  gl_context.cpp
+  render_target.cpp
+  shader_program.cpp
+  ${EMBEDDED_SHADERS_CPP})
+target_include_directories(tarn_gl PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_compile_definitions(tarn_gl PUBLIC GLFW_INCLUDE_NONE)
+target_link_libraries(tarn_gl PUBLIC tarn_core PkgConfig::EPOXY PkgConfig::GLFW PRIVATE tarn_warnings)

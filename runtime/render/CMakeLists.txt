@@ -1,0 +1,7 @@
+add_library(tarn_render STATIC
+  png_writer.cpp
+  scene_renderer.cpp
+  sky_renderer.cpp
+  terrain_renderer.cpp
+  water_placeholder_renderer.cpp)
+target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level PRIVATE tarn_warnings PkgConfig::OIIO)

@@ -1,0 +1,90 @@
+#include "render/terrain_renderer.h"
+
+#include <algorithm>
+
+namespace tarn::render {
+
+TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side) {
+  const Heightmap& map = terrain.heightmap;
+  const int stride = std::max(1, (std::max(map.width, map.height) - 2) / (max_side - 1) + 1);
+  TerrainMesh mesh;
+  mesh.columns = (map.width - 1) / stride + 1;
+  mesh.rows = (map.height - 1) / stride + 1;
+  const double dx = terrain.size_m.x / (map.width - 1);
+  const double dz = terrain.size_m.y / (map.height - 1);
+  mesh.vertices.reserve(static_cast<size_t>(mesh.columns) * mesh.rows * 6);
+  for (int r = 0; r < mesh.rows; ++r) {
+    const int j = r * stride;
+    for (int c = 0; c < mesh.columns; ++c) {
+      const int i = c * stride;
+      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, map.width - 1);
+      const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, map.height - 1);
+      // Central differences in metres give the surface slope along x and z.
+      const double slope_x = (terrain.sample_height_m(i1, j) - terrain.sample_height_m(i0, j)) /
+                             ((i1 - i0) * dx);
+      const double slope_z = (terrain.sample_height_m(i, j1) - terrain.sample_height_m(i, j0)) /
+                             ((j1 - j0) * dz);
+      const glm::vec3 normal = glm::normalize(
+          glm::vec3(static_cast<float>(-slope_x), 1.0f, static_cast<float>(-slope_z)));
+      mesh.vertices.insert(mesh.vertices.end(),
+                           {static_cast<float>(i * dx), static_cast<float>(terrain.sample_height_m(i, j)),
+                            static_cast<float>(j * dz), normal.x, normal.y, normal.z});
+    }
+  }
+  mesh.indices.reserve(static_cast<size_t>(mesh.columns - 1) * (mesh.rows - 1) * 6);
+  for (int r = 0; r + 1 < mesh.rows; ++r) {
+    for (int c = 0; c + 1 < mesh.columns; ++c) {
+      const auto v = static_cast<uint32_t>(r * mesh.columns + c);
+      const auto below = v + static_cast<uint32_t>(mesh.columns);
+      // Counter-clockwise seen from above (+Y).
+      mesh.indices.insert(mesh.indices.end(), {v, below, v + 1, v + 1, below, below + 1});
+    }
+  }
+  return mesh;
+}
+
+void set_lighting_uniforms(const gl::ShaderProgram& program, const CameraState& camera,
+                           const SceneLighting& lighting) {
+  program.set("u_sun_dir", lighting.sun_direction);
+  program.set("u_camera_pos", camera.position_m);
+  program.set("u_haze_per_m", lighting.haze_per_m);
+}
+
+Result<TerrainRenderer> TerrainRenderer::create(const Terrain& terrain) {
+  auto program = gl::ShaderProgram::build("terrain.vert", "terrain.frag");
+  if (!program) return program.error();
+  TerrainRenderer renderer(std::move(*program), glm::vec2(terrain.height_m));
+  const TerrainMesh mesh = build_terrain_mesh(terrain);
+  renderer.vertices_ = gl::make_buffer();
+  glNamedBufferStorage(renderer.vertices_.get(),
+                       static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                       mesh.vertices.data(), 0);
+  renderer.indices_ = gl::make_buffer();
+  glNamedBufferStorage(renderer.indices_.get(),
+                       static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
+                       mesh.indices.data(), 0);
+  renderer.index_count_ = static_cast<GLsizei>(mesh.indices.size());
+
+  renderer.vao_ = gl::make_vertex_array();
+  const GLuint vao = renderer.vao_.get();
+  glVertexArrayVertexBuffer(vao, 0, renderer.vertices_.get(), 0, 6 * sizeof(float));
+  glVertexArrayElementBuffer(vao, renderer.indices_.get());
+  glEnableVertexArrayAttrib(vao, 0);
+  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(vao, 0, 0);
+  glEnableVertexArrayAttrib(vao, 1);
+  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float));
+  glVertexArrayAttribBinding(vao, 1, 0);
+  return renderer;
+}
+
+void TerrainRenderer::draw(const CameraState& camera, const SceneLighting& lighting) const {
+  program_.use();
+  program_.set("u_view_proj", camera.view_projection());
+  program_.set("u_height_range_m", height_range_m_);
+  set_lighting_uniforms(program_, camera, lighting);
+  glBindVertexArray(vao_.get());
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace tarn::render

@@ -1,0 +1,13 @@
+#version 450 core
+layout(location = 0) in vec3 a_position;  // metres
+layout(location = 1) in vec3 a_normal;
+
+uniform mat4 u_view_proj;
+out vec3 v_world_pos;
+out vec3 v_normal;
+
+void main() {
+  v_world_pos = a_position;
+  v_normal = a_normal;
+  gl_Position = u_view_proj * vec4(a_position, 1.0);
+}

@@ -1,16 +1,10 @@
 # Thin mains. Every binary lands in build/bin/.
 
 # Generates the sample levels under levels/ (their committed images are its output).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/levelgen/tarn_levelgen_main.cpp) # TEMP
 add_executable(tarn-levelgen
   levelgen/sample_levels.cpp
   levelgen/tarn_levelgen_main.cpp)
 target_link_libraries(tarn-levelgen PRIVATE tarn_level tarn_warnings)
-endif() # TEMP
-
-add_library(tarn_viewer_options STATIC viewer/viewer_options.cpp)
-target_include_directories(tarn_viewer_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tarn_viewer_options PUBLIC tarn_core PRIVATE tarn_warnings)
 
 add_executable(tarn-viewer
   viewer/tarn_viewer_main.cpp

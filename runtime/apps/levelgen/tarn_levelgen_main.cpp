@@ -1,0 +1,70 @@
+// tarn-levelgen OUT_DIR: writes the sample levels OUT_DIR/twin-lakes and OUT_DIR/terraces.
+// `make levels` runs it on levels/; the committed images there are its output.
+
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <string>
+#include <string_view>
+
+#include "apps/levelgen/sample_levels.h"
+#include "level/level_io.h"
+
+namespace {
+
+constexpr std::string_view kUsage =
+    "usage: tarn-levelgen OUT_DIR\n"
+    "\n"
+    "Writes the deterministic sample levels OUT_DIR/twin-lakes and OUT_DIR/terraces\n"
+    "(level.json, terrain.png, water.png). Existing files are replaced atomically and kept\n"
+    "as <name>.bak.\n"
+    "\n"
+    "options:\n"
+    "  -h, --help  print this help and exit\n";
+
+struct SampleLevel {
+  const char* folder;
+  std::function<tarn::Level()> make;
+};
+
+int fail(const std::string& message) {
+  std::cerr << "error: " << message << "\n";
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::cout << kUsage;
+      return 0;
+    }
+  }
+  if (argc != 2) return fail("expected one argument, OUT_DIR (see --help)");
+  const std::string_view out_arg = argv[1];
+  if (out_arg.empty()) return fail("OUT_DIR must not be empty");
+  if (out_arg.front() == '-') return fail("unknown option " + std::string(out_arg));
+
+  const std::filesystem::path out_dir(out_arg);
+  const SampleLevel levels[] = {{"twin-lakes", tarn::levelgen::make_twin_lakes},
+                                {"terraces", tarn::levelgen::make_terraces}};
+  for (const SampleLevel& sample : levels) {
+    const std::filesystem::path folder = out_dir / sample.folder;
+    tarn::Level level;
+    try {
+      level = sample.make();
+    } catch (const std::exception& e) {
+      // A generator recipe that breaks its own checks (a leaking basin, a camera underground).
+      return fail(std::string(sample.folder) + ": " + e.what());
+    }
+    if (tarn::Status saved = tarn::save_level(level, folder); !saved) {
+      return fail(saved.error().message());
+    }
+    std::cout << "wrote " << folder.string() << " (" << level.water.surfaces.size()
+              << " surfaces)\n";
+  }
+  return 0;
+}

@@ -15,6 +15,11 @@ add_library(tarn_level STATIC
 target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
 
+# tarn-viewer's command line, parsed without GL so the unit tests can cover it.
+add_library(tarn_viewer_options STATIC apps/viewer/viewer_options.cpp)
+target_include_directories(tarn_viewer_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(tarn_viewer_options PUBLIC tarn_core PRIVATE tarn_warnings)
+
 if(TARN_UNIT_TESTS_ONLY)
   return()
 endif()

@@ -31,7 +31,7 @@ void main() {
   float fresnel = 0.02 + 0.98 * pow(1.0 - cos_theta, 5.0);
   vec3 reflected = sky_color(reflect(view_dir, n));
   vec3 body = u_fog_color * (kSunColor * max(u_sun_dir.y, 0.0) * 0.6 + ambient_light(n) * 0.5);
-  vec3 specular = kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 400.0) * 4.0;
+  vec3 specular = kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 800.0) * 1.5;
   vec3 color = mix(body, reflected, fresnel) + specular;
   o_color = vec4(to_display(apply_haze(color, v_world_pos)), mix(0.82, 1.0, fresnel));
 }

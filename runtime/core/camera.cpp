@@ -11,7 +11,9 @@ namespace {
 constexpr float kMaxPitchRad = 1.55f;  // just short of straight up/down, keeps look_at stable
 }
 
-glm::mat4 CameraState::view() const { return glm::lookAt(position_m, position_m + forward, up); }
+glm::mat4 CameraState::view() const {
+  return glm::lookAt(position_m, position_m + forward, up);
+}
 
 glm::mat4 CameraState::projection() const {
   return glm::perspective(glm::radians(fov_y_deg), aspect, near_m, far_m);
@@ -40,7 +42,9 @@ void OrbitRig::rotate(float d_yaw_rad, float d_pitch_rad) {
   pitch_rad = std::clamp(pitch_rad + d_pitch_rad, -kMaxPitchRad, kMaxPitchRad);
 }
 
-void OrbitRig::zoom(float factor) { distance_m = std::clamp(distance_m * factor, 1.0f, 20000.0f); }
+void OrbitRig::zoom(float factor) {
+  distance_m = std::clamp(distance_m * factor, 1.0f, 20000.0f);
+}
 
 void OrbitRig::pan(float right_m, float up_m) {
   const glm::vec3 forward = direction_from_angles(yaw_rad, pitch_rad);
@@ -56,7 +60,9 @@ CameraState OrbitRig::camera(float fov_y_deg, float aspect, float far_m) const {
   return state;
 }
 
-glm::vec3 FlyRig::forward() const { return direction_from_angles(yaw_rad, pitch_rad); }
+glm::vec3 FlyRig::forward() const {
+  return direction_from_angles(yaw_rad, pitch_rad);
+}
 
 void FlyRig::rotate(float d_yaw_rad, float d_pitch_rad) {
   yaw_rad += d_yaw_rad;

@@ -33,8 +33,8 @@ struct OrbitRig {
   float distance_m = 100.0f;
 
   void rotate(float d_yaw_rad, float d_pitch_rad);
-  void zoom(float factor);                   // distance *= factor, clamped
-  void pan(float right_m, float up_m);       // moves the target in the view plane
+  void zoom(float factor);              // distance *= factor, clamped
+  void pan(float right_m, float up_m);  // moves the target in the view plane
   CameraState camera(float fov_y_deg, float aspect, float far_m) const;
 };
 

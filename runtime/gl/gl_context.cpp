@@ -22,8 +22,9 @@ Status check_version() {
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
   if (major * 10 + minor < kGlMajor * 10 + kGlMinor) {
-    return Error{"", "OpenGL", "4.5 core is needed, the driver gives " + std::to_string(major) +
-                                   "." + std::to_string(minor)};
+    return Error{"", "OpenGL",
+                 "4.5 core is needed, the driver gives " + std::to_string(major) + "." +
+                     std::to_string(minor)};
   }
   return Ok{};
 }
@@ -88,9 +89,15 @@ Window::~Window() {
   glfwTerminate();
 }
 
-bool Window::should_close() const { return glfwWindowShouldClose(window_); }
-void Window::swap_buffers() { glfwSwapBuffers(window_); }
-void Window::set_title(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+bool Window::should_close() const {
+  return glfwWindowShouldClose(window_);
+}
+void Window::swap_buffers() {
+  glfwSwapBuffers(window_);
+}
+void Window::set_title(const std::string& title) {
+  glfwSetWindowTitle(window_, title.c_str());
+}
 void Window::framebuffer_size(int& width, int& height) const {
   glfwGetFramebufferSize(window_, &width, &height);
 }

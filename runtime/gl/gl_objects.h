@@ -37,13 +37,27 @@ class Handle {
 };
 
 namespace detail {
-inline void delete_buffer(GLuint n) { glDeleteBuffers(1, &n); }
-inline void delete_vertex_array(GLuint n) { glDeleteVertexArrays(1, &n); }
-inline void delete_texture(GLuint n) { glDeleteTextures(1, &n); }
-inline void delete_framebuffer(GLuint n) { glDeleteFramebuffers(1, &n); }
-inline void delete_renderbuffer(GLuint n) { glDeleteRenderbuffers(1, &n); }
-inline void delete_program(GLuint n) { glDeleteProgram(n); }
-inline void delete_shader(GLuint n) { glDeleteShader(n); }
+inline void delete_buffer(GLuint n) {
+  glDeleteBuffers(1, &n);
+}
+inline void delete_vertex_array(GLuint n) {
+  glDeleteVertexArrays(1, &n);
+}
+inline void delete_texture(GLuint n) {
+  glDeleteTextures(1, &n);
+}
+inline void delete_framebuffer(GLuint n) {
+  glDeleteFramebuffers(1, &n);
+}
+inline void delete_renderbuffer(GLuint n) {
+  glDeleteRenderbuffers(1, &n);
+}
+inline void delete_program(GLuint n) {
+  glDeleteProgram(n);
+}
+inline void delete_shader(GLuint n) {
+  glDeleteShader(n);
+}
 }  // namespace detail
 
 using Buffer = Handle<detail::delete_buffer>;

@@ -18,7 +18,8 @@ Result<std::string> expand(std::string_view name, int depth) {
   const auto& files = embedded_shaders();
   auto it = files.find(name);
   if (it == files.end()) return Error{std::string(name), "shader", "not embedded in this build"};
-  if (depth > kMaxIncludeDepth) return Error{std::string(name), "shader", "#include nests too deep"};
+  if (depth > kMaxIncludeDepth)
+    return Error{std::string(name), "shader", "#include nests too deep"};
   std::string out;
   std::string_view text = it->second;
   while (!text.empty()) {
@@ -56,7 +57,8 @@ Result<ShaderName> compile(GLenum stage, std::string_view file) {
     std::vector<char> log(static_cast<size_t>(std::max(length, 1)));
     glGetShaderInfoLog(shader.get(), length, nullptr, log.data());
     std::string reason(log.data());
-    for (char& c : reason) c = c == '\n' ? ' ' : c;
+    for (char& c : reason)
+      c = c == '\n' ? ' ' : c;
     return Error{std::string(file), "compile", reason};
   }
   return shader;
@@ -64,7 +66,9 @@ Result<ShaderName> compile(GLenum stage, std::string_view file) {
 
 }  // namespace
 
-Result<std::string> shader_source(std::string_view name) { return expand(name, 0); }
+Result<std::string> shader_source(std::string_view name) {
+  return expand(name, 0);
+}
 
 Result<ShaderProgram> ShaderProgram::build(std::string_view vertex_file,
                                            std::string_view fragment_file) {
@@ -84,7 +88,8 @@ Result<ShaderProgram> ShaderProgram::build(std::string_view vertex_file,
     std::vector<char> log(static_cast<size_t>(std::max(length, 1)));
     glGetProgramInfoLog(program.get(), length, nullptr, log.data());
     std::string reason(log.data());
-    for (char& c : reason) c = c == '\n' ? ' ' : c;
+    for (char& c : reason)
+      c = c == '\n' ? ' ' : c;
     return Error{std::string(vertex_file) + " + " + std::string(fragment_file), "link", reason};
   }
   return ShaderProgram(std::move(program));

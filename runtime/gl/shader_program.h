@@ -33,7 +33,9 @@ class ShaderProgram {
 
  private:
   explicit ShaderProgram(ProgramName program) : program_(std::move(program)) {}
-  GLint location(const char* uniform) const { return glGetUniformLocation(program_.get(), uniform); }
+  GLint location(const char* uniform) const {
+    return glGetUniformLocation(program_.get(), uniform);
+  }
   ProgramName program_;
 };
 

@@ -77,7 +77,8 @@ FileTransaction::FileTransaction(fs::path folder, Backups backups)
 FileTransaction::~FileTransaction() {
   if (committed_) return;
   std::error_code ignored;
-  for (const Staged& s : staged_) fs::remove(s.temp, ignored);
+  for (const Staged& s : staged_)
+    fs::remove(s.temp, ignored);
 }
 
 Status FileTransaction::stage(const std::string& name,

@@ -30,8 +30,8 @@ class FileTransaction {
   Status stage_bytes(const std::string& name, const std::string& bytes);
 
   // For each staged file in order: keep the current one as `<name>.bak` (hard link, or a
-  // copy where links are not supported) unless backups are off, then rename the staged file over it; then fsync
-  // the folder.
+  // copy where links are not supported) unless backups are off, then rename the staged file over
+  // it; then fsync the folder.
   Status commit();
 
  private:

@@ -12,8 +12,8 @@ OrbitRig frame_whole_terrain(const Terrain& terrain, float fov_y_deg, float aspe
   const glm::vec2 heights(terrain.height_m);
   OrbitRig rig;
   rig.target_m = {size.x * 0.5f, heights.x + (heights.y - heights.x) * 0.3f, size.y * 0.5f};
-  rig.yaw_rad = 0.65f;    // looking from +z, +x towards the centre
-  rig.pitch_rad = 0.5f;   // about 29 degrees down: the far edge sits below the horizon
+  rig.yaw_rad = 0.65f;   // looking from +z, +x towards the centre
+  rig.pitch_rad = 0.5f;  // about 29 degrees down: the far edge sits below the horizon
   // Fit the terrain's bounding sphere into the narrower of the two fields of view.
   const float radius = 0.5f * std::sqrt(size.x * size.x + size.y * size.y);
   const float half_fov_y = glm::radians(fov_y_deg) * 0.5f;

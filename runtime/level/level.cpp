@@ -31,28 +31,38 @@ const WaterSurface* Water::find(int id) const {
 
 const char* to_string(SimModel model) {
   switch (model) {
-    case SimModel::kWave: return "wave";
-    case SimModel::kColumns: return "columns";
+    case SimModel::kWave:
+      return "wave";
+    case SimModel::kColumns:
+      return "columns";
   }
   return "?";
 }
 
 const char* to_string(SchedulePolicy policy) {
   switch (policy) {
-    case SchedulePolicy::kGraded: return "graded";
-    case SchedulePolicy::kEveryFrame: return "every-frame";
-    case SchedulePolicy::kRoundRobin: return "round-robin";
-    case SchedulePolicy::kNearest: return "nearest";
+    case SchedulePolicy::kGraded:
+      return "graded";
+    case SchedulePolicy::kEveryFrame:
+      return "every-frame";
+    case SchedulePolicy::kRoundRobin:
+      return "round-robin";
+    case SchedulePolicy::kNearest:
+      return "nearest";
   }
   return "?";
 }
 
 const char* to_string(SampleFormat format) {
   switch (format) {
-    case SampleFormat::kUint8: return "uint8";
-    case SampleFormat::kUint16: return "uint16";
-    case SampleFormat::kHalf: return "half";
-    case SampleFormat::kFloat: return "float";
+    case SampleFormat::kUint8:
+      return "uint8";
+    case SampleFormat::kUint16:
+      return "uint16";
+    case SampleFormat::kHalf:
+      return "half";
+    case SampleFormat::kFloat:
+      return "float";
   }
   return "?";
 }

@@ -1,6 +1,10 @@
 #include "level/level_images.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <optional>
 
 #include <OpenImageIO/imageio.h>
@@ -13,10 +17,38 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// libpng prints "libpng error: ..." straight to stderr before OpenImageIO reports the same
+// failure as an error string; the one-line error contract needs that noise kept off the
+// terminal, so stderr points at /dev/null while an image is decoded. (Loading is not
+// concurrent with other output that matters.)
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(STDERR_FILENO)) {
+    const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null_fd >= 0) {
+      std::fflush(stderr);
+      ::dup2(null_fd, STDERR_FILENO);
+    }
+    if (null_fd >= 0) ::close(null_fd);
+  }
+  ~QuietStderr() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    ::dup2(saved_, STDERR_FILENO);
+    ::close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
 // OIIO messages can span lines; the contract is one line per error.
 std::string one_line(std::string text) {
   std::replace(text.begin(), text.end(), '\n', ' ');
-  while (!text.empty() && text.back() == ' ') text.pop_back();
+  while (!text.empty() && text.back() == ' ')
+    text.pop_back();
   return text.empty() ? "unknown image error" : text;
 }
 
@@ -30,10 +62,14 @@ std::optional<SampleFormat> sample_format_of(OIIO::TypeDesc type) {
 
 OIIO::TypeDesc type_of(SampleFormat format) {
   switch (format) {
-    case SampleFormat::kUint8: return OIIO::TypeDesc::UINT8;
-    case SampleFormat::kUint16: return OIIO::TypeDesc::UINT16;
-    case SampleFormat::kHalf: return OIIO::TypeDesc::HALF;
-    case SampleFormat::kFloat: return OIIO::TypeDesc::FLOAT;
+    case SampleFormat::kUint8:
+      return OIIO::TypeDesc::UINT8;
+    case SampleFormat::kUint16:
+      return OIIO::TypeDesc::UINT16;
+    case SampleFormat::kHalf:
+      return OIIO::TypeDesc::HALF;
+    case SampleFormat::kFloat:
+      return OIIO::TypeDesc::FLOAT;
   }
   return OIIO::TypeDesc::FLOAT;
 }
@@ -47,7 +83,11 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_checked(const fs::path& path,
   // A FIFO or device would block the reader: only plain files are opened.
   if (!fs::is_regular_file(path, ec)) return Error{shown, "file", "is not a regular file"};
   if (fs::file_size(path, ec) == 0) return Error{shown, "file", "is empty"};
-  auto in = OIIO::ImageInput::open(path.string());
+  std::unique_ptr<OIIO::ImageInput> in;
+  {
+    QuietStderr quiet;
+    in = OIIO::ImageInput::open(path.string());
+  }
   if (!in) return Error{shown, "image", one_line(OIIO::geterror())};
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.depth != 1) return Error{shown, "image", "volume images are not supported"};
@@ -69,7 +109,8 @@ Status write_image(const fs::path& temp, const std::string& final_name, const OI
   // The format comes from the final name; the temporary name may not carry a known extension.
   auto out = OIIO::ImageOutput::create(final_name);
   if (!out) return Error{final_name, "image", one_line(OIIO::geterror())};
-  if (!out->open(temp.string(), spec)) return Error{temp.string(), "image", one_line(out->geterror())};
+  if (!out->open(temp.string(), spec))
+    return Error{temp.string(), "image", one_line(out->geterror())};
   if (!out->write_image(data_type, data)) {
     return Error{temp.string(), "image", one_line(out->geterror())};
   }
@@ -95,7 +136,12 @@ Result<Heightmap> read_heightmap(const fs::path& path, const std::string& shown)
   map.height = spec.height;
   map.format = *format;
   map.values.resize(static_cast<size_t>(spec.width) * spec.height);
-  if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, map.values.data())) {
+  bool read = false;
+  {
+    QuietStderr quiet;
+    read = in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, map.values.data());
+  }
+  if (!read) {
     return Error{shown, "pixels", one_line(in->geterror())};
   }
   return map;
@@ -115,7 +161,12 @@ Result<WaterMask> read_water_mask(const fs::path& path, const std::string& shown
   mask.width = spec.width;
   mask.height = spec.height;
   mask.ids.resize(static_cast<size_t>(spec.width) * spec.height);
-  if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, mask.ids.data())) {
+  bool read = false;
+  {
+    QuietStderr quiet;
+    read = in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, mask.ids.data());
+  }
+  if (!read) {
     return Error{shown, "pixels", one_line(in->geterror())};
   }
   return mask;
@@ -127,7 +178,8 @@ Status write_heightmap(const Heightmap& heightmap, const fs::path& temp,
   return write_image(temp, final_name, spec, OIIO::TypeDesc::FLOAT, heightmap.values.data());
 }
 
-Status write_water_mask(const WaterMask& mask, const fs::path& temp, const std::string& final_name) {
+Status write_water_mask(const WaterMask& mask, const fs::path& temp,
+                        const std::string& final_name) {
   OIIO::ImageSpec spec(mask.width, mask.height, 1, OIIO::TypeDesc::UINT16);
   return write_image(temp, final_name, spec, OIIO::TypeDesc::UINT16, mask.ids.data());
 }

@@ -95,7 +95,8 @@ class ObjectReader {
   void boolean(const std::string& key, bool& out) {
     if (!has(key)) return;
     const json& v = j_.at(key);
-    if (!v.is_boolean()) fail(place(key), std::string("must be true or false, is ") + json_type_name(v));
+    if (!v.is_boolean())
+      fail(place(key), std::string("must be true or false, is ") + json_type_name(v));
     out = v.get<bool>();
   }
 
@@ -110,9 +111,11 @@ class ObjectReader {
   }
   template <int N>
   glm::vec<N, double> vector(const json& v, const std::string& at) const {
-    if (!v.is_array() || v.size() != N) fail(at, "must be an array of " + std::to_string(N) + " numbers");
+    if (!v.is_array() || v.size() != N)
+      fail(at, "must be an array of " + std::to_string(N) + " numbers");
     glm::vec<N, double> out;
-    for (int i = 0; i < N; ++i) out[i] = number(v[static_cast<size_t>(i)], index(at, static_cast<size_t>(i)));
+    for (int i = 0; i < N; ++i)
+      out[i] = number(v[static_cast<size_t>(i)], index(at, static_cast<size_t>(i)));
     return out;
   }
 
@@ -304,11 +307,13 @@ class Validator {
   }
   void in_range(double v, double lo, double hi, const std::string& at) const {
     finite(v, at);
-    if (v < lo || v > hi) fail(at, "must be in [" + format(lo) + ", " + format(hi) + "], is " + format(v));
+    if (v < lo || v > hi)
+      fail(at, "must be in [" + format(lo) + ", " + format(hi) + "], is " + format(v));
   }
   template <int N>
   void finite(const glm::vec<N, double>& v, const std::string& at) const {
-    for (int i = 0; i < N; ++i) finite(v[i], index(at, static_cast<size_t>(i)));
+    for (int i = 0; i < N; ++i)
+      finite(v[i], index(at, static_cast<size_t>(i)));
   }
   void relative_path(const std::string& path, const std::string& at) const {
     if (path.empty()) fail(at, "must not be empty");
@@ -338,25 +343,29 @@ void validate_fields(const Level& level, const Validator& v) {
     v.fail("terrain.size_m", "must be at most " + Validator::format(kMaxExtentM) + " m per side");
   }
   v.finite(t.height_m, "terrain.height_m");
-  if (t.height_m.y <= t.height_m.x) v.fail("terrain.height_m", "the maximum must be above the minimum");
+  if (t.height_m.y <= t.height_m.x)
+    v.fail("terrain.height_m", "the maximum must be above the minimum");
 
   v.relative_path(level.water.mask_file, "water.mask");
   std::map<int, size_t> seen;
   for (size_t i = 0; i < level.water.surfaces.size(); ++i) {
     const WaterSurface& s = level.water.surfaces[i];
     const std::string at = index("water.surfaces", i);
-    if (s.id < 1 || s.id > 65535) v.fail(at + ".id", "must be in [1, 65535], is " + std::to_string(s.id));
+    if (s.id < 1 || s.id > 65535)
+      v.fail(at + ".id", "must be in [1, 65535], is " + std::to_string(s.id));
     if (auto [it, inserted] = seen.emplace(s.id, i); !inserted) {
       v.fail(at + ".id", "id " + std::to_string(s.id) + " is already used by " +
                              index("water.surfaces", it->second));
     }
     v.finite(s.level_m, at + ".level_m");
-    for (int c = 0; c < 3; ++c) v.in_range(s.fog.color[c], 0.0, 1.0, index(at + ".fog.color", static_cast<size_t>(c)));
+    for (int c = 0; c < 3; ++c)
+      v.in_range(s.fog.color[c], 0.0, 1.0, index(at + ".fog.color", static_cast<size_t>(c)));
     v.non_negative(s.fog.density, at + ".fog.density");
     v.positive(s.sim.cell_m, at + ".sim.cell_m");
     v.positive(s.sim.wave_speed, at + ".sim.wave_speed");
     v.positive(s.sim.damping, at + ".sim.damping");
-    if (s.sim.damping > 1.0) v.fail(at + ".sim.damping", "must be in (0, 1], is " + Validator::format(s.sim.damping));
+    if (s.sim.damping > 1.0)
+      v.fail(at + ".sim.damping", "must be in (0, 1], is " + Validator::format(s.sim.damping));
     v.positive(s.reflection.scale, at + ".reflection.scale");
     if (s.reflection.scale > 1.0) v.fail(at + ".reflection.scale", "must be in (0, 1]");
     v.non_negative(s.reflection.importance, at + ".reflection.importance");
@@ -436,7 +445,8 @@ void validate_images(const Level& level, const std::string& folder_shown) {
                                  "x" + std::to_string(map.height));
   }
   std::set<int> known;
-  for (const WaterSurface& s : level.water.surfaces) known.insert(s.id);
+  for (const WaterSurface& s : level.water.surfaces)
+    known.insert(s.id);
   for (int j = 0; j < mask.height; ++j) {
     for (int i = 0; i < mask.width; ++i) {
       const int id = mask.at(i, j);
@@ -468,7 +478,8 @@ std::string parse_error_place(const std::string& what, std::string& reason) {
 
 ordered_json vec_json(const auto& v) {
   ordered_json out = ordered_json::array();
-  for (int i = 0; i < v.length(); ++i) out.push_back(v[i]);
+  for (int i = 0; i < v.length(); ++i)
+    out.push_back(v[i]);
   return out;
 }
 
@@ -476,7 +487,7 @@ ordered_json vec_json(const auto& v) {
 
 fs::path level_json_path(const fs::path& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) return path / "level.json";
+  if (fs::is_directory(path, ec) || path.extension() != ".json") return path / "level.json";
   return path;
 }
 
@@ -495,9 +506,10 @@ Result<LoadedLevel> load_level(const fs::path& path) {
   const std::string file = json_path.string();
   std::error_code ec;
   if (!fs::exists(json_path, ec)) {
-    return Error{file, "file", fs::exists(json_path.parent_path(), ec) || json_path.parent_path().empty()
-                                   ? "not found"
-                                   : "not found (no such folder)"};
+    return Error{file, "file",
+                 fs::exists(json_path.parent_path(), ec) || json_path.parent_path().empty()
+                     ? "not found"
+                     : "not found (no such folder)"};
   }
   if (!fs::is_regular_file(json_path, ec)) return Error{file, "file", "is not a regular file"};
   auto text = read_file(json_path);
@@ -564,17 +576,17 @@ std::string level_to_json_text(const Level& level) {
                      {"height_m", vec_json(t.height_m)}};
   ordered_json surfaces = ordered_json::array();
   for (const WaterSurface& s : level.water.surfaces) {
-    surfaces.push_back({{"id", s.id},
-                        {"name", s.name},
-                        {"level_m", s.level_m},
-                        {"fog", {{"color", vec_json(s.fog.color)}, {"density", s.fog.density}}},
-                        {"sim",
-                         {{"model", to_string(s.sim.model)},
-                          {"cell_m", s.sim.cell_m},
-                          {"wave_speed", s.sim.wave_speed},
-                          {"damping", s.sim.damping}}},
-                        {"reflection",
-                         {{"scale", s.reflection.scale}, {"importance", s.reflection.importance}}}});
+    surfaces.push_back(
+        {{"id", s.id},
+         {"name", s.name},
+         {"level_m", s.level_m},
+         {"fog", {{"color", vec_json(s.fog.color)}, {"density", s.fog.density}}},
+         {"sim",
+          {{"model", to_string(s.sim.model)},
+           {"cell_m", s.sim.cell_m},
+           {"wave_speed", s.sim.wave_speed},
+           {"damping", s.sim.damping}}},
+         {"reflection", {{"scale", s.reflection.scale}, {"importance", s.reflection.importance}}}});
   }
   root["water"] = {{"mask", level.water.mask_file}, {"surfaces", surfaces}};
   ordered_json props = ordered_json::array();
@@ -601,7 +613,8 @@ std::string level_to_json_text(const Level& level) {
   for (const auto& [name, path] : level.cameras) {
     ordered_json keys = ordered_json::array();
     for (const CameraKey& k : path.keys) {
-      keys.push_back({{"t", k.t_s}, {"pos", vec_json(k.position_m)}, {"look_at", vec_json(k.look_at_m)}});
+      keys.push_back(
+          {{"t", k.t_s}, {"pos", vec_json(k.position_m)}, {"look_at", vec_json(k.look_at_m)}});
     }
     cameras[name] = {{"fov_deg", path.fov_deg}, {"loop", path.loop}, {"keys", keys}};
   }
@@ -627,7 +640,8 @@ Status save_level(const Level& level, const fs::path& folder) {
   }
   const Water& w = level.water;
   if (Status s = transaction.stage(
-          w.mask_file, [&](const fs::path& temp) { return write_water_mask(w.mask, temp, w.mask_file); });
+          w.mask_file,
+          [&](const fs::path& temp) { return write_water_mask(w.mask, temp, w.mask_file); });
       !s) {
     return s;
   }

@@ -8,11 +8,13 @@ namespace tarn::render {
 
 namespace fs = std::filesystem;
 
-Status write_png_rgb8(const fs::path& path, int width, int height, const std::vector<uint8_t>& rgb) {
+Status write_png_rgb8(const fs::path& path, int width, int height,
+                      const std::vector<uint8_t>& rgb) {
   if (path.extension() != ".png") return Error{path.string(), "screenshot", "must be a .png file"};
   const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) return Error{path.string(), "screenshot", "the folder does not exist"};
+  if (!fs::is_directory(folder, ec))
+    return Error{path.string(), "screenshot", "the folder does not exist"};
   FileTransaction transaction(folder, FileTransaction::Backups::kNone);
   Status staged = transaction.stage(path.filename().string(), [&](const fs::path& temp) -> Status {
     auto out = OIIO::ImageOutput::create("png");

@@ -20,15 +20,16 @@ TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side) {
       const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, map.width - 1);
       const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, map.height - 1);
       // Central differences in metres give the surface slope along x and z.
-      const double slope_x = (terrain.sample_height_m(i1, j) - terrain.sample_height_m(i0, j)) /
-                             ((i1 - i0) * dx);
-      const double slope_z = (terrain.sample_height_m(i, j1) - terrain.sample_height_m(i, j0)) /
-                             ((j1 - j0) * dz);
+      const double slope_x =
+          (terrain.sample_height_m(i1, j) - terrain.sample_height_m(i0, j)) / ((i1 - i0) * dx);
+      const double slope_z =
+          (terrain.sample_height_m(i, j1) - terrain.sample_height_m(i, j0)) / ((j1 - j0) * dz);
       const glm::vec3 normal = glm::normalize(
           glm::vec3(static_cast<float>(-slope_x), 1.0f, static_cast<float>(-slope_z)));
-      mesh.vertices.insert(mesh.vertices.end(),
-                           {static_cast<float>(i * dx), static_cast<float>(terrain.sample_height_m(i, j)),
-                            static_cast<float>(j * dz), normal.x, normal.y, normal.z});
+      mesh.vertices.insert(
+          mesh.vertices.end(),
+          {static_cast<float>(i * dx), static_cast<float>(terrain.sample_height_m(i, j)),
+           static_cast<float>(j * dz), normal.x, normal.y, normal.z});
     }
   }
   mesh.indices.reserve(static_cast<size_t>(mesh.columns - 1) * (mesh.rows - 1) * 6);

@@ -13,8 +13,8 @@ namespace tarn::render {
 
 // Vertex data on the CPU: positions (metres) and normals interleaved, plus triangle indices.
 struct TerrainMesh {
-  int columns = 0;  // vertices along x
-  int rows = 0;     // vertices along z
+  int columns = 0;              // vertices along x
+  int rows = 0;                 // vertices along z
   std::vector<float> vertices;  // x, y, z, nx, ny, nz per vertex
   std::vector<uint32_t> indices;
 };

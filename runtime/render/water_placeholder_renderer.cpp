@@ -9,7 +9,8 @@ namespace tarn::render {
 
 std::vector<MaskBounds> painted_bounds(const Water& water) {
   std::map<int, MaskBounds> by_id;
-  for (const WaterSurface& s : water.surfaces) by_id[s.id] = MaskBounds{s.id, 0, 0, -1, -1};
+  for (const WaterSurface& s : water.surfaces)
+    by_id[s.id] = MaskBounds{s.id, 0, 0, -1, -1};
   const WaterMask& mask = water.mask;
   for (int j = 0; j < mask.height; ++j) {
     for (int i = 0; i < mask.width; ++i) {
@@ -30,7 +31,8 @@ std::vector<MaskBounds> painted_bounds(const Water& water) {
     }
   }
   std::vector<MaskBounds> out;
-  for (const WaterSurface& s : water.surfaces) out.push_back(by_id[s.id]);
+  for (const WaterSurface& s : water.surfaces)
+    out.push_back(by_id[s.id]);
   return out;
 }
 
@@ -58,8 +60,10 @@ Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& l
   for (size_t k = 0; k < bounds.size(); ++k) {
     const MaskBounds& b = bounds[k];
     if (b.empty()) continue;
-    const auto x0 = static_cast<float>((b.min_i - 1) * dx), x1 = static_cast<float>((b.max_i + 1) * dx);
-    const auto z0 = static_cast<float>((b.min_j - 1) * dz), z1 = static_cast<float>((b.max_j + 1) * dz);
+    const auto x0 = static_cast<float>((b.min_i - 1) * dx),
+               x1 = static_cast<float>((b.max_i + 1) * dx);
+    const auto z0 = static_cast<float>((b.min_j - 1) * dz),
+               z1 = static_cast<float>((b.max_j + 1) * dz);
     const WaterSurface& s = water.surfaces[k];
     renderer.planes_.push_back(Plane{s.id, static_cast<float>(s.level_m), glm::vec3(s.fog.color),
                                      static_cast<GLint>(xz.size() / 2)});
@@ -69,9 +73,10 @@ Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& l
   renderer.vao_ = gl::make_vertex_array();
   if (!xz.empty()) {
     renderer.vertices_ = gl::make_buffer();
-    glNamedBufferStorage(renderer.vertices_.get(), static_cast<GLsizeiptr>(xz.size() * sizeof(float)),
-                         xz.data(), 0);
-    glVertexArrayVertexBuffer(renderer.vao_.get(), 0, renderer.vertices_.get(), 0, 2 * sizeof(float));
+    glNamedBufferStorage(renderer.vertices_.get(),
+                         static_cast<GLsizeiptr>(xz.size() * sizeof(float)), xz.data(), 0);
+    glVertexArrayVertexBuffer(renderer.vao_.get(), 0, renderer.vertices_.get(), 0,
+                              2 * sizeof(float));
     glEnableVertexArrayAttrib(renderer.vao_.get(), 0);
     glVertexArrayAttribFormat(renderer.vao_.get(), 0, 2, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(renderer.vao_.get(), 0, 0);
@@ -79,7 +84,8 @@ Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& l
   return renderer;
 }
 
-void WaterPlaceholderRenderer::draw(const CameraState& camera, const SceneLighting& lighting) const {
+void WaterPlaceholderRenderer::draw(const CameraState& camera,
+                                    const SceneLighting& lighting) const {
   if (planes_.empty()) return;
   program_.use();
   program_.set("u_view_proj", camera.view_projection());

@@ -1,1 +1,14 @@
+add_test(NAME viewer.bad_input_is_refused_with_one_line
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_bad_input.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.bad_input_is_refused_with_one_line PROPERTIES TIMEOUT 300)
 
+add_test(NAME viewer.help_and_headless_smoke
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+
+if(TARGET tarn-levelgen)
+  add_test(NAME levelgen.reproduces_committed_levels
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/levelgen_reproducible.sh
+            $<TARGET_FILE_DIR:tarn-levelgen> ${PROJECT_SOURCE_DIR})
+endif()

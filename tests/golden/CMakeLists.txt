@@ -1,1 +1,23 @@
+# Golden images of the sample levels, rendered headless through EGL.
+set(GOLDEN_OUT ${CMAKE_BINARY_DIR}/golden-out)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/images.list golden_cases REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/images.list)
+foreach(line IN LISTS golden_cases)
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(POP_FRONT words name)
+  add_test(NAME golden.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_image.sh check $<TARGET_FILE_DIR:tarn-viewer>
+            ${PROJECT_SOURCE_DIR} ${GOLDEN_OUT} ${name} ${words})
+  set_tests_properties(golden.${name} PROPERTIES TIMEOUT 300)
+endforeach()
 
+# The same command gives the same image, bit for bit (fixed time step, no clocks).
+add_test(NAME viewer.headless_is_repeatable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/headless_repeatable.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+# The window path (GLFW under Xvfb) draws what the headless path draws.
+add_test(NAME viewer.window_matches_headless
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/window_matches_headless.sh
+          $<TARGET_FILE_DIR:tarn-viewer> ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.headless_is_repeatable viewer.window_matches_headless
+  PROPERTIES TIMEOUT 300)

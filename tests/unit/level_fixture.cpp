@@ -45,7 +45,8 @@ Level make_small_level() {
   mask.height = map.height;
   mask.ids.assign(static_cast<size_t>(mask.width) * mask.height, 0);
   for (int j = 2; j < 6; ++j) {
-    for (int i = 3; i < 8; ++i) mask.ids[static_cast<size_t>(j) * mask.width + i] = 1;
+    for (int i = 3; i < 8; ++i)
+      mask.ids[static_cast<size_t>(j) * mask.width + i] = 1;
   }
   mask.ids[static_cast<size_t>(9) * mask.width + 12] = 7;
 

@@ -148,13 +148,14 @@ TEST_P(HeightmapFormat, LoadsAndRoundTrips) {
   ASSERT_TRUE(first.ok()) << first.error().message();
   EXPECT_EQ(first->level.terrain.heightmap.format, format);
   // Stored at the format's precision: 8-bit and half quantise, 16-bit and float are exact.
-  const float step = format == SampleFormat::kUint8 ? 1.0f / 255.0f
+  const float step = format == SampleFormat::kUint8  ? 1.0f / 255.0f
                      : format == SampleFormat::kHalf ? 1.0f / 2048.0f
                                                      : 0.0f;
   const auto& original = level.terrain.heightmap.values;
   const auto& read = first->level.terrain.heightmap.values;
   ASSERT_EQ(read.size(), original.size());
-  for (size_t k = 0; k < read.size(); ++k) ASSERT_NEAR(read[k], original[k], step * 0.5f + 1e-7f);
+  for (size_t k = 0; k < read.size(); ++k)
+    ASSERT_NEAR(read[k], original[k], step * 0.5f + 1e-7f);
   // From then on the level round-trips exactly, byte for byte.
   ASSERT_TRUE(save_level(first->level, copy.path()).ok());
   auto second = load_level(copy.path());
@@ -163,13 +164,12 @@ TEST_P(HeightmapFormat, LoadsAndRoundTrips) {
   EXPECT_EQ(read_text(dir / file), read_text(copy / file));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Formats, HeightmapFormat,
-    ::testing::Values(std::tuple{"terrain.png", SampleFormat::kUint16},
-                      std::tuple{"terrain8.png", SampleFormat::kUint8},
-                      std::tuple{"terrain.exr", SampleFormat::kHalf},
-                      std::tuple{"terrain-float.exr", SampleFormat::kFloat},
-                      std::tuple{"terrain.tif", SampleFormat::kUint16}));
+INSTANTIATE_TEST_SUITE_P(Formats, HeightmapFormat,
+                         ::testing::Values(std::tuple{"terrain.png", SampleFormat::kUint16},
+                                           std::tuple{"terrain8.png", SampleFormat::kUint8},
+                                           std::tuple{"terrain.exr", SampleFormat::kHalf},
+                                           std::tuple{"terrain-float.exr", SampleFormat::kFloat},
+                                           std::tuple{"terrain.tif", SampleFormat::kUint16}));
 
 TEST(LevelIo, HeightsAreScaledIntoTheHeightRange) {
   Level level = make_small_level();

@@ -295,8 +295,8 @@ TEST_F(LevelValidation, MaskOfTheWrongSize) {
   small.height = 6;
   small.ids.assign(48, 0);
   auto out = OIIO::ImageOutput::create("water.png");
-  ASSERT_TRUE(out->open((dir / "water.png").string(),
-                        OIIO::ImageSpec(8, 6, 1, OIIO::TypeDesc::UINT16)));
+  ASSERT_TRUE(
+      out->open((dir / "water.png").string(), OIIO::ImageSpec(8, 6, 1, OIIO::TypeDesc::UINT16)));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, small.ids.data()));
   ASSERT_TRUE(out->close());
   expect_refused("water.png", "image size", "8x6 does not match the heightmap's 16x12");
@@ -305,8 +305,8 @@ TEST_F(LevelValidation, MaskOfTheWrongSize) {
 TEST_F(LevelValidation, MaskThatIsEightBit) {
   std::vector<uint8_t> pixels(16 * 12, 0);
   auto out = OIIO::ImageOutput::create("water.png");
-  ASSERT_TRUE(out->open((dir / "water.png").string(),
-                        OIIO::ImageSpec(16, 12, 1, OIIO::TypeDesc::UINT8)));
+  ASSERT_TRUE(
+      out->open((dir / "water.png").string(), OIIO::ImageSpec(16, 12, 1, OIIO::TypeDesc::UINT8)));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, pixels.data()));
   ASSERT_TRUE(out->close());
   expect_refused("water.png", "pixel format", "single-channel 16-bit");
@@ -318,7 +318,8 @@ void patch_png_size(const fs::path& path, uint32_t width, uint32_t height) {
   std::string bytes = read_text(path);
   ASSERT_EQ(bytes.substr(12, 4), "IHDR");
   auto put_be32 = [&](size_t at, uint32_t v) {
-    for (int k = 0; k < 4; ++k) bytes[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xff);
+    for (int k = 0; k < 4; ++k)
+      bytes[at + k] = static_cast<char>((v >> (24 - 8 * k)) & 0xff);
   };
   put_be32(16, width);
   put_be32(20, height);
@@ -343,8 +344,8 @@ TEST_F(LevelValidation, MaskValueNamingNoSurface) {
   Level level = testing::make_small_level();
   level.water.mask.ids[static_cast<size_t>(3) * level.water.mask.width + 10] = 99;
   auto out = OIIO::ImageOutput::create("water.png");
-  ASSERT_TRUE(out->open((dir / "water.png").string(),
-                        OIIO::ImageSpec(16, 12, 1, OIIO::TypeDesc::UINT16)));
+  ASSERT_TRUE(
+      out->open((dir / "water.png").string(), OIIO::ImageSpec(16, 12, 1, OIIO::TypeDesc::UINT16)));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, level.water.mask.ids.data()));
   ASSERT_TRUE(out->close());
   expect_refused("water.png", "pixel (10, 3)", "value 99 names no surface");

@@ -5,7 +5,8 @@
 #include "viewer/viewer_app.h"
 
 int main(int argc, char** argv) {
-  auto options = tarn::viewer::parse_viewer_options(std::vector<std::string>(argv + 1, argv + argc));
+  auto options =
+      tarn::viewer::parse_viewer_options(std::vector<std::string>(argv + 1, argv + argc));
   if (!options) {
     std::fprintf(stderr, "error: %s\n", options.error().message().c_str());
     return 1;

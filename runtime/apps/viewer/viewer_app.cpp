@@ -55,8 +55,10 @@ class Viewer {
       case CameraMode::kPath:
         return camera_on_path(level().cameras.at(view.path_name), t_s - view.path_start_s, aspect,
                               far_m());
-      case CameraMode::kFly: return view.fly.camera(kDefaultFovYDeg, aspect, far_m());
-      case CameraMode::kOrbit: break;
+      case CameraMode::kFly:
+        return view.fly.camera(kDefaultFovYDeg, aspect, far_m());
+      case CameraMode::kOrbit:
+        break;
     }
     return view.orbit.camera(kDefaultFovYDeg, aspect, far_m());
   }
@@ -64,7 +66,8 @@ class Viewer {
   ViewState initial_view(float aspect) const {
     ViewState view;
     view.orbit = frame_whole_terrain(level().terrain, kDefaultFovYDeg, aspect);
-    view.fly_speed_m_s = static_cast<float>(std::max(level().terrain.size_m.x, level().terrain.size_m.y)) / 20.0f;
+    view.fly_speed_m_s =
+        static_cast<float>(std::max(level().terrain.size_m.x, level().terrain.size_m.y)) / 20.0f;
     if (options_.camera) {
       view.mode = CameraMode::kPath;
       view.path_name = *options_.camera;
@@ -128,8 +131,9 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s, doub
   last_y = y;
   const bool mouse_free = !io.WantCaptureMouse;
   const bool left = mouse_free && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-  const bool pan = mouse_free && (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                                  glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS);
+  const bool pan =
+      mouse_free && (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                     glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS);
   const float scroll = mouse_free ? static_cast<float>(view.scroll) : 0.0f;
   view.scroll = 0.0;
   constexpr float kRadPerPixel = 0.005f;
@@ -143,7 +147,8 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s, doub
     if (scroll != 0.0f) view.orbit.zoom(std::pow(0.88f, scroll));
   } else if (view.mode == CameraMode::kFly) {
     if (left || pan) view.fly.rotate(-dx * kRadPerPixel, dy * kRadPerPixel);
-    if (scroll != 0.0f) view.fly_speed_m_s = std::clamp(view.fly_speed_m_s * std::pow(1.2f, scroll), 0.5f, 2000.0f);
+    if (scroll != 0.0f)
+      view.fly_speed_m_s = std::clamp(view.fly_speed_m_s * std::pow(1.2f, scroll), 0.5f, 2000.0f);
     if (!io.WantCaptureKeyboard) {
       auto down = [&](int key) { return glfwGetKey(window, key) == GLFW_PRESS ? 1.0f : 0.0f; };
       const float fast = down(GLFW_KEY_LEFT_SHIFT) > 0.0f ? 4.0f : 1.0f;
@@ -178,7 +183,8 @@ void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps) const 
 }
 
 int Viewer::run_window() {
-  auto window = gl::Window::create(options_.width, options_.height, "tarn-viewer — " + level().name);
+  auto window =
+      gl::Window::create(options_.width, options_.height, "tarn-viewer — " + level().name);
   if (!window) return report(window.error());
   GLFWwindow* handle = (*window)->handle();
   auto scene = render::SceneRenderer::create(level());
@@ -187,7 +193,8 @@ int Viewer::run_window() {
   int fb_width = 0, fb_height = 0;
   (*window)->framebuffer_size(fb_width, fb_height);
   auto target = std::make_unique<gl::RenderTarget>(std::max(fb_width, 1), std::max(fb_height, 1));
-  ViewState view = initial_view(static_cast<float>(fb_width) / static_cast<float>(std::max(fb_height, 1)));
+  ViewState view =
+      initial_view(static_cast<float>(fb_width) / static_cast<float>(std::max(fb_height, 1)));
 
   // Callbacks installed before ImGui's are chained by it.
   glfwSetWindowUserPointer(handle, &view);
@@ -202,7 +209,8 @@ int Viewer::run_window() {
   ImGui_ImplOpenGL3_Init("#version 450 core");
 
   std::vector<std::string> path_names;
-  for (const auto& [name, path] : level().cameras) path_names.push_back(name);
+  for (const auto& [name, path] : level().cameras)
+    path_names.push_back(name);
   int screenshot_count = 0;
   auto pressed = [&](int key) {
     // Edge-triggered: true on the frame a key goes down.
@@ -223,7 +231,7 @@ int Viewer::run_window() {
     const double real_dt_s = frame == 0 ? 0.0 : now_s - last_s;
     last_s = now_s;
     const double dt_s = options_.dt_s.value_or(real_dt_s);
-    sim_time_s += dt_s;
+    if (frame > 0) sim_time_s += dt_s;  // frame k shows t = k * dt, as in headless runs
     if (real_dt_s > 0.0) {
       frame_ms = frame_ms * 0.9 + real_dt_s * 1000.0 * 0.1;  // smoothed for reading
       fps = 1000.0 / frame_ms;
@@ -259,8 +267,8 @@ int Viewer::run_window() {
     }
     if (pressed(GLFW_KEY_C) && !path_names.empty()) {
       auto it = std::find(path_names.begin(), path_names.end(), view.path_name);
-      const bool next_exists = view.mode == CameraMode::kPath && it != path_names.end() &&
-                               it + 1 != path_names.end();
+      const bool next_exists =
+          view.mode == CameraMode::kPath && it != path_names.end() && it + 1 != path_names.end();
       view.path_name = next_exists ? *(it + 1) : path_names.front();
       view.mode = CameraMode::kPath;
       view.path_start_s = sim_time_s;
@@ -311,7 +319,8 @@ int run_viewer(const ViewerOptions& options) {
   }
   if (options.camera && !loaded->level.cameras.count(*options.camera)) {
     std::string names;
-    for (const auto& [name, path] : loaded->level.cameras) names += (names.empty() ? "" : ", ") + name;
+    for (const auto& [name, path] : loaded->level.cameras)
+      names += (names.empty() ? "" : ", ") + name;
     return report(Error{level_json_path(options.level_path).string(), "--camera " + *options.camera,
                         "no camera path of that name (the level has: " +
                             (names.empty() ? std::string("none") : names) + ")"});

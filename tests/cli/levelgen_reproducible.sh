@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The committed sample levels are exactly what the generator makes.
+# usage: levelgen_reproducible.sh BIN_DIR SOURCE_DIR
+set -euo pipefail
+bin=$1 src=$2
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+"$bin/tarn-levelgen" "$scratch" >/dev/null
+for level in twin-lakes terraces; do
+  for file in "$scratch/$level"/*; do
+    name=$(basename "$file")
+    cmp "$file" "$src/levels/$level/$name" || {
+      echo "levels/$level/$name differs from the generator's output: run 'make levels'" >&2
+      exit 1
+    }
+  done
+done
+echo "levels/ matches tarn-levelgen's output"

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# --help works, and a headless render with no --camera and no display writes a PNG of the
+# requested size. usage: viewer_smoke.sh BIN_DIR SOURCE_DIR
+set -euo pipefail
+bin=$1 src=$2
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+"$bin/tarn-viewer" --help | grep -q -- '--headless'
+env -u DISPLAY -u WAYLAND_DISPLAY "$bin/tarn-viewer" "$src/tests/cli/fixture" --headless \
+  --size 200x100 --screenshot "$scratch/x.png" | grep -q "wrote $scratch/x.png"
+oiiotool --info "$scratch/x.png" | grep -q '200 x  100, 3 channel, uint8 png'
+# Without a display, the window mode says so in one line instead of crashing.
+set +e
+env -u DISPLAY -u WAYLAND_DISPLAY "$bin/tarn-viewer" "$src/tests/cli/fixture" 2>"$scratch/err"
+rc=$?
+set -e
+[[ $rc -eq 1 ]] && grep -q '^error: display: no display' "$scratch/err"
+echo "help, headless render and no-display refusal behave"

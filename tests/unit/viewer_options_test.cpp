@@ -1,0 +1,68 @@
+// tarn-viewer's command line: the contract in DESIGN.md, and refusals that name the option.
+
+#include <gtest/gtest.h>
+
+#include "viewer/viewer_options.h"
+
+namespace tarn::viewer {
+namespace {
+
+Result<ViewerOptions> parse(std::vector<std::string> args) {
+  return parse_viewer_options(args);
+}
+
+TEST(ViewerOptions, DefaultsForAWindow) {
+  auto options = parse({"levels/twin-lakes"});
+  ASSERT_TRUE(options.ok());
+  EXPECT_EQ(options->level_path, "levels/twin-lakes");
+  EXPECT_FALSE(options->headless);
+  EXPECT_EQ(options->width, 1280);
+  EXPECT_EQ(options->height, 720);
+  EXPECT_FALSE(options->frames.has_value());
+  EXPECT_FALSE(options->camera.has_value());
+}
+
+TEST(ViewerOptions, EveryHeadlessOption) {
+  auto options = parse({"--headless", "lvl/level.json", "--size", "320x180", "--camera", "flyby",
+                        "--frames", "12", "--dt", "0.02", "--screenshot", "out/x.png"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_TRUE(options->headless);
+  EXPECT_EQ(options->level_path, "lvl/level.json");
+  EXPECT_EQ(options->width, 320);
+  EXPECT_EQ(options->height, 180);
+  EXPECT_EQ(options->camera, "flyby");
+  EXPECT_EQ(options->frames, 12);
+  EXPECT_DOUBLE_EQ(*options->dt_s, 0.02);
+  EXPECT_EQ(options->screenshot_png, "out/x.png");
+}
+
+TEST(ViewerOptions, HelpNeedsNoLevel) {
+  auto options = parse({"--help"});
+  ASSERT_TRUE(options.ok());
+  EXPECT_TRUE(options->show_help);
+}
+
+void expect_refused(std::vector<std::string> args, const std::string& place,
+                    const std::string& reason_part) {
+  auto options = parse(args);
+  ASSERT_FALSE(options.ok());
+  EXPECT_EQ(options.error().place, place);
+  EXPECT_NE(options.error().reason.find(reason_part), std::string::npos) << options.error().reason;
+}
+
+TEST(ViewerOptions, RefusesBadValues) {
+  expect_refused({}, "LEVEL", "missing");
+  expect_refused({"a", "b"}, "b", "only one LEVEL");
+  expect_refused({"a", "--size", "1280"}, "--size", "expected WxH");
+  expect_refused({"a", "--size", "10x10"}, "--size", "between 16 and 8192");
+  expect_refused({"a", "--size"}, "--size", "needs a value");
+  expect_refused({"a", "--frames", "0"}, "--frames", "at least 1");
+  expect_refused({"a", "--frames", "2.5"}, "--frames", "whole number");
+  expect_refused({"a", "--dt", "nan"}, "--dt", "(0, 1]");
+  expect_refused({"a", "--dt", "-0.1"}, "--dt", "(0, 1]");
+  expect_refused({"a", "--screenshot", "x.jpg"}, "--screenshot", "FILE.png");
+  expect_refused({"a", "--turbo"}, "--turbo", "unknown option");
+}
+
+}  // namespace
+}  // namespace tarn::viewer

@@ -64,7 +64,8 @@ Status write_file_synced(const fs::path& path, const std::string& bytes) {
 
 Result<std::string> read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path.string(), "open", std::strerror(errno)};
+  if (!in)
+    return Error{path.string(), "file", std::string("cannot be read: ") + std::strerror(errno)};
   std::ostringstream out;
   out << in.rdbuf();
   if (in.bad()) return Error{path.string(), "read", "read failed"};

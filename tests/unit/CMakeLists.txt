@@ -7,4 +7,9 @@ add_executable(tarn_unit_tests
 target_link_libraries(tarn_unit_tests PRIVATE tarn_level tarn_viewer_options tarn_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json PkgConfig::OIIO z)
 include(GoogleTest)
-gtest_discover_tests(tarn_unit_tests DISCOVERY_TIMEOUT 60)
+set(unit_test_environment "")
+if(TARN_SANITIZE)
+  set(unit_test_environment "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
+gtest_discover_tests(tarn_unit_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "${unit_test_environment}")

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <nlohmann/json.hpp>
@@ -83,10 +84,18 @@ TEST_F(LevelValidation, UnreadableLevelJsonThatIsAFifoDoesNotHang) {
 }
 
 TEST_F(LevelValidation, UnreadableLevelJsonWithoutPermission) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their permission bits";
   fs::permissions(json_file(), fs::perms::none);
-  auto loaded = load_level(dir.path());
-  EXPECT_FALSE(loaded.ok());
+  fs::permissions(dir.path(), fs::perms::all);  // the folder stays readable, the file does not
+  // Root reads any file, so the load runs in a child process that has given up root.
+  EXPECT_EXIT(
+      {
+        if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) std::_Exit(2);
+        auto loaded = load_level(dir.path());
+        const bool refused = !loaded.ok() && loaded.error().place == "file" &&
+                             loaded.error().reason.find("Permission denied") != std::string::npos;
+        std::_Exit(refused ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 TEST_F(LevelValidation, MalformedJson) {

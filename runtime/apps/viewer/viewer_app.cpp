@@ -7,6 +7,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,7 +41,17 @@ struct ViewState {
   float fly_speed_m_s = 20.0f;
   bool hud = true;
   double scroll = 0.0;  // wheel steps since last frame (from the GLFW callback)
+  glm::dvec2 last_cursor_px{0.0};
+  std::array<bool, GLFW_KEY_LAST + 1> key_was_down{};  // for edge-triggered shortcuts
 };
+
+// True on the frame a key goes down, unless ImGui has the keyboard.
+bool key_pressed(GLFWwindow* window, ViewState& view, int key) {
+  const bool down = glfwGetKey(window, key) == GLFW_PRESS;
+  const bool edge = down && !view.key_was_down[static_cast<size_t>(key)];
+  view.key_was_down[static_cast<size_t>(key)] = down;
+  return edge && !ImGui::GetIO().WantCaptureKeyboard;
+}
 
 class Viewer {
  public:
@@ -82,7 +93,7 @@ class Viewer {
   Status save_screenshot(const gl::RenderTarget& target, const std::string& path) const {
     return render::write_png_rgb8(path, target.width(), target.height(), target.read_rgb8());
   }
-  void handle_input(GLFWwindow* window, ViewState& view, double dt_s, double now_s);
+  void handle_input(GLFWwindow* window, ViewState& view, double dt_s);
   void draw_hud(const ViewState& view, double frame_ms, double fps) const;
 
   const ViewerOptions& options_;
@@ -120,15 +131,13 @@ int Viewer::run_headless() {
   return 0;
 }
 
-void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s, double now_s) {
+void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s) {
   const ImGuiIO& io = ImGui::GetIO();
-  static double last_x = 0.0, last_y = 0.0;  // cursor position last frame (per process)
-  double x = 0.0, y = 0.0;
-  glfwGetCursorPos(window, &x, &y);
-  const auto dx = static_cast<float>(x - last_x);
-  const auto dy = static_cast<float>(y - last_y);
-  last_x = x;
-  last_y = y;
+  glm::dvec2 cursor_px{0.0};
+  glfwGetCursorPos(window, &cursor_px.x, &cursor_px.y);
+  const auto dx = static_cast<float>(cursor_px.x - view.last_cursor_px.x);
+  const auto dy = static_cast<float>(cursor_px.y - view.last_cursor_px.y);
+  view.last_cursor_px = cursor_px;
   const bool mouse_free = !io.WantCaptureMouse;
   const bool left = mouse_free && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   const bool pan =
@@ -157,7 +166,6 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s, doub
       view.fly.move(move * view.fly_speed_m_s * fast * static_cast<float>(dt_s));
     }
   }
-  (void)now_s;
 }
 
 void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps) const {
@@ -196,6 +204,10 @@ int Viewer::run_window() {
   ViewState view =
       initial_view(static_cast<float>(fb_width) / static_cast<float>(std::max(fb_height, 1)));
 
+  glfwGetCursorPos(handle, &view.last_cursor_px.x, &view.last_cursor_px.y);
+  // A tap shorter than a frame (llvmpipe frames can take 100 ms) must still count: sticky
+  // keys keep a press readable until glfwGetKey has seen it.
+  glfwSetInputMode(handle, GLFW_STICKY_KEYS, GLFW_TRUE);
   // Callbacks installed before ImGui's are chained by it.
   glfwSetWindowUserPointer(handle, &view);
   glfwSetScrollCallback(handle, [](GLFWwindow* w, double, double y) {
@@ -212,14 +224,7 @@ int Viewer::run_window() {
   for (const auto& [name, path] : level().cameras)
     path_names.push_back(name);
   int screenshot_count = 0;
-  auto pressed = [&](int key) {
-    // Edge-triggered: true on the frame a key goes down.
-    static bool was_down[GLFW_KEY_LAST + 1] = {};
-    const bool down = glfwGetKey(handle, key) == GLFW_PRESS;
-    const bool edge = down && !was_down[key];
-    was_down[key] = down;
-    return edge && !ImGui::GetIO().WantCaptureKeyboard;
-  };
+  auto pressed = [&](int key) { return key_pressed(handle, view, key); };
 
   const auto start = std::chrono::steady_clock::now();
   double last_s = 0.0, sim_time_s = 0.0, frame_ms = 0.0, fps = 0.0;
@@ -273,7 +278,7 @@ int Viewer::run_window() {
       view.mode = CameraMode::kPath;
       view.path_start_s = sim_time_s;
     }
-    handle_input(handle, view, dt_s, now_s);
+    handle_input(handle, view, dt_s);
 
     scene->render({camera_at(view, sim_time_s, aspect), sim_time_s}, *target);
     const bool last_frame = options_.frames && frame + 1 == *options_.frames;

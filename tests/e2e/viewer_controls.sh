@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The viewer in a real window under Xvfb, driven through X input with xdotool as a person
+# would: a left drag orbits the camera, Tab switches to the fly camera and W moves it,
+# F12 saves a screenshot, Esc quits with exit code 0.
+# usage: viewer_controls.sh BIN_DIR SOURCE_DIR
+set -euo pipefail
+bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
+scratch=$(mktemp -d)
+cleanup() {
+  [[ -n ${viewer_pid:-} ]] && kill "$viewer_pid" 2>/dev/null || true
+  [[ -n ${xvfb_pid:-} ]] && kill "$xvfb_pid" 2>/dev/null || true
+  rm -rf "$scratch"
+}
+trap cleanup EXIT
+
+# A free display number, then a private X server on it.
+display_number=$((90 + RANDOM % 400))
+while [[ -e /tmp/.X11-unix/X$display_number || -e /tmp/.X$display_number-lock ]]; do
+  display_number=$((display_number + 1))
+done
+export DISPLAY=:$display_number
+Xvfb "$DISPLAY" -screen 0 800x600x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+
+cd "$scratch"
+"$bin/tarn-viewer" "$src/levels/twin-lakes" --size 480x270 >"$scratch/stdout" 2>"$scratch/stderr" &
+viewer_pid=$!
+window=$(timeout 30 xdotool search --sync --name 'tarn-viewer')
+frame_wait() { sleep 0.6; }  # a few frame times on llvmpipe
+frame_wait
+
+shot() { import -window "$window" "$scratch/$1.png"; }
+differs() {  # differs A B: true when the two screenshots are clearly different
+  local rms
+  rms=$(compare -metric RMSE "$scratch/$1.png" "$scratch/$2.png" null: 2>&1 | sed 's/.*(\(.*\))/\1/')
+  awk -v r="$rms" 'BEGIN { exit !(r > 0.01) }'
+}
+
+shot start
+xdotool mousemove --window "$window" 240 160 mousedown 1
+for x in 260 280 300 320 340; do xdotool mousemove --window "$window" "$x" 160; sleep 0.05; done
+xdotool mouseup 1
+frame_wait
+shot orbited
+differs start orbited || { echo "a left drag did not move the orbit camera" >&2; exit 1; }
+
+xdotool key --window "$window" Tab
+frame_wait
+xdotool keydown --window "$window" w
+sleep 0.8
+xdotool keyup --window "$window" w
+frame_wait
+shot flown
+differs orbited flown || { echo "Tab then W did not move the fly camera" >&2; exit 1; }
+
+xdotool key --window "$window" F12
+frame_wait
+test -s "$scratch/tarn-screenshot-1.png" || { echo "F12 wrote no screenshot" >&2; exit 1; }
+
+xdotool key --window "$window" Escape
+for _ in $(seq 100); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$viewer_pid" 2>/dev/null; then
+  echo "the viewer was still running 10 s after Esc" >&2
+  exit 1
+fi
+rc=0
+wait "$viewer_pid" || rc=$?
+viewer_pid=
+[[ $rc -eq 0 ]] || { echo "viewer exited with $rc after Esc" >&2; cat "$scratch/stderr" >&2; exit 1; }
+echo "orbit drag, Tab + W fly, F12 screenshot and Esc all work in a real window"

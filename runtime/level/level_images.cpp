@@ -104,11 +104,15 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_checked(const fs::path& path,
   return Result<std::unique_ptr<OIIO::ImageInput>>(std::move(in));
 }
 
-Status write_image(const fs::path& temp, const std::string& final_name, const OIIO::ImageSpec& spec,
+Status write_image(const fs::path& temp, const std::string& final_name, OIIO::ImageSpec spec,
                    OIIO::TypeDesc data_type, const void* data) {
   // The format comes from the final name; the temporary name may not carry a known extension.
   auto out = OIIO::ImageOutput::create(final_name);
   if (!out) return Error{final_name, "image", one_line(OIIO::geterror())};
+  // The OpenEXR and TIFF writers stamp the current time into their headers unless given a
+  // date; a fixed one keeps saves byte-for-byte repeatable. (PNG writes no date by itself.)
+  const std::string format = out->format_name();
+  if (format == "openexr" || format == "tiff") spec.attribute("DateTime", "1970:01:01 00:00:00");
   if (!out->open(temp.string(), spec))
     return Error{temp.string(), "image", one_line(out->geterror())};
   if (!out->write_image(data_type, data)) {

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 #include <OpenImageIO/imageio.h>
 
 #include "level/level_io.h"
@@ -170,6 +173,20 @@ INSTANTIATE_TEST_SUITE_P(Formats, HeightmapFormat,
                                            std::tuple{"terrain.exr", SampleFormat::kHalf},
                                            std::tuple{"terrain-float.exr", SampleFormat::kFloat},
                                            std::tuple{"terrain.tif", SampleFormat::kUint16}));
+
+TEST(LevelIo, SavingExrAndTiffHeightmapsASecondLaterGivesIdenticalBytes) {
+  // OpenEXR and TIFF headers carry a date; it must not be the clock's.
+  for (const char* file : {"terrain.exr", "terrain.tif"}) {
+    ScratchDir a, b;
+    Level level = make_small_level();
+    level.terrain.heightmap_file = file;
+    level.terrain.heightmap.format = SampleFormat::kFloat;
+    ASSERT_TRUE(save_level(level, a.path()).ok());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+    ASSERT_TRUE(save_level(level, b.path()).ok());
+    EXPECT_EQ(read_text(a / file), read_text(b / file)) << file;
+  }
+}
 
 TEST(LevelIo, HeightsAreScaledIntoTheHeightRange) {
   Level level = make_small_level();

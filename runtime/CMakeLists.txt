@@ -15,10 +15,31 @@ add_library(tarn_level STATIC
 target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
 
+# The height-field simulation. -O3 and the host's vector units: the inner loops are written to
+# vectorise, and GCC 12 at -O2 does not. Floating-point contraction stays off (ISO C++ mode),
+# so results do not depend on whether the CPU has FMA.
+add_library(tarn_sim STATIC
+  sim/disturbances.cpp
+  sim/height_field.cpp
+  sim/sim_params.cpp
+  sim/surface_domain.cpp
+  sim/thread_pool.cpp)
+target_link_libraries(tarn_sim PUBLIC tarn_level PRIVATE tarn_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(tarn_sim PUBLIC Threads::Threads)
+if(NOT TARN_SANITIZE)
+  target_compile_options(tarn_sim PRIVATE -O3 -march=native)
+endif()
+
 # tarn-viewer's command line, parsed without GL so the unit tests can cover it.
 add_library(tarn_viewer_options STATIC apps/viewer/viewer_options.cpp)
 target_include_directories(tarn_viewer_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
 target_link_libraries(tarn_viewer_options PUBLIC tarn_core PRIVATE tarn_warnings)
+
+# tarn-sim's command line, likewise.
+add_library(tarn_simtool_options STATIC apps/simtool/sim_options.cpp)
+target_include_directories(tarn_simtool_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(tarn_simtool_options PUBLIC tarn_sim PRIVATE tarn_warnings)
 
 if(TARN_UNIT_TESTS_ONLY)
   return()

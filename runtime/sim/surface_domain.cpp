@@ -1,0 +1,62 @@
+#include "sim/surface_domain.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tarn::sim {
+
+SimParams sim_params_of(const WaterSurface& surface) {
+  SimParams p;
+  p.model = surface.sim.model == SimModel::kColumns ? Model::kColumns : Model::kWave;
+  p.cell_m = static_cast<float>(surface.sim.cell_m);
+  p.wave_speed = static_cast<float>(surface.sim.wave_speed);
+  p.damping = static_cast<float>(surface.sim.damping);
+  return p;
+}
+
+Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface) {
+  const std::string place = "water.surfaces[id " + std::to_string(surface.id) + "].sim";
+  const SimParams params = sim_params_of(surface);
+  if (Status valid = validate(params, place); !valid) return valid.error();
+
+  const WaterMask& mask = level.water.mask;
+  const Terrain& terrain = level.terrain;
+  const double sample_dx = terrain.size_m.x / (mask.width - 1);
+  const double sample_dz = terrain.size_m.y / (mask.height - 1);
+  int min_i = mask.width, min_j = mask.height, max_i = -1, max_j = -1;
+  for (int j = 0; j < mask.height; ++j) {
+    for (int i = 0; i < mask.width; ++i) {
+      if (mask.at(i, j) != surface.id) continue;
+      min_i = std::min(min_i, i);
+      max_i = std::max(max_i, i);
+      min_j = std::min(min_j, j);
+      max_j = std::max(max_j, j);
+    }
+  }
+  if (max_i < 0) return Error{"", place, "the surface has no painted water to simulate"};
+
+  // Painted extent in metres, widened by one cell each side for the pinned ring.
+  const double h = params.cell_m;
+  const glm::dvec2 lo(min_i * sample_dx - h, min_j * sample_dz - h);
+  const glm::dvec2 hi(max_i * sample_dx + h, max_j * sample_dz + h);
+  const int width = static_cast<int>(std::ceil((hi.x - lo.x) / h)) + 1;
+  const int height = static_cast<int>(std::ceil((hi.y - lo.y) / h)) + 1;
+  auto field = HeightField::create(width, height, params, glm::vec2(lo));
+  if (!field) return Error{"", place, field.error().reason};
+
+  for (int j = 0; j < height; ++j) {
+    for (int i = 0; i < width; ++i) {
+      const double x = lo.x + i * h;
+      const double z = lo.y + j * h;
+      const int si = static_cast<int>(std::lround(x / sample_dx));
+      const int sj = static_cast<int>(std::lround(z / sample_dz));
+      const bool painted = si >= 0 && sj >= 0 && si < mask.width && sj < mask.height &&
+                           mask.at(si, sj) == surface.id;
+      const bool under_water = terrain.height_at_m(x, z) < surface.level_m;
+      field->set_pinned(i, j, !(painted && under_water));
+    }
+  }
+  return field;
+}
+
+}  // namespace tarn::sim

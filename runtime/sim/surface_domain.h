@@ -1,0 +1,18 @@
+#pragma once
+// The simulation domain of one painted water surface: a HeightField over the surface's
+// painted footprint at its cell size, with cells pinned wherever the water cannot move
+// (not painted for this surface, or terrain at or above the water level).
+
+#include "core/error.h"
+#include "level/level.h"
+#include "sim/height_field.h"
+
+namespace tarn::sim {
+
+SimParams sim_params_of(const WaterSurface& surface);
+
+// Fails when the surface has nothing painted, or its parameters can never be stable.
+// The grid covers the painted samples plus a margin of pinned cells all round.
+Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface);
+
+}  // namespace tarn::sim

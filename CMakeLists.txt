@@ -11,6 +11,10 @@ option(TARN_WERROR "Treat compiler warnings as errors" OFF)
 option(TARN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TARN_UNIT_TESTS_ONLY "Build only the pure libraries and their unit tests (no GL)" OFF)
 
+# No implicit FMA contraction anywhere: GCC contracts by default even in ISO C++ mode, which
+# would make simulation results, generated levels and golden images depend on the CPU.
+add_compile_options(-ffp-contract=off)
+
 include(cmake/TarnWarnings.cmake)
 include(cmake/TarnDependencies.cmake)
 

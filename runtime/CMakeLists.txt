@@ -16,8 +16,8 @@ target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann
   PkgConfig::OIIO)
 
 # The height-field simulation. -O3 and the host's vector units: the inner loops are written to
-# vectorise, and GCC 12 at -O2 does not. Floating-point contraction stays off (ISO C++ mode),
-# so results do not depend on whether the CPU has FMA.
+# vectorise, and GCC 12 at -O2 does not. (Floating-point contraction is off project-wide, see
+# the top-level CMakeLists.txt, so -march=native does not change results through FMA.)
 add_library(tarn_sim STATIC
   sim/disturbances.cpp
   sim/height_field.cpp

@@ -2,6 +2,7 @@
 #include "common/lighting.glsl"
 
 in vec3 v_world_pos;
+in vec3 v_normal;  // from the simulated heights
 out vec4 o_color;
 
 uniform usampler2D u_mask;     // surface id per terrain sample
@@ -10,7 +11,7 @@ uniform vec2 u_terrain_size_m;
 uniform vec3 u_fog_color;
 
 void main() {
-  // The quad may extend past the painted samples by up to one sample: any painted sample
+  // The grid may extend past the painted samples by up to one sample: any painted sample
   // among the four around this point keeps it, and the depth test against the terrain then
   // draws the real shoreline where ground rises through the plane.
   ivec2 size = textureSize(u_mask, 0);
@@ -26,11 +27,11 @@ void main() {
   if (!painted) discard;
 
   vec3 view_dir = normalize(v_world_pos - u_camera_pos);
-  vec3 n = vec3(0.0, 1.0, 0.0);
+  vec3 n = normalize(v_normal);
   float cos_theta = max(dot(-view_dir, n), 0.0);
   float fresnel = 0.02 + 0.98 * pow(1.0 - cos_theta, 5.0);
   vec3 reflected = sky_color(reflect(view_dir, n));
-  vec3 body = u_fog_color * (kSunColor * max(u_sun_dir.y, 0.0) * 0.6 + ambient_light(n) * 0.5);
+  vec3 body = u_fog_color * (kSunColor * max(dot(n, u_sun_dir), 0.0) * 0.6 + ambient_light(n) * 0.5);
   vec3 specular = kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 800.0) * 1.5;
   vec3 color = mix(body, reflected, fresnel) + specular;
   o_color = vec4(to_display(apply_haze(color, v_world_pos)), mix(0.82, 1.0, fresnel));

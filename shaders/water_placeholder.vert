@@ -1,13 +1,31 @@
 #version 450 core
-// A flat quad over one surface's footprint at its level; the fragment shader keeps only the
-// painted part. Stands in for the water renderer.
-layout(location = 0) in vec2 a_xz_m;
-
+// One surface's simulation grid, a vertex per cell (from gl_VertexID, no vertex buffer),
+// raised by the cell's simulated height and lit with the normal of 2007 eq. 9:
+// N = (h[x-1] - h[x+1], 2 cell, h[z-1] - h[z+1]). Stands in for the water renderer.
 uniform mat4 u_view_proj;
 uniform float u_level_m;
+uniform sampler2D u_heights;  // R32F, metres above u_level_m, texel (i, j) = cell (i, j)
+uniform ivec2 u_grid_size;    // cells along x and z
+uniform vec2 u_origin_m;      // world x, z of cell (0, 0)
+uniform float u_cell_m;
+uniform vec4 u_outer_m;       // x0, z0, x1, z1 of the outer ring (pinned, always still)
 out vec3 v_world_pos;
+out vec3 v_normal;
+
+float height_at(ivec2 cell) {
+  return texelFetch(u_heights, clamp(cell, ivec2(0), u_grid_size - 1), 0).r;
+}
 
 void main() {
-  v_world_pos = vec3(a_xz_m.x, u_level_m, a_xz_m.y);
+  ivec2 cell = ivec2(gl_VertexID % u_grid_size.x, gl_VertexID / u_grid_size.x);
+  vec2 xz = u_origin_m + vec2(cell) * u_cell_m;
+  if (cell.x == 0) xz.x = u_outer_m.x;
+  if (cell.y == 0) xz.y = u_outer_m.y;
+  if (cell.x == u_grid_size.x - 1) xz.x = u_outer_m.z;
+  if (cell.y == u_grid_size.y - 1) xz.y = u_outer_m.w;
+  v_normal = normalize(vec3(height_at(cell - ivec2(1, 0)) - height_at(cell + ivec2(1, 0)),
+                            2.0 * u_cell_m,
+                            height_at(cell - ivec2(0, 1)) - height_at(cell + ivec2(0, 1))));
+  v_world_pos = vec3(xz.x, u_level_m + height_at(cell), xz.y);
   gl_Position = u_view_proj * vec4(v_world_pos, 1.0);
 }

@@ -10,3 +10,9 @@ add_executable(tarn-viewer
   viewer/tarn_viewer_main.cpp
   viewer/viewer_app.cpp)
 target_link_libraries(tarn-viewer PRIVATE tarn_viewer_options tarn_render imgui_backends tarn_warnings)
+
+add_executable(tarn-sim
+  simtool/sim_runs.cpp
+  simtool/tarn_sim_main.cpp)
+target_link_libraries(tarn-sim PRIVATE tarn_simtool_options tarn_render tarn_warnings
+  nlohmann_json::nlohmann_json PkgConfig::OIIO)

@@ -5,7 +5,9 @@ set(TARN_SHADER_FILES
   terrain.frag
   terrain.vert
   water_placeholder.frag
-  water_placeholder.vert)
+  water_placeholder.vert
+  wave_drop.comp
+  wave_step.comp)
 set(TARN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 list(TRANSFORM TARN_SHADER_FILES PREPEND ${TARN_SHADER_DIR}/ OUTPUT_VARIABLE TARN_SHADER_PATHS)
 # A list cannot cross the command line as is: its ';' would split the argument.

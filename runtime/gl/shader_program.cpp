@@ -1,5 +1,6 @@
 #include "gl/shader_program.h"
 
+#include <initializer_list>
 #include <map>
 #include <vector>
 
@@ -64,6 +65,26 @@ Result<ShaderName> compile(GLenum stage, std::string_view file) {
   return shader;
 }
 
+Result<ProgramName> link(std::initializer_list<GLuint> shaders, const std::string& files) {
+  ProgramName program(glCreateProgram());
+  for (GLuint shader : shaders)
+    glAttachShader(program.get(), shader);
+  glLinkProgram(program.get());
+  GLint ok = 0;
+  glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<size_t>(std::max(length, 1)));
+    glGetProgramInfoLog(program.get(), length, nullptr, log.data());
+    std::string reason(log.data());
+    for (char& c : reason)
+      c = c == '\n' ? ' ' : c;
+    return Error{files, "link", reason};
+  }
+  return program;
+}
+
 }  // namespace
 
 Result<std::string> shader_source(std::string_view name) {
@@ -76,23 +97,18 @@ Result<ShaderProgram> ShaderProgram::build(std::string_view vertex_file,
   if (!vertex) return vertex.error();
   auto fragment = compile(GL_FRAGMENT_SHADER, fragment_file);
   if (!fragment) return fragment.error();
-  ProgramName program(glCreateProgram());
-  glAttachShader(program.get(), vertex->get());
-  glAttachShader(program.get(), fragment->get());
-  glLinkProgram(program.get());
-  GLint ok = 0;
-  glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<size_t>(std::max(length, 1)));
-    glGetProgramInfoLog(program.get(), length, nullptr, log.data());
-    std::string reason(log.data());
-    for (char& c : reason)
-      c = c == '\n' ? ' ' : c;
-    return Error{std::string(vertex_file) + " + " + std::string(fragment_file), "link", reason};
-  }
-  return ShaderProgram(std::move(program));
+  auto program = link({vertex->get(), fragment->get()},
+                      std::string(vertex_file) + " + " + std::string(fragment_file));
+  if (!program) return program.error();
+  return ShaderProgram(std::move(*program));
+}
+
+Result<ShaderProgram> ShaderProgram::build_compute(std::string_view compute_file) {
+  auto compute = compile(GL_COMPUTE_SHADER, compute_file);
+  if (!compute) return compute.error();
+  auto program = link({compute->get()}, std::string(compute_file));
+  if (!program) return program.error();
+  return ShaderProgram(std::move(*program));
 }
 
 void ShaderProgram::set(const char* uniform, float v) const {
@@ -103,6 +119,9 @@ void ShaderProgram::set(const char* uniform, int v) const {
 }
 void ShaderProgram::set(const char* uniform, glm::vec2 v) const {
   glProgramUniform2fv(program_.get(), location(uniform), 1, glm::value_ptr(v));
+}
+void ShaderProgram::set(const char* uniform, glm::ivec2 v) const {
+  glProgramUniform2i(program_.get(), location(uniform), v.x, v.y);
 }
 void ShaderProgram::set(const char* uniform, glm::vec3 v) const {
   glProgramUniform3fv(program_.get(), location(uniform), 1, glm::value_ptr(v));

@@ -20,6 +20,8 @@ class ShaderProgram {
  public:
   // e.g. build("terrain.vert", "terrain.frag")
   static Result<ShaderProgram> build(std::string_view vertex_file, std::string_view fragment_file);
+  // A compute program, e.g. build_compute("wave_step.comp").
+  static Result<ShaderProgram> build_compute(std::string_view compute_file);
 
   void use() const { glUseProgram(program_.get()); }
   GLuint name() const { return program_.get(); }
@@ -27,6 +29,7 @@ class ShaderProgram {
   void set(const char* uniform, float v) const;
   void set(const char* uniform, int v) const;
   void set(const char* uniform, glm::vec2 v) const;
+  void set(const char* uniform, glm::ivec2 v) const;
   void set(const char* uniform, glm::vec3 v) const;
   void set(const char* uniform, glm::vec4 v) const;
   void set(const char* uniform, const glm::mat4& m) const;

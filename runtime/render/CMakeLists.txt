@@ -1,7 +1,9 @@
 add_library(tarn_render STATIC
+  gpu_wave_sim.cpp
   png_writer.cpp
   scene_renderer.cpp
   sky_renderer.cpp
   terrain_renderer.cpp
-  water_placeholder_renderer.cpp)
-target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level PRIVATE tarn_warnings PkgConfig::OIIO)
+  water_placeholder_renderer.cpp
+  water_simulation.cpp)
+target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level tarn_sim PRIVATE tarn_warnings PkgConfig::OIIO)

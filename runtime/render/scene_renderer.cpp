@@ -2,17 +2,20 @@
 
 namespace tarn::render {
 
-Result<SceneRenderer> SceneRenderer::create(const Level& level) {
+Result<SceneRenderer> SceneRenderer::create(const Level& level, const SceneOptions& options) {
   auto sky = SkyRenderer::create();
   if (!sky) return sky.error();
   auto terrain = TerrainRenderer::create(level.terrain);
   if (!terrain) return terrain.error();
-  auto water = WaterPlaceholderRenderer::create(level);
+  auto water_sim = WaterSimulation::create(level, options.water);
+  if (!water_sim) return water_sim.error();
+  auto water = WaterPlaceholderRenderer::create(level, *water_sim);
   if (!water) return water.error();
-  return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*water));
+  return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*water_sim),
+                       std::move(*water));
 }
 
-void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& target) const {
+void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& target) {
   target.bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClearDepth(1.0);
@@ -25,7 +28,7 @@ void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& targ
   glFrontFace(GL_CCW);
   terrain_.draw(frame.camera, lighting_);
   glDisable(GL_CULL_FACE);  // water is seen from above and below
-  water_.draw(frame.camera, lighting_);
+  water_.draw(frame.camera, lighting_, water_sim_);
   glDisable(GL_DEPTH_TEST);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Draws one frame of a level into a render target: sky, terrain, then water. Takes the
-// camera and time as values and decides nothing about which camera or when.
+// Draws one frame of a level into a render target: sky, terrain, then water displaced by its
+// simulation, which this object owns and steps when told to. Takes the camera, time and
+// step sizes as values and decides nothing about which camera or when.
 
 #include "core/camera.h"
 #include "gl/render_target.h"
@@ -9,6 +10,7 @@
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
 #include "render/water_placeholder_renderer.h"
+#include "render/water_simulation.h"
 
 namespace tarn::render {
 
@@ -17,18 +19,40 @@ struct FrameInput {
   double time_s = 0.0;
 };
 
+struct SceneOptions {
+  WaterSimOptions water;  // CPU simulation by default: repeatable bit for bit
+};
+
 class SceneRenderer {
  public:
-  static Result<SceneRenderer> create(const Level& level);
-  void render(const FrameInput& frame, const gl::RenderTarget& target) const;
+  static Result<SceneRenderer> create(const Level& level, const SceneOptions& options = {});
+
+  // Advances every water surface by one step of dt_s. Call it with a fixed dt (see
+  // FixedStep) so the water depends on the number of steps, not on frame times.
+  void step_water(double dt_s) { water_sim_.step(dt_s); }
+  // Drops a ripple on whichever surface has free water at point_m (world x, z); false when
+  // none does.
+  bool drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
+    return water_sim_.drop(point_m, radius_m, amplitude_m);
+  }
+  WaterSimulation& water() { return water_sim_; }
+  const WaterSimulation& water() const { return water_sim_; }
+
+  // Not const: CPU-simulated heights that changed are uploaded as the water is drawn.
+  void render(const FrameInput& frame, const gl::RenderTarget& target);
   const SceneLighting& lighting() const { return lighting_; }
 
  private:
-  SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, WaterPlaceholderRenderer water)
-      : sky_(std::move(sky)), terrain_(std::move(terrain)), water_(std::move(water)) {}
+  SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, WaterSimulation water_sim,
+                WaterPlaceholderRenderer water)
+      : sky_(std::move(sky)),
+        terrain_(std::move(terrain)),
+        water_sim_(std::move(water_sim)),
+        water_(std::move(water)) {}
   SceneLighting lighting_;
   SkyRenderer sky_;
   TerrainRenderer terrain_;
+  WaterSimulation water_sim_;
   WaterPlaceholderRenderer water_;
 };
 

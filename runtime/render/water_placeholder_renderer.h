@@ -1,6 +1,8 @@
 #pragma once
-// Painted water as flat planes at each surface's level, cut to the painted mask. A stand-in
-// until the water renderer (reflection, refraction, fog) lands.
+// Painted water as a grid mesh per surface over its simulation cells, displaced by the
+// simulated heights (vertex texture fetch) and lit with normals from them, cut to the
+// painted mask. The shading is a stand-in until the water renderer (reflection,
+// refraction, fog) lands.
 
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "gl/shader_program.h"
 #include "level/level.h"
 #include "render/scene_lighting.h"
+#include "render/water_simulation.h"
 
 namespace tarn::render {
 
@@ -24,23 +27,23 @@ std::vector<MaskBounds> painted_bounds(const Water& water);
 
 class WaterPlaceholderRenderer {
  public:
-  static Result<WaterPlaceholderRenderer> create(const Level& level);
-  // Blended over the opaque scene with depth test on and depth writes off.
-  void draw(const CameraState& camera, const SceneLighting& lighting) const;
+  // One grid per surface of `water` (their cell layouts are fixed from here on).
+  static Result<WaterPlaceholderRenderer> create(const Level& level, const WaterSimulation& water);
+  // Blended over the opaque scene with depth test on and depth writes off. Takes the
+  // simulation non-const because CPU surfaces upload changed heights as they are drawn.
+  void draw(const CameraState& camera, const SceneLighting& lighting, WaterSimulation& water) const;
 
  private:
-  struct Plane {
-    int surface_id;
-    float level_m;
-    glm::vec3 fog_color;
-    GLint first_vertex;
+  struct Grid {
+    glm::vec4 outer_m;  // x0, z0, x1, z1: where the grid's outer ring of vertices is drawn
+    gl::Buffer indices;
+    GLsizei index_count = 0;
   };
   explicit WaterPlaceholderRenderer(gl::ShaderProgram program) : program_(std::move(program)) {}
   gl::ShaderProgram program_;
   gl::Texture mask_;
-  gl::VertexArray vao_;
-  gl::Buffer vertices_;
-  std::vector<Plane> planes_;
+  gl::VertexArray vao_;      // attribute-less: vertices come from gl_VertexID and the heights
+  std::vector<Grid> grids_;  // one per WaterSimulation surface
   glm::vec2 terrain_size_m_{0.0f};
 };
 

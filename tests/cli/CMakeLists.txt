@@ -12,3 +12,7 @@ if(TARGET tarn-levelgen)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/levelgen_reproducible.sh
             $<TARGET_FILE_DIR:tarn-levelgen> ${PROJECT_SOURCE_DIR})
 endif()
+
+add_test(NAME sim.cli_interface
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli.sh $<TARGET_FILE_DIR:tarn-sim>)
+set_tests_properties(sim.cli_interface PROPERTIES TIMEOUT 300)

@@ -21,3 +21,9 @@ add_test(NAME viewer.window_matches_headless
           $<TARGET_FILE_DIR:tarn-viewer> ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.headless_is_repeatable viewer.window_matches_headless
   PROPERTIES TIMEOUT 300)
+
+# A --drop shows as a local ripple in the rendered frame.
+add_test(NAME viewer.drop_makes_a_visible_ripple
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drop_ripple.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.drop_makes_a_visible_ripple PROPERTIES TIMEOUT 300)

@@ -36,6 +36,12 @@ TEST(ViewerOptions, EveryHeadlessOption) {
   EXPECT_EQ(options->screenshot_png, "out/x.png");
 }
 
+TEST(ViewerOptions, DropsAreRepeatable) {
+  auto options = parse({"lvl", "--drop", "120,88.5", "--drop", "-3,4"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_EQ(options->drops, (std::vector<DropPoint>{{120.0f, 88.5f}, {-3.0f, 4.0f}}));
+}
+
 TEST(ViewerOptions, HelpNeedsNoLevel) {
   auto options = parse({"--help"});
   ASSERT_TRUE(options.ok());
@@ -62,6 +68,8 @@ TEST(ViewerOptions, RefusesBadValues) {
   expect_refused({"a", "--dt", "-0.1"}, "--dt", "(0, 1]");
   expect_refused({"a", "--screenshot", "x.jpg"}, "--screenshot", "FILE.png");
   expect_refused({"a", "--turbo"}, "--turbo", "unknown option");
+  expect_refused({"a", "--drop", "12"}, "--drop", "X,Z");
+  expect_refused({"a", "--drop", "1,nan"}, "--drop", "X,Z");
 }
 
 }  // namespace

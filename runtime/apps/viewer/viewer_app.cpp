@@ -12,11 +12,13 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
 #include "level/framing.h"
 #include "level/level_io.h"
+#include "render/fixed_step.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
 
@@ -28,6 +30,13 @@ int report(const Error& error) {
   std::fprintf(stderr, "error: %s\n", error.message().c_str());
   return 1;
 }
+
+// A ripple from a click or --drop: a bump this wide and high, clearly visible from the
+// default views, that the simulation spreads as a ring.
+constexpr float kDropRadiusM = 3.0f;
+constexpr float kDropAmplitudeM = 0.8f;
+// A left press and release that moved at most this far is a click, not a drag.
+constexpr double kClickSlopPx = 3.0;
 
 // Where the camera comes from each frame.
 enum class CameraMode { kOrbit, kFly, kPath };
@@ -42,6 +51,10 @@ struct ViewState {
   bool hud = true;
   double scroll = 0.0;  // wheel steps since last frame (from the GLFW callback)
   glm::dvec2 last_cursor_px{0.0};
+  bool left_was_down = false;
+  glm::dvec2 press_px{0.0};            // where the left button went down
+  double press_travel_px = 0.0;        // furthest the cursor got from there while down
+  std::optional<glm::dvec2> click_px;  // a click to handle this frame (window pixels)
   std::array<bool, GLFW_KEY_LAST + 1> key_was_down{};  // for edge-triggered shortcuts
 };
 
@@ -57,6 +70,16 @@ class Viewer {
  public:
   Viewer(const ViewerOptions& options, LoadedLevel loaded)
       : options_(options), loaded_(std::move(loaded)) {}
+
+  // The --drop ripples, dropped before frame 0 is drawn (headless and window alike).
+  void drop_initial_ripples(render::SceneRenderer& scene) const {
+    for (const DropPoint& point : options_.drops) {
+      if (!scene.drop(glm::vec2(point.x_m, point.z_m), kDropRadiusM, kDropAmplitudeM)) {
+        std::fprintf(stderr, "warning: --drop %g,%g is not on free water of any surface\n",
+                     static_cast<double>(point.x_m), static_cast<double>(point.z_m));
+      }
+    }
+  }
 
   const Level& level() const { return loaded_.level; }
   float far_m() const { return far_plane_for(level().terrain); }
@@ -112,8 +135,10 @@ int Viewer::run_headless() {
   const double dt_s = options_.dt_s.value_or(kDefaultHeadlessDtS);
 
   const auto start = std::chrono::steady_clock::now();
+  drop_initial_ripples(*scene);
   for (int frame = 0; frame < frames; ++frame) {
-    const double t_s = frame * dt_s;  // fixed steps: the same command gives the same image
+    const double t_s = frame * dt_s;         // fixed steps: the same command gives the same image
+    if (frame > 0) scene->step_water(dt_s);  // frame k shows the water after k steps
     scene->render({camera_at(view, t_s, aspect), t_s}, target);
   }
   glFinish();
@@ -140,6 +165,20 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s) {
   view.last_cursor_px = cursor_px;
   const bool mouse_free = !io.WantCaptureMouse;
   const bool left = mouse_free && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  // A click is a press and release that barely moved; dragging rotates the camera instead,
+  // by the cursor's motion while the button stays down (not the motion before the press:
+  // with sticky buttons a whole click can fall between two frames).
+  const bool left_held = left && view.left_was_down;
+  view.click_px.reset();
+  if (left && !view.left_was_down) {
+    view.press_px = cursor_px;
+    view.press_travel_px = 0.0;
+  } else if (left) {
+    view.press_travel_px = std::max(view.press_travel_px, glm::length(cursor_px - view.press_px));
+  } else if (view.left_was_down && view.press_travel_px <= kClickSlopPx) {
+    view.click_px = cursor_px;
+  }
+  view.left_was_down = left;
   const bool pan =
       mouse_free && (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
                      glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS);
@@ -148,14 +187,14 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s) {
   constexpr float kRadPerPixel = 0.005f;
 
   if (view.mode == CameraMode::kOrbit) {
-    if (left) view.orbit.rotate(-dx * kRadPerPixel, dy * kRadPerPixel);
+    if (left_held) view.orbit.rotate(-dx * kRadPerPixel, dy * kRadPerPixel);
     if (pan) {
       const float m_per_px = view.orbit.distance_m * 0.0015f;
       view.orbit.pan(-dx * m_per_px, dy * m_per_px);
     }
     if (scroll != 0.0f) view.orbit.zoom(std::pow(0.88f, scroll));
   } else if (view.mode == CameraMode::kFly) {
-    if (left || pan) view.fly.rotate(-dx * kRadPerPixel, dy * kRadPerPixel);
+    if (left_held || pan) view.fly.rotate(-dx * kRadPerPixel, dy * kRadPerPixel);
     if (scroll != 0.0f)
       view.fly_speed_m_s = std::clamp(view.fly_speed_m_s * std::pow(1.2f, scroll), 0.5f, 2000.0f);
     if (!io.WantCaptureKeyboard) {
@@ -208,6 +247,7 @@ int Viewer::run_window() {
   // A tap shorter than a frame (llvmpipe frames can take 100 ms) must still count: sticky
   // keys keep a press readable until glfwGetKey has seen it.
   glfwSetInputMode(handle, GLFW_STICKY_KEYS, GLFW_TRUE);
+  glfwSetInputMode(handle, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);  // so is a quick click
   // Callbacks installed before ImGui's are chained by it.
   glfwSetWindowUserPointer(handle, &view);
   glfwSetScrollCallback(handle, [](GLFWwindow* w, double, double y) {
@@ -225,6 +265,11 @@ int Viewer::run_window() {
     path_names.push_back(name);
   int screenshot_count = 0;
   auto pressed = [&](int key) { return key_pressed(handle, view, key); };
+
+  // With --dt every frame takes one step of it, as headless runs do; otherwise the water
+  // takes fixed 1/60 s steps for the time that passed.
+  render::FixedStep water_clock;
+  drop_initial_ripples(*scene);
 
   const auto start = std::chrono::steady_clock::now();
   double last_s = 0.0, sim_time_s = 0.0, frame_ms = 0.0, fps = 0.0;
@@ -280,7 +325,25 @@ int Viewer::run_window() {
     }
     handle_input(handle, view, dt_s);
 
-    scene->render({camera_at(view, sim_time_s, aspect), sim_time_s}, *target);
+    const CameraState camera = camera_at(view, sim_time_s, aspect);
+    if (view.click_px) {
+      // Window pixels (top-left origin) to normalised device coordinates.
+      int window_w = 0, window_h = 0;
+      glfwGetWindowSize(handle, &window_w, &window_h);
+      const glm::vec2 ndc(static_cast<float>(2.0 * view.click_px->x / std::max(window_w, 1) - 1.0),
+                          static_cast<float>(1.0 - 2.0 * view.click_px->y / std::max(window_h, 1)));
+      if (auto hit = scene->water().pick(render::camera_ray(camera, ndc))) {
+        scene->drop(glm::vec2(hit->point_m.x, hit->point_m.z), kDropRadiusM, kDropAmplitudeM);
+      }
+    }
+    if (options_.dt_s) {
+      if (frame > 0) scene->step_water(*options_.dt_s);
+    } else {
+      for (int s = water_clock.advance(real_dt_s); s > 0; --s)
+        scene->step_water(water_clock.step_s);
+    }
+
+    scene->render({camera, sim_time_s}, *target);
     const bool last_frame = options_.frames && frame + 1 == *options_.frames;
     if (options_.screenshot_png && last_frame) {
       if (Status saved = save_screenshot(*target, *options_.screenshot_png); !saved) {

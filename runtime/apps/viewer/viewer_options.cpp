@@ -27,6 +27,7 @@ std::string viewer_usage() {
   --frames N            render N frames and stop (headless default 1)
   --dt S                fixed time step in seconds (headless default 1/60; window: real time)
   --screenshot FILE.png write the last frame to FILE.png
+  --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
   --help                this text
 )";
 }
@@ -78,6 +79,16 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       auto v = value();
       if (!v || v->size() < 5 || !v->ends_with(".png")) return fail(arg, "needs a FILE.png path");
       options.screenshot_png = *v;
+    } else if (arg == "--drop") {
+      auto v = value();
+      const size_t comma = v ? v->find(',') : std::string::npos;
+      auto x = comma == std::string::npos ? std::nullopt : parse_number<float>(v->substr(0, comma));
+      auto z =
+          comma == std::string::npos ? std::nullopt : parse_number<float>(v->substr(comma + 1));
+      if (!x || !z || !std::isfinite(*x) || !std::isfinite(*z)) {
+        return fail(arg, "needs a world point X,Z in metres, like 120,88");
+      }
+      options.drops.push_back({*x, *z});
     } else if (arg.starts_with("-")) {
       return fail(arg, "unknown option (see --help)");
     } else if (options.level_path.empty()) {

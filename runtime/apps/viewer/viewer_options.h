@@ -9,6 +9,13 @@
 
 namespace tarn::viewer {
 
+// A world point (metres) where a ripple is dropped into whichever surface lies there.
+struct DropPoint {
+  float x_m = 0.0f;
+  float z_m = 0.0f;
+  bool operator==(const DropPoint&) const = default;
+};
+
 struct ViewerOptions {
   std::string level_path;
   bool headless = false;
@@ -18,6 +25,7 @@ struct ViewerOptions {
   std::optional<int> frames;          // headless default 1; window default: until closed
   std::optional<double> dt_s;         // fixed time step; headless default 1/60
   std::optional<std::string> screenshot_png;
+  std::vector<DropPoint> drops;  // ripples dropped at frame 0 (--drop X,Z)
   bool show_help = false;
 };
 

@@ -21,6 +21,7 @@ target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann
 add_library(tarn_sim STATIC
   sim/disturbances.cpp
   sim/height_field.cpp
+  sim/reference_step.cpp
   sim/sim_params.cpp
   sim/surface_domain.cpp
   sim/thread_pool.cpp)
@@ -29,6 +30,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(tarn_sim PUBLIC Threads::Threads)
 if(NOT TARN_SANITIZE)
   target_compile_options(tarn_sim PRIVATE -O3 -march=native)
+  # The benchmark's yardstick stays a plain -O2 loop for generic x86-64.
+  set_source_files_properties(sim/reference_step.cpp PROPERTIES COMPILE_OPTIONS "-O2;-march=x86-64;-mtune=generic")
 endif()
 
 # tarn-viewer's command line, parsed without GL so the unit tests can cover it.

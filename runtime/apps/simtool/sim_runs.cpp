@@ -13,6 +13,7 @@
 #include "level/atomic_file.h"
 #include "render/gpu_wave_sim.h"
 #include "sim/height_field.h"
+#include "sim/reference_step.h"
 #include "sim/thread_pool.h"
 
 namespace tarn::simtool {
@@ -113,6 +114,30 @@ Status write_exr(const std::string& path, int size, const std::vector<float>& he
   return transaction.commit();
 }
 
+// Seconds per step of the plain single-thread wave loop (sim/reference_step.cpp) on the
+// same grid, measured in the same run so the ratio holds whatever else the machine does.
+double plain_seconds_per_step(const sim::SimParams& params, int size) {
+  const size_t n = static_cast<size_t>(size) * size;
+  std::vector<float> u(n, 0.0f), v(n, 0.0f), u_next(n, 0.0f);
+  std::vector<uint8_t> pinned(n, 0);
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      if (i == 0 || j == 0 || i == size - 1 || j == size - 1) pinned[static_cast<size_t>(j) * size + i] = 1;
+    }
+  }
+  u[static_cast<size_t>(size / 2) * size + size / 2] = 1.0f;
+  long long steps = 0;
+  double seconds = 0.0;
+  while (seconds < 0.25 || steps < 2) {
+    const auto start = std::chrono::steady_clock::now();
+    sim::reference_wave_step(size, size, params, sim::kReferenceDtS, u, v, u_next, pinned);
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::swap(u, u_next);
+    ++steps;
+  }
+  return seconds / static_cast<double>(steps);
+}
+
 }  // namespace
 
 int run_to_exr(const SimOptions& o) {
@@ -137,11 +162,16 @@ int run_bench(const SimOptions& o) {
   if (o.backend == Backend::kGpu || o.backend == Backend::kAll) backends.push_back(Backend::kGpu);
   if (o.params.model != sim::Model::kWave) std::erase(backends, Backend::kGpu);
   const int threads = thread_count(o);
+  if (!o.json_file.empty()) {
+    // Refuse an unwritable --json before minutes of measuring, not after.
+    std::ofstream probe(o.json_file, std::ios::app);
+    if (!probe) return report(Error{o.json_file, "--json", "cannot be written"});
+  }
   std::unique_ptr<gl::HeadlessContext> context;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
 
-  std::printf("%-8s %-7s %7s %6s %11s %10s %10s\n", "model", "backend", "threads", "size",
-              "ms/step", "STR", "Mcells/s");
+  std::printf("%-8s %-7s %7s %6s %11s %10s %10s %10s\n", "model", "backend", "threads", "size",
+              "ms/step", "STR", "Mcells/s", "vs plain");
   for (Backend backend : backends) {
     for (int size : o.sizes) {
       SimOptions bench = o;
@@ -165,19 +195,27 @@ int run_bench(const SimOptions& o) {
         batch *= 2;
       }
       const double seconds_per_step = seconds / static_cast<double>(steps);
+      // The plain loop is the wave model's; other models get no ratio.
+      const bool has_plain = o.params.model == sim::Model::kWave;
+      const double plain_seconds = has_plain ? plain_seconds_per_step(o.params, size) : 0.0;
       const double str = sim::kReferenceDtS / seconds_per_step;
       const double mcells = static_cast<double>(size) * size / seconds_per_step / 1e6;
       const int shown_threads = backend == Backend::kCpu ? threads : 0;
-      std::printf("%-8s %-7s %7d %6d %11.4f %10.2f %10.1f\n", sim::to_string(o.params.model),
-                  to_string(backend), shown_threads, size, seconds_per_step * 1e3, str, mcells);
+      const std::string ratio =
+          has_plain ? std::to_string(plain_seconds / seconds_per_step).substr(0, 5) + "x" : "-";
+      std::printf("%-8s %-7s %7d %6d %11.4f %10.2f %10.1f %10s\n", sim::to_string(o.params.model),
+                  to_string(backend), shown_threads, size, seconds_per_step * 1e3, str, mcells,
+                  ratio.c_str());
       std::fflush(stdout);
-      rows.push_back({{"model", sim::to_string(o.params.model)},
-                      {"backend", to_string(backend)},
-                      {"threads", shown_threads},
-                      {"size", size},
-                      {"ms_per_step", seconds_per_step * 1e3},
-                      {"str", str},
-                      {"mcells_per_s", mcells}});
+      nlohmann::ordered_json row = {{"model", sim::to_string(o.params.model)},
+                                    {"backend", to_string(backend)},
+                                    {"threads", shown_threads},
+                                    {"size", size},
+                                    {"ms_per_step", seconds_per_step * 1e3},
+                                    {"str", str},
+                                    {"mcells_per_s", mcells}};
+      if (has_plain) row["speedup_vs_plain_loop"] = plain_seconds / seconds_per_step;
+      rows.push_back(row);
     }
   }
   if (!o.json_file.empty()) {

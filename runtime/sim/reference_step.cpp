@@ -15,7 +15,8 @@ void reference_wave_step(int width, int height, const SimParams& params, float d
         u_next[c] = 0.0f;
         continue;
       }
-      const float a = u[at(i - 1, j)] + u[at(i + 1, j)] + u[at(i, j - 1)] + u[at(i, j + 1)] - 4.0f * u[c];
+      const float a =
+          u[at(i - 1, j)] + u[at(i + 1, j)] + u[at(i, j - 1)] + u[at(i, j + 1)] - 4.0f * u[c];
       const float b = 0.5f * (u[at(i + 1, j + 1)] + u[at(i - 1, j + 1)] + u[at(i + 1, j - 1)] +
                               u[at(i - 1, j - 1)] - 4.0f * u[c]);
       v[c] = v[c] * params.damping + k * (a + b);

@@ -59,4 +59,23 @@ Result<HeightField> make_surface_field(const Level& level, const WaterSurface& s
   return field;
 }
 
+int pin_obstacle(HeightField& field, glm::vec2 centre_m, glm::vec2 half_size_m, float yaw_rad) {
+  const float c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  const float h = field.params().cell_m;
+  int pinned = 0;
+  for (int j = 0; j < field.height(); ++j) {
+    for (int i = 0; i < field.width(); ++i) {
+      const glm::vec2 d =
+          field.origin_m() + glm::vec2(static_cast<float>(i), static_cast<float>(j)) * h - centre_m;
+      const glm::vec2 local(c * d.x + s * d.y, -s * d.x + c * d.y);
+      if (std::abs(local.x) <= half_size_m.x && std::abs(local.y) <= half_size_m.y &&
+          !field.is_pinned(i, j)) {
+        field.set_pinned(i, j, true);
+        ++pinned;
+      }
+    }
+  }
+  return pinned;
+}
+
 }  // namespace tarn::sim

@@ -15,4 +15,9 @@ SimParams sim_params_of(const WaterSurface& surface);
 // The grid covers the painted samples plus a margin of pinned cells all round.
 Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface);
 
+// Pins the cells whose centres lie under an obstacle's footprint (a rectangle turned by yaw
+// about +Y): rocks, jetty posts, islands of props. Waves then reflect off it like a shore.
+// Returns the number of cells pinned.
+int pin_obstacle(HeightField& field, glm::vec2 centre_m, glm::vec2 half_size_m, float yaw_rad);
+
 }  // namespace tarn::sim

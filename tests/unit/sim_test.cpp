@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "level/level_io.h"
 #include "sim/disturbances.h"
@@ -330,6 +331,24 @@ TEST(SurfaceField, ALakeFromARealMaskReflectsOffItsShores) {
       }
     }
   }
+}
+
+TEST(SurfaceField, AnObstacleFootprintPinsTheCellsUnderItAndWavesBounceOffIt) {
+  HeightField field = make_field(64, 64, wave(1.0f));
+  // A 10 m x 5 m rock turned 90 degrees: 5 m along x, 10 m along z.
+  const int pinned =
+      pin_obstacle(field, {64.0f, 64.0f}, {5.0f, 2.5f}, std::numbers::pi_v<float> / 2.0f);
+  EXPECT_EQ(pinned, 3 * 5);               // cells every 2 m: x in {62, 64, 66}, z in {60, ..., 68}
+  EXPECT_TRUE(field.is_pinned(32, 34));   // (64, 68) is inside
+  EXPECT_FALSE(field.is_pinned(34, 32));  // (68, 64) is not
+  field.add_drop({40.0f, 64.0f}, 6.0f, 0.5f);
+  field.step(0.016);
+  const double start = field.energy();
+  for (int k = 0; k < 1500; ++k)
+    field.step(0.016);
+  EXPECT_GT(field.energy(), 0.9 * start);
+  for (int j = 30; j <= 34; ++j)
+    EXPECT_EQ(field.heights()[static_cast<size_t>(j) * 64 + 32], 0.0f);
 }
 
 TEST(SurfaceField, RefusesASurfaceWithNothingPainted) {

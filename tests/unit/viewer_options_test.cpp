@@ -40,6 +40,8 @@ TEST(ViewerOptions, DropsAreRepeatable) {
   auto options = parse({"lvl", "--drop", "120,88.5", "--drop", "-3,4"});
   ASSERT_TRUE(options.ok()) << options.error().message();
   EXPECT_EQ(options->drops, (std::vector<DropPoint>{{120.0f, 88.5f}, {-3.0f, 4.0f}}));
+  EXPECT_FALSE(options->gpu_water);
+  EXPECT_TRUE(parse({"lvl", "--water-sim", "gpu"})->gpu_water);
 }
 
 TEST(ViewerOptions, HelpNeedsNoLevel) {
@@ -69,6 +71,7 @@ TEST(ViewerOptions, RefusesBadValues) {
   expect_refused({"a", "--screenshot", "x.jpg"}, "--screenshot", "FILE.png");
   expect_refused({"a", "--turbo"}, "--turbo", "unknown option");
   expect_refused({"a", "--drop", "12"}, "--drop", "X,Z");
+  expect_refused({"a", "--water-sim", "tpu"}, "--water-sim", "cpu or gpu");
   expect_refused({"a", "--drop", "1,nan"}, "--drop", "X,Z");
 }
 

@@ -122,7 +122,8 @@ double plain_seconds_per_step(const sim::SimParams& params, int size) {
   std::vector<uint8_t> pinned(n, 0);
   for (int j = 0; j < size; ++j) {
     for (int i = 0; i < size; ++i) {
-      if (i == 0 || j == 0 || i == size - 1 || j == size - 1) pinned[static_cast<size_t>(j) * size + i] = 1;
+      if (i == 0 || j == 0 || i == size - 1 || j == size - 1)
+        pinned[static_cast<size_t>(j) * size + i] = 1;
     }
   }
   u[static_cast<size_t>(size / 2) * size + size / 2] = 1.0f;

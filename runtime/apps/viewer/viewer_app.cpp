@@ -82,6 +82,12 @@ class Viewer {
   }
 
   const Level& level() const { return loaded_.level; }
+  render::SceneOptions scene_options() const {
+    render::SceneOptions scene;
+    scene.water.backend =
+        options_.gpu_water ? render::WaterBackend::kGpu : render::WaterBackend::kCpu;
+    return scene;
+  }
   float far_m() const { return far_plane_for(level().terrain); }
 
   CameraState camera_at(const ViewState& view, double t_s, float aspect) const {
@@ -126,7 +132,7 @@ class Viewer {
 int Viewer::run_headless() {
   auto context = gl::HeadlessContext::create();
   if (!context) return report(context.error());
-  auto scene = render::SceneRenderer::create(level());
+  auto scene = render::SceneRenderer::create(level(), scene_options());
   if (!scene) return report(scene.error());
   gl::RenderTarget target(options_.width, options_.height);
   const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
@@ -234,7 +240,7 @@ int Viewer::run_window() {
       gl::Window::create(options_.width, options_.height, "tarn-viewer — " + level().name);
   if (!window) return report(window.error());
   GLFWwindow* handle = (*window)->handle();
-  auto scene = render::SceneRenderer::create(level());
+  auto scene = render::SceneRenderer::create(level(), scene_options());
   if (!scene) return report(scene.error());
 
   int fb_width = 0, fb_height = 0;

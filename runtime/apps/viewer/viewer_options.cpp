@@ -28,6 +28,7 @@ std::string viewer_usage() {
   --dt S                fixed time step in seconds (headless default 1/60; window: real time)
   --screenshot FILE.png write the last frame to FILE.png
   --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
+  --water-sim cpu|gpu   where the wave-model water steps (default cpu: repeatable bit for bit)
   --help                this text
 )";
 }
@@ -89,6 +90,10 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
         return fail(arg, "needs a world point X,Z in metres, like 120,88");
       }
       options.drops.push_back({*x, *z});
+    } else if (arg == "--water-sim") {
+      auto v = value();
+      if (!v || (*v != "cpu" && *v != "gpu")) return fail(arg, "must be cpu or gpu");
+      options.gpu_water = *v == "gpu";
     } else if (arg.starts_with("-")) {
       return fail(arg, "unknown option (see --help)");
     } else if (options.level_path.empty()) {

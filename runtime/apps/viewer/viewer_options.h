@@ -26,6 +26,7 @@ struct ViewerOptions {
   std::optional<double> dt_s;         // fixed time step; headless default 1/60
   std::optional<std::string> screenshot_png;
   std::vector<DropPoint> drops;  // ripples dropped at frame 0 (--drop X,Z)
+  bool gpu_water = false;        // --water-sim gpu: wave-model surfaces step on the GPU
   bool show_help = false;
 };
 

@@ -43,6 +43,19 @@ Result<std::string> expand(std::string_view name, int depth) {
   return out;
 }
 
+// A shader's or program's info log on one line (the Error contract is one line).
+template <typename GetIv, typename GetLog>
+std::string info_log(GLuint name, GetIv get_iv, GetLog get_log) {
+  GLint length = 0;
+  get_iv(name, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<size_t>(std::max(length, 1)), '\0');
+  get_log(name, length, nullptr, log.data());
+  std::string reason(log.data());
+  for (char& c : reason)
+    c = c == '\n' ? ' ' : c;
+  return reason;
+}
+
 Result<ShaderName> compile(GLenum stage, std::string_view file) {
   auto source = shader_source(file);
   if (!source) return source.error();
@@ -52,16 +65,9 @@ Result<ShaderName> compile(GLenum stage, std::string_view file) {
   glCompileShader(shader.get());
   GLint ok = 0;
   glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetShaderiv(shader.get(), GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<size_t>(std::max(length, 1)));
-    glGetShaderInfoLog(shader.get(), length, nullptr, log.data());
-    std::string reason(log.data());
-    for (char& c : reason)
-      c = c == '\n' ? ' ' : c;
-    return Error{std::string(file), "compile", reason};
-  }
+  if (!ok)
+    return Error{std::string(file), "compile",
+                 info_log(shader.get(), glGetShaderiv, glGetShaderInfoLog)};
   return shader;
 }
 
@@ -72,16 +78,8 @@ Result<ProgramName> link(std::initializer_list<GLuint> shaders, const std::strin
   glLinkProgram(program.get());
   GLint ok = 0;
   glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(program.get(), GL_INFO_LOG_LENGTH, &length);
-    std::vector<char> log(static_cast<size_t>(std::max(length, 1)));
-    glGetProgramInfoLog(program.get(), length, nullptr, log.data());
-    std::string reason(log.data());
-    for (char& c : reason)
-      c = c == '\n' ? ' ' : c;
-    return Error{files, "link", reason};
-  }
+  if (!ok)
+    return Error{files, "link", info_log(program.get(), glGetProgramiv, glGetProgramInfoLog)};
   return program;
 }
 

@@ -98,25 +98,21 @@ void GpuWaveSim::step(double dt_s) {
 }
 
 void GpuWaveSim::add_drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
-  // The bounding box and grid coordinates as sim::HeightField::add_drop computes them.
-  const float h = params_.cell_m;
-  const glm::vec2 g = (point_m - origin_m_) / h;
-  const float r_cells = std::max(radius_m / h, 0.5f);
-  const int i0 = std::max(0, static_cast<int>(std::floor(g.x - r_cells)));
-  const int i1 = std::min(width_ - 1, static_cast<int>(std::ceil(g.x + r_cells)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(g.y - r_cells)));
-  const int j1 = std::min(height_ - 1, static_cast<int>(std::ceil(g.y + r_cells)));
-  if (i1 < i0 || j1 < j0) return;  // entirely off the grid
+  // The same cells and grid coordinates as sim::HeightField::add_drop.
+  const sim::DropCells cells =
+      sim::drop_cells(origin_m_, params_.cell_m, width_, height_, point_m, radius_m);
+  if (cells.empty()) return;  // entirely off the grid
 
   drop_program_.use();
-  drop_program_.set("u_first_cell", glm::ivec2(i0, j0));
-  drop_program_.set("u_last_cell", glm::ivec2(i1, j1));
-  drop_program_.set("u_centre_cells", g);
-  drop_program_.set("u_radius_cells", r_cells);
+  drop_program_.set("u_first_cell", glm::ivec2(cells.i0, cells.j0));
+  drop_program_.set("u_last_cell", glm::ivec2(cells.i1, cells.j1));
+  drop_program_.set("u_centre_cells", cells.centre_cells);
+  drop_program_.set("u_radius_cells", cells.radius_cells);
   drop_program_.set("u_amplitude_m", amplitude_m);
   glBindImageTexture(0, u_[current_].get(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32F);
   glBindImageTexture(2, free_.get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
-  glDispatchCompute(groups(i1 - i0 + 1, kDropGroup), groups(j1 - j0 + 1, kDropGroup), 1);
+  glDispatchCompute(groups(cells.i1 - cells.i0 + 1, kDropGroup),
+                    groups(cells.j1 - cells.j0 + 1, kDropGroup), 1);
   glMemoryBarrier(kAfterWrite);
 }
 

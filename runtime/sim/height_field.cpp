@@ -302,16 +302,26 @@ void HeightField::add_impulse(int i, int j, float amplitude_m) {
   u_[index(i, j)] += amplitude_m * free_[index(i, j)];
 }
 
+DropCells drop_cells(glm::vec2 origin_m, float cell_m, int width, int height, glm::vec2 point_m,
+                     float radius_m) {
+  DropCells cells;
+  cells.centre_cells = (point_m - origin_m) / cell_m;
+  cells.radius_cells = std::max(radius_m / cell_m, 0.5f);
+  const glm::vec2 g = cells.centre_cells;
+  const float r = cells.radius_cells;
+  cells.i0 = std::max(0, static_cast<int>(std::floor(g.x - r)));
+  cells.i1 = std::min(width - 1, static_cast<int>(std::ceil(g.x + r)));
+  cells.j0 = std::max(0, static_cast<int>(std::floor(g.y - r)));
+  cells.j1 = std::min(height - 1, static_cast<int>(std::ceil(g.y + r)));
+  return cells;
+}
+
 void HeightField::add_drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
-  const float h = params_.cell_m;
-  const glm::vec2 g = (point_m - origin_m_) / h;
-  const float r_cells = std::max(radius_m / h, 0.5f);
-  const int i0 = std::max(0, static_cast<int>(std::floor(g.x - r_cells)));
-  const int i1 = std::min(width_ - 1, static_cast<int>(std::ceil(g.x + r_cells)));
-  const int j0 = std::max(0, static_cast<int>(std::floor(g.y - r_cells)));
-  const int j1 = std::min(height_ - 1, static_cast<int>(std::ceil(g.y + r_cells)));
-  for (int j = j0; j <= j1; ++j) {
-    for (int i = i0; i <= i1; ++i) {
+  const DropCells cells = drop_cells(origin_m_, params_.cell_m, width_, height_, point_m, radius_m);
+  const glm::vec2 g = cells.centre_cells;
+  const float r_cells = cells.radius_cells;
+  for (int j = cells.j0; j <= cells.j1; ++j) {
+    for (int i = cells.i0; i <= cells.i1; ++i) {
       const float r = glm::length(glm::vec2(static_cast<float>(i), static_cast<float>(j)) - g);
       if (r >= r_cells) continue;
       const float profile = 0.5f * (1.0f + std::cos(std::numbers::pi_v<float> * r / r_cells));

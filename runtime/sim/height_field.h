@@ -18,6 +18,18 @@ namespace tarn::sim {
 
 class ThreadPool;
 
+// The cells a drop touches, in grid units: its centre, its radius (at least half a cell) and
+// the inclusive box of cells around it, clipped to the grid (empty when wholly outside).
+// Shared by the CPU and GPU drops so both touch exactly the same cells.
+struct DropCells {
+  glm::vec2 centre_cells{0.0f};
+  float radius_cells = 0.0f;
+  int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
+  bool empty() const { return i1 < i0 || j1 < j0; }
+};
+DropCells drop_cells(glm::vec2 origin_m, float cell_m, int width, int height, glm::vec2 point_m,
+                     float radius_m);
+
 class HeightField {
  public:
   // A width x height grid (each >= 3) whose cell (i, j) centre lies at

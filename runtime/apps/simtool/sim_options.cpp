@@ -1,24 +1,13 @@
 #include "simtool/sim_options.h"
 
-#include <charconv>
 #include <cmath>
+
+#include "core/parse_number.h"
 #include <sstream>
 
 namespace tarn::simtool {
 
 namespace {
-
-template <typename T>
-std::optional<T> parse_number(const std::string& text) {
-  T value{};
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) return std::nullopt;
-  if constexpr (std::is_floating_point_v<T>) {
-    if (!std::isfinite(value)) return std::nullopt;
-  }
-  return value;
-}
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;

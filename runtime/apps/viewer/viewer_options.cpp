@@ -1,22 +1,10 @@
 #include "viewer/viewer_options.h"
 
-#include <charconv>
 #include <cmath>
 
+#include "core/parse_number.h"
+
 namespace tarn::viewer {
-
-namespace {
-
-template <typename T>
-std::optional<T> parse_number(const std::string& text) {
-  T value{};
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) return std::nullopt;
-  return value;
-}
-
-}  // namespace
 
 std::string viewer_usage() {
   return R"(usage: tarn-viewer LEVEL [options]

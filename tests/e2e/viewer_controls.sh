@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The viewer in a real window under Xvfb, driven through X input with xdotool as a person
-# would: a left drag orbits the camera, Tab switches to the fly camera and W moves it,
-# F12 saves a screenshot, Esc quits with exit code 0.
+# would: F1 hides the HUD, nothing moves by itself, clicks on water drop ripples, a left drag orbits the
+# camera, Tab switches to the fly camera and W moves it, F12 saves a screenshot, Esc quits
+# with exit code 0.
 # usage: viewer_controls.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
 bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
@@ -19,12 +20,12 @@ while [[ -e /tmp/.X11-unix/X$display_number || -e /tmp/.X$display_number-lock ]]
   display_number=$((display_number + 1))
 done
 export DISPLAY=:$display_number
-Xvfb "$DISPLAY" -screen 0 800x600x24 -nolisten tcp >/dev/null 2>&1 &
+Xvfb "$DISPLAY" -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
 xvfb_pid=$!
 for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
 
 cd "$scratch"
-"$bin/tarn-viewer" "$src/levels/twin-lakes" --size 480x270 >"$scratch/stdout" 2>"$scratch/stderr" &
+"$bin/tarn-viewer" "$src/levels/twin-lakes" --size 960x540 >"$scratch/stdout" 2>"$scratch/stderr" &
 viewer_pid=$!
 window=$(timeout 30 xdotool search --sync --name 'tarn-viewer')
 frame_wait() { sleep 0.6; }  # a few frame times on llvmpipe
@@ -37,9 +38,44 @@ differs() {  # differs A B: true when the two screenshots are clearly different
   awk -v r="$rms" 'BEGIN { exit !(r > 0.01) }'
 }
 
+pixels_changed() {  # pixels_changed A B: how many pixels differ by more than 2 %
+  compare -metric AE -fuzz 2% "$scratch/$1.png" "$scratch/$2.png" null: 2>&1 || true
+}
+
+# F1 hides the HUD (its fps counter changes every frame). Then, with still water and a
+# still camera, the picture stops changing: wait until two frames apart are the same.
+xdotool key --window "$window" F1
+still=-1
+for _ in $(seq 20); do
+  shot calm
+  frame_wait
+  shot start
+  still=$(pixels_changed calm start)
+  [[ $still -eq 0 ]] && break
+done
+[[ $still -eq 0 ]] || { echo "the view keeps changing with no input ($still pixels)" >&2; exit 1; }
+
+# Clicks over a grid of points: those on land do nothing, those on water drop ripples.
+for y in 140 270 400; do
+  for x in 160 320 480 640 800; do
+    xdotool mousemove --window "$window" "$x" "$y" click 1
+    sleep 0.3
+  done
+done
+frame_wait
+shot clicked
+changed=$(pixels_changed start clicked)
+# From the overview a ripple is a pixel or two, so the viewer's log line says where it went:
+# the lower lake lies under the grid point (480, 400).
+grep -q '^ripple at (.*) m on Lower lake$' "$scratch/stdout" ||
+  { echo "clicking the lower lake dropped no ripple:" >&2; cat "$scratch/stdout" >&2; exit 1; }
+# ...and only ripples: clicks must not move the camera.
+((changed < 960 * 540 / 50)) || { echo "clicks changed $changed pixels: the view moved" >&2; exit 1; }
+frame_wait
 shot start
-xdotool mousemove --window "$window" 240 160 mousedown 1
-for x in 260 280 300 320 340; do xdotool mousemove --window "$window" "$x" 160; sleep 0.05; done
+
+xdotool mousemove --window "$window" 480 320 mousedown 1
+for x in 520 560 600 640 680; do xdotool mousemove --window "$window" "$x" 320; sleep 0.05; done
 xdotool mouseup 1
 frame_wait
 shot orbited
@@ -68,4 +104,4 @@ rc=0
 wait "$viewer_pid" || rc=$?
 viewer_pid=
 [[ $rc -eq 0 ]] || { echo "viewer exited with $rc after Esc" >&2; cat "$scratch/stderr" >&2; exit 1; }
-echo "orbit drag, Tab + W fly, F12 screenshot and Esc all work in a real window"
+echo "clicks make ripples ($changed pixels); orbit drag, Tab + W fly, F12 and Esc work"

@@ -340,6 +340,12 @@ int Viewer::run_window() {
                           static_cast<float>(1.0 - 2.0 * view.click_px->y / std::max(window_h, 1)));
       if (auto hit = scene->water().pick(render::camera_ray(camera, ndc))) {
         scene->drop(glm::vec2(hit->point_m.x, hit->point_m.z), kDropRadiusM, kDropAmplitudeM);
+        const int id = scene->water().surfaces()[static_cast<size_t>(hit->surface_index)].id;
+        const WaterSurface* surface = level().water.find(id);
+        // A line per ripple: from far away a ripple is only a few pixels, so say where it went.
+        std::printf("ripple at (%.1f, %.1f) m on %s\n", static_cast<double>(hit->point_m.x),
+                    static_cast<double>(hit->point_m.z), surface ? surface->name.c_str() : "water");
+        std::fflush(stdout);
       }
     }
     if (options_.dt_s) {

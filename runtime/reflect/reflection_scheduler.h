@@ -1,0 +1,185 @@
+#pragma once
+// The reflection scheduler: which planar reflections to re-render this frame, and how the water
+// shader blends the two latest captures of each surface. Pure data in, plain data out (in the
+// spirit of ImGui's ImDrawData): camera, surfaces, budget and time come in as values, a
+// CapturePlan goes out, the renderer draws it and decides nothing. No clocks, no randomness, no
+// hash-order iteration: the same sequence of calls gives the same plans, bit for bit.
+//
+// The model (2008 thesis §3.1.1 and §2.7, extended):
+// - Groups. Surfaces whose planes agree (normals within coplanar_angle_deg, d within
+//   coplanar_offset_m) share one capture. Surfaces are taken in id order; each joins the first
+//   group whose first (smallest-id) surface's plane it agrees with, or starts a new group. A
+//   group's id is its smallest surface id. Comparing with the first surface, not with any
+//   member, keeps near-coplanar chains from drifting.
+// - Visibility. A surface is visible when its bounds meet the view frustum and the eye is above
+//   its plane (n·eye + d > 0); a group is visible when any of its surfaces is. Invisible groups
+//   get grade 0, keep their priority unchanged and are never captured.
+// - Grade of a visible group, over its visible surfaces, each term in [0, 1]:
+//     distance  = 1 / (1 + r / distance_scale_m), r = eye to the nearest point of the bounds
+//     angle     = 1 - |cos θ|, θ between the plane normal and the ray from the eye to the bounds'
+//                 centre: grazing views get more (Fresnel makes water mostly reflection there,
+//                 mostly refraction at steep views); linear rather than Schlick's fifth power so
+//                 steep views keep a useful share
+//     area      = screen fraction of the bounds' projected rectangle, summed, at most 1
+//     staleness = min(1, (now - t_last_capture) / staleness_scale_s); 1 before any capture
+//     motion    = min(1, moved_m / motion_scale_m + turned_rad / motion_scale_rad), the camera's
+//                 change since the group's last capture; 1 before any capture
+//   grade = importance * (w_distance*distance + w_angle*angle + w_area*area
+//                         + w_staleness*staleness + w_motion*motion)
+//   distance and angle take the best visible surface, importance the largest one.
+// - Priority. Each frame a visible group's priority grows by max(grade, min_grade) (the floor
+//   keeps every visible group from starving whatever the weights); the groups chosen for capture
+//   are reset to 0. Reported priorities are after this frame's growth and reset.
+// - Selection. graded: visible groups by priority, highest first, ties to the smaller id.
+//   nearest: by distance, ties to the smaller id. round-robin: by id, starting after the group
+//   it captured last, wrapping. All three take groups in that order while the count stays within
+//   captures_per_frame and, if budget_ms > 0, the predicted cost sum within budget_ms; they stop
+//   at the first group that does not fit (no skipping ahead, so an expensive urgent group is not
+//   overtaken for ever). The first capture of a frame is always allowed when
+//   captures_per_frame >= 1, so a group dearer than the whole budget still gets captured; the ms
+//   budget is then exceeded by that one capture. every-frame: every visible group, budgets
+//   ignored (the baseline: what engines do).
+// - Cost model. Per group: an exponential moving average of the measured capture times given to
+//   report_capture_ms (the first report seeds it); unmeasured groups cost unmeasured_capture_ms.
+//   A capture renders the mirrored scene into a target of fixed size whatever the group's size,
+//   so one constant is the honest default.
+// - Blend. Each group keeps its two latest captures, A (older) and B (newer). The water shader
+//   shows mix(A, B, w) with w = clamp((now - t_B) / T, 0, 1), T = the mean of the group's last
+//   four capture intervals, or, before it has one, frame time * visible groups / captures per
+//   frame. A missing capture is the sky fallback: with no capture w = 0 (all sky); after the
+//   first one A is the sky and w blends into B. With interpolate off w = 1 once B exists (newest
+//   only). The plan describes the state after this frame's captures: a group captured now has
+//   t_B = now and w = 0, showing A, which it then leaves for B over T, so a new capture never
+//   pops in (at the cost of showing each capture about one interval late).
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/camera.h"
+#include "level/level.h"
+
+namespace tarn::reflect {
+
+struct ReflectiveSurface {
+  int id = 1;                     // unique; the level's surface id
+  glm::vec4 plane{0, 1, 0, 0};    // (n, d), n·x + d = 0; water at level_m: (0, 1, 0, -level_m)
+  glm::vec3 bounds_min_m{0.0f};   // axis-aligned bounds of the surface (flat in y is fine)
+  glm::vec3 bounds_max_m{0.0f};
+  float importance = 1.0f;        // grade multiplier, >= 0
+};
+
+struct Budget {
+  int captures_per_frame = 2;  // >= 0
+  double budget_ms = 0.0;      // predicted capture ms per frame; 0 = no time budget
+  bool operator==(const Budget&) const = default;
+};
+
+struct GradeWeights {
+  double distance = 1.0;
+  double angle = 1.0;
+  double area = 1.0;
+  double staleness = 1.0;
+  double motion = 1.0;
+  bool operator==(const GradeWeights&) const = default;
+};
+
+struct ScheduleOptions {
+  SchedulePolicy policy = SchedulePolicy::kGraded;
+  Budget budget;
+  GradeWeights weights;
+  bool interpolate = true;
+  bool operator==(const ScheduleOptions&) const = default;
+};
+
+// The level's schedule settings as options; the level format has no motion weight yet, so it
+// keeps its default.
+ScheduleOptions options_from(const ScheduleSettings& settings);
+
+// Scales that bring the grade terms to [0, 1], and the other constants of the model.
+struct SchedulerTuning {
+  float coplanar_angle_deg = 1.0f;
+  float coplanar_offset_m = 0.05f;
+  double distance_scale_m = 50.0;   // distance term is 0.5 at this distance
+  double staleness_scale_s = 1.0;   // staleness term saturates after this long
+  double motion_scale_m = 5.0;      // moving this far since the last capture saturates motion
+  double motion_scale_rad = 0.5;    // ... as does turning this far
+  double min_grade = 1e-3;          // least priority growth per visible frame
+  double unmeasured_capture_ms = 1.0;
+  double cost_smoothing = 0.25;     // weight of a new measurement in the moving average
+  double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made
+};
+
+// One capture of a group: when, and the main camera's view-projection at that moment (the
+// renderer derives the mirrored camera from it and the group's plane).
+struct Capture {
+  double time_s = 0.0;
+  glm::mat4 view_projection{1.0f};
+  bool operator==(const Capture&) const = default;
+};
+
+struct BlendState {
+  std::optional<Capture> a;  // older; empty = the sky fallback
+  std::optional<Capture> b;  // newer; empty = no capture yet
+  double w = 0.0;            // weight of b in mix(a, b, w), [0, 1]
+  double interval_s = 0.0;   // T, the predicted capture interval
+  bool operator==(const BlendState&) const = default;
+};
+
+struct GroupPlan {
+  int id = 0;                    // smallest surface id in the group
+  glm::vec4 plane{0, 1, 0, 0};   // the plane of that surface, the one captures mirror in
+  std::vector<int> surface_ids;  // ascending
+  bool visible = false;
+  bool captured = false;         // captured this frame
+  double grade = 0.0;
+  double priority = 0.0;         // after this frame's growth and reset
+  double predicted_ms = 0.0;     // cost model's capture time
+  BlendState blend;
+  bool operator==(const GroupPlan&) const = default;
+};
+
+struct SurfacePlan {
+  int id = 0;
+  int group = 0;
+  bool visible = false;  // this surface itself; its group may be visible through another one
+  double grade = 0.0;    // the group's
+  double priority = 0.0;
+  BlendState blend;
+  bool operator==(const SurfacePlan&) const = default;
+};
+
+struct CapturePlan {
+  std::vector<int> captured_groups;   // in the order chosen, most urgent first
+  double predicted_ms = 0.0;          // cost model's sum over captured_groups
+  std::vector<GroupPlan> groups;      // ascending id
+  std::vector<SurfacePlan> surfaces;  // in the order of the input surfaces
+  bool operator==(const CapturePlan&) const = default;
+};
+
+class ReflectionScheduler {
+ public:
+  explicit ReflectionScheduler(SchedulerTuning tuning = {});
+  ~ReflectionScheduler();
+  ReflectionScheduler(ReflectionScheduler&&) noexcept;
+  ReflectionScheduler& operator=(ReflectionScheduler&&) noexcept;
+
+  // Plans one frame at time now_s (seconds, non-decreasing from call to call) and records the
+  // captures it chooses as made. Surface ids must be unique; plane normals non-zero (they are
+  // normalised). Groups that vanish from the input lose their state.
+  CapturePlan plan(const CameraState& camera, std::span<const ReflectiveSurface> surfaces,
+                   const ScheduleOptions& options, double now_s);
+
+  // A measured GPU time for one capture of `group` (a group id from a plan). Values that are
+  // negative or not finite are ignored.
+  void report_capture_ms(int group, double ms);
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace tarn::reflect

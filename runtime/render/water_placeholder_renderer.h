@@ -10,20 +10,11 @@
 #include "gl/gl_objects.h"
 #include "gl/shader_program.h"
 #include "level/level.h"
+#include "level/water_bounds.h"
 #include "render/scene_lighting.h"
 #include "render/water_simulation.h"
 
 namespace tarn::render {
-
-// Bounds of one surface's painted samples, in sample indices (inclusive).
-struct MaskBounds {
-  int id = 0;
-  int min_i = 0, min_j = 0, max_i = -1, max_j = -1;
-  bool empty() const { return max_i < min_i; }
-};
-
-// One entry per surface in `water.surfaces` order; empty for surfaces with nothing painted.
-std::vector<MaskBounds> painted_bounds(const Water& water);
 
 class WaterPlaceholderRenderer {
  public:

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "level/water_bounds.h"
+
 namespace tarn::sim {
 
 SimParams sim_params_of(const WaterSurface& surface) {
@@ -23,22 +25,16 @@ Result<HeightField> make_surface_field(const Level& level, const WaterSurface& s
   const Terrain& terrain = level.terrain;
   const double sample_dx = terrain.size_m.x / (mask.width - 1);
   const double sample_dz = terrain.size_m.y / (mask.height - 1);
-  int min_i = mask.width, min_j = mask.height, max_i = -1, max_j = -1;
-  for (int j = 0; j < mask.height; ++j) {
-    for (int i = 0; i < mask.width; ++i) {
-      if (mask.at(i, j) != surface.id) continue;
-      min_i = std::min(min_i, i);
-      max_i = std::max(max_i, i);
-      min_j = std::min(min_j, j);
-      max_j = std::max(max_j, j);
-    }
+  MaskBounds bounds;
+  for (const MaskBounds& b : painted_bounds(level.water)) {
+    if (b.id == surface.id) bounds = b;
   }
-  if (max_i < 0) return Error{"", place, "the surface has no painted water to simulate"};
+  if (bounds.empty()) return Error{"", place, "the surface has no painted water to simulate"};
 
   // Painted extent in metres, widened by one cell each side for the pinned ring.
   const double h = params.cell_m;
-  const glm::dvec2 lo(min_i * sample_dx - h, min_j * sample_dz - h);
-  const glm::dvec2 hi(max_i * sample_dx + h, max_j * sample_dz + h);
+  const glm::dvec2 lo(bounds.min_i * sample_dx - h, bounds.min_j * sample_dz - h);
+  const glm::dvec2 hi(bounds.max_i * sample_dx + h, bounds.max_j * sample_dz + h);
   const int width = static_cast<int>(std::ceil((hi.x - lo.x) / h)) + 1;
   const int height = static_cast<int>(std::ceil((hi.y - lo.y) / h)) + 1;
   auto field = HeightField::create(width, height, params, glm::vec2(lo));

@@ -1,0 +1,21 @@
+#pragma once
+// Where each surface is painted: the bounds of its samples in the water mask, for the
+// simulation's grids, the renderer's meshes and the reflection scheduler's bounds.
+
+#include <vector>
+
+#include "level/level.h"
+
+namespace tarn {
+
+// Bounds of one surface's painted samples, in sample indices (inclusive).
+struct MaskBounds {
+  int id = 0;
+  int min_i = 0, min_j = 0, max_i = -1, max_j = -1;
+  bool empty() const { return max_i < min_i; }
+};
+
+// One entry per surface in `water.surfaces` order; empty for surfaces with nothing painted.
+std::vector<MaskBounds> painted_bounds(const Water& water);
+
+}  // namespace tarn

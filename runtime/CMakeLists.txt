@@ -35,6 +35,14 @@ if(NOT TARN_SANITIZE)
   set_source_files_properties(sim/reference_step.cpp PROPERTIES COMPILE_OPTIONS "-O2;-march=x86-64;-mtune=generic")
 endif()
 
+# The reflection scheduler: grading, priorities, budgets, coplanar groups and blend states.
+add_library(tarn_reflect STATIC
+  reflect/level_surfaces.cpp
+  reflect/reflection_scheduler.cpp
+  reflect/trace.cpp
+  reflect/view_geometry.cpp)
+target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE tarn_warnings nlohmann_json::nlohmann_json)
+
 # tarn-viewer's command line, parsed without GL so the unit tests can cover it.
 add_library(tarn_viewer_options STATIC apps/viewer/viewer_options.cpp)
 target_include_directories(tarn_viewer_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
@@ -44,6 +52,16 @@ target_link_libraries(tarn_viewer_options PUBLIC tarn_core PRIVATE tarn_warnings
 add_library(tarn_simtool_options STATIC apps/simtool/sim_options.cpp)
 target_include_directories(tarn_simtool_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
 target_link_libraries(tarn_simtool_options PUBLIC tarn_sim PRIVATE tarn_warnings)
+
+# tarn-schedule: the scheduler alone along a camera path, no GPU, so it builds with the pure
+# libraries (and under the sanitizers).
+add_library(tarn_schedule_tool STATIC
+  apps/schedule/schedule_options.cpp
+  apps/schedule/schedule_run.cpp)
+target_include_directories(tarn_schedule_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(tarn_schedule_tool PUBLIC tarn_reflect PRIVATE tarn_warnings)
+add_executable(tarn-schedule apps/schedule/tarn_schedule_main.cpp)
+target_link_libraries(tarn-schedule PRIVATE tarn_schedule_tool tarn_warnings)
 
 if(TARN_UNIT_TESTS_ONLY)
   return()

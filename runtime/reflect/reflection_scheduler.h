@@ -65,11 +65,11 @@
 namespace tarn::reflect {
 
 struct ReflectiveSurface {
-  int id = 1;                     // unique; the level's surface id
-  glm::vec4 plane{0, 1, 0, 0};    // (n, d), n·x + d = 0; water at level_m: (0, 1, 0, -level_m)
-  glm::vec3 bounds_min_m{0.0f};   // axis-aligned bounds of the surface (flat in y is fine)
+  int id = 1;                    // unique; the level's surface id
+  glm::vec4 plane{0, 1, 0, 0};   // (n, d), n·x + d = 0; water at level_m: (0, 1, 0, -level_m)
+  glm::vec3 bounds_min_m{0.0f};  // axis-aligned bounds of the surface (flat in y is fine)
   glm::vec3 bounds_max_m{0.0f};
-  float importance = 1.0f;        // grade multiplier, >= 0
+  float importance = 1.0f;  // grade multiplier, >= 0
 };
 
 struct Budget {
@@ -103,13 +103,13 @@ ScheduleOptions options_from(const ScheduleSettings& settings);
 struct SchedulerTuning {
   float coplanar_angle_deg = 1.0f;
   float coplanar_offset_m = 0.05f;
-  double distance_scale_m = 50.0;   // distance term is 0.5 at this distance
-  double staleness_scale_s = 1.0;   // staleness term saturates after this long
-  double motion_scale_m = 5.0;      // moving this far since the last capture saturates motion
-  double motion_scale_rad = 0.5;    // ... as does turning this far
-  double min_grade = 1e-3;          // least priority growth per visible frame
+  double distance_scale_m = 50.0;  // distance term is 0.5 at this distance
+  double staleness_scale_s = 1.0;  // staleness term saturates after this long
+  double motion_scale_m = 5.0;     // moving this far since the last capture saturates motion
+  double motion_scale_rad = 0.5;   // ... as does turning this far
+  double min_grade = 1e-3;         // least priority growth per visible frame
   double unmeasured_capture_ms = 1.0;
-  double cost_smoothing = 0.25;     // weight of a new measurement in the moving average
+  double cost_smoothing = 0.25;         // weight of a new measurement in the moving average
   double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made
 };
 
@@ -134,10 +134,10 @@ struct GroupPlan {
   glm::vec4 plane{0, 1, 0, 0};   // the plane of that surface, the one captures mirror in
   std::vector<int> surface_ids;  // ascending
   bool visible = false;
-  bool captured = false;         // captured this frame
+  bool captured = false;  // captured this frame
   double grade = 0.0;
-  double priority = 0.0;         // after this frame's growth and reset
-  double predicted_ms = 0.0;     // cost model's capture time
+  double priority = 0.0;      // after this frame's growth and reset
+  double predicted_ms = 0.0;  // cost model's capture time
   BlendState blend;
   bool operator==(const GroupPlan&) const = default;
 };

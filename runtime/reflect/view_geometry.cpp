@@ -14,7 +14,8 @@ glm::vec4 row(const glm::mat4& m, int i) {
 
 // The box's corner with bit k of `index` picking max (1) or min (0) on axis k.
 glm::vec3 corner(const Box& box, int index) {
-  return {(index & 1) != 0 ? box.max_m.x : box.min_m.x, (index & 2) != 0 ? box.max_m.y : box.min_m.y,
+  return {(index & 1) != 0 ? box.max_m.x : box.min_m.x,
+          (index & 2) != 0 ? box.max_m.y : box.min_m.y,
           (index & 4) != 0 ? box.max_m.z : box.min_m.z};
 }
 

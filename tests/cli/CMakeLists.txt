@@ -16,3 +16,7 @@ endif()
 add_test(NAME sim.cli_interface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim_cli.sh $<TARGET_FILE_DIR:tarn-sim>)
 set_tests_properties(sim.cli_interface PROPERTIES TIMEOUT 300)
+
+add_test(NAME schedule.cli_interface
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schedule_cli.sh $<TARGET_FILE_DIR:tarn-schedule>
+          ${PROJECT_SOURCE_DIR})

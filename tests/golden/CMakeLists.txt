@@ -27,3 +27,14 @@ add_test(NAME viewer.drop_makes_a_visible_ripple
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/drop_ripple.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.drop_makes_a_visible_ripple PROPERTIES TIMEOUT 300)
+
+# Golden scheduling traces of the sample levels (tarn-schedule, no GPU).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/traces.list trace_cases REGEX "^[^#]")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/traces.list)
+foreach(line IN LISTS trace_cases)
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(POP_FRONT words name)
+  add_test(NAME golden.trace.${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace.sh check $<TARGET_FILE_DIR:tarn-schedule>
+            ${PROJECT_SOURCE_DIR} ${GOLDEN_OUT} ${name} ${words})
+endforeach()

@@ -1,0 +1,33 @@
+#pragma once
+// tarn-schedule's command line (checks outside the project use it; keep it):
+//   tarn-schedule LEVEL --camera NAME --frames N [--dt S] [--captures K] [--budget-ms X]
+//                 [--policy P] [--no-interp] [--size WxH] --trace FILE.jsonl
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "level/level.h"
+
+namespace tarn::schedule {
+
+struct ScheduleToolOptions {
+  std::string level_path;
+  std::string camera;
+  int frames = 0;
+  double dt_s = 1.0 / 60.0;
+  // Overrides of the level's schedule settings.
+  std::optional<int> captures_per_frame;
+  std::optional<double> budget_ms;
+  std::optional<SchedulePolicy> policy;
+  bool no_interp = false;
+  int width = 1280, height = 720;  // the view the trace is planned for (aspect, capture size)
+  std::string trace_file;
+  bool help = false;
+};
+
+Result<ScheduleToolOptions> parse_schedule_options(const std::vector<std::string>& args);
+std::string schedule_usage();
+
+}  // namespace tarn::schedule

@@ -1,0 +1,84 @@
+#include "schedule/schedule_run.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "level/atomic_file.h"
+#include "level/framing.h"
+#include "level/level_io.h"
+#include "reflect/level_surfaces.h"
+#include "reflect/trace.h"
+
+namespace tarn::schedule {
+
+namespace {
+
+int report(const Error& error) {
+  std::fprintf(stderr, "error: %s\n", error.message().c_str());
+  return 1;
+}
+
+}  // namespace
+
+int run_schedule(const ScheduleToolOptions& o) {
+  auto loaded = load_level(o.level_path);
+  if (!loaded) return report(loaded.error());
+  const Level& level = loaded->level;
+  auto path = level.cameras.find(o.camera);
+  if (path == level.cameras.end()) {
+    std::string names;
+    for (const auto& [name, p] : level.cameras)
+      names += (names.empty() ? "" : ", ") + name;
+    return report(Error{level_json_path(o.level_path).string(), "--camera " + o.camera,
+                        "no camera path of that name (the level has: " +
+                            (names.empty() ? std::string("none") : names) + ")"});
+  }
+
+  reflect::ScheduleOptions options = reflect::options_from(level.schedule);
+  if (o.captures_per_frame) options.budget.captures_per_frame = *o.captures_per_frame;
+  if (o.budget_ms) options.budget.budget_ms = *o.budget_ms;
+  if (o.policy) options.policy = *o.policy;
+  if (o.no_interp) options.interpolate = false;
+
+  const std::vector<reflect::ReflectiveSurface> surfaces = reflect::reflective_surfaces(level);
+  // A group's capture is as large as the largest reflection.scale among the level's surfaces
+  // in it asks for; the cost model prices its pixels.
+  std::map<int, double> scale_of_surface;
+  for (const WaterSurface& s : level.water.surfaces)
+    scale_of_surface[s.id] = s.reflection.scale;
+  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+  const float far_m = far_plane_for(level.terrain);
+
+  reflect::ReflectionScheduler scheduler;
+  std::ostringstream trace;
+  for (int frame = 0; frame < o.frames; ++frame) {
+    const double t_s = frame * o.dt_s;
+    const CameraState camera = camera_on_path(path->second, t_s, aspect, far_m);
+    const reflect::CapturePlan plan = scheduler.plan(camera, surfaces, options, t_s);
+    trace << reflect::trace_line(frame, t_s, plan) << "\n";
+    for (const reflect::GroupPlan& group : plan.groups) {
+      if (!group.captured) continue;
+      double scale = 0.0;
+      for (int id : group.surface_ids)
+        scale = std::max(scale, scale_of_surface[id]);
+      const double megapixels = o.width * scale * o.height * scale / 1e6;
+      scheduler.report_capture_ms(group.id, kCaptureFixedMs + kCaptureMsPerMegapixel * megapixels);
+    }
+  }
+
+  const std::filesystem::path target(o.trace_file);
+  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    return report(Error{o.trace_file, "--trace", "the folder does not exist"});
+  }
+  FileTransaction transaction(folder, FileTransaction::Backups::kNone);
+  if (Status s = transaction.stage_bytes(target.filename().string(), trace.str()); !s)
+    return report(s.error());
+  if (Status s = transaction.commit(); !s) return report(s.error());
+  return 0;
+}
+
+}  // namespace tarn::schedule

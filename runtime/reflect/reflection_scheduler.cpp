@@ -1,0 +1,348 @@
+#include "reflect/reflection_scheduler.h"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "reflect/view_geometry.h"
+
+namespace tarn::reflect {
+
+namespace {
+
+constexpr int kIntervalHistory = 4;  // capture intervals averaged to predict the next one
+
+// What the scheduler remembers about a group from frame to frame.
+struct GroupState {
+  glm::vec4 plane{0.0f};
+  double priority = 0.0;
+  std::optional<Capture> a;
+  std::optional<Capture> b;
+  glm::vec3 eye_at_b_m{0.0f};  // camera when b was captured, for the motion term
+  glm::vec3 forward_at_b{0.0f};
+  std::array<double, kIntervalHistory> intervals_s{};  // ring of recent capture intervals
+  int interval_count = 0;
+  int next_interval = 0;
+
+  void record_capture(const CameraState& camera, glm::vec3 forward, double now_s) {
+    a = b;
+    b = Capture{now_s, camera.view_projection()};
+    if (a) {
+      intervals_s[static_cast<size_t>(next_interval)] = b->time_s - a->time_s;
+      next_interval = (next_interval + 1) % kIntervalHistory;
+      interval_count = std::min(interval_count + 1, kIntervalHistory);
+    }
+    eye_at_b_m = camera.position_m;
+    forward_at_b = forward;
+    priority = 0.0;
+  }
+
+  double mean_interval_s() const {
+    double sum = 0.0;
+    for (int i = 0; i < interval_count; ++i)
+      sum += intervals_s[static_cast<size_t>(i)];
+    return sum / interval_count;
+  }
+};
+
+// One group of this frame, while the plan is worked out.
+struct FrameGroup {
+  int id = 0;
+  glm::vec4 plane{0.0f};
+  std::vector<size_t> members;  // indices into the input surfaces, ascending surface id
+  bool visible = false;
+  double distance_m = 0.0;  // to the nearest visible surface
+  double grade = 0.0;
+  double predicted_ms = 0.0;
+  bool captured = false;
+  GroupState* state = nullptr;
+};
+
+glm::vec4 normalised_plane(const glm::vec4& plane) {
+  const float length = glm::length(glm::vec3(plane));
+  assert(length > 0.0f && "reflective surface plane needs a non-zero normal");
+  return plane / length;
+}
+
+glm::vec3 unit_or(glm::vec3 v, glm::vec3 fallback) {
+  const float length = glm::length(v);
+  return length > 0.0f ? v / length : fallback;
+}
+
+double clamp01(double x) {
+  return std::clamp(x, 0.0, 1.0);
+}
+
+// Takes groups in `order` while they fit the budget; see the header for the rules.
+std::vector<size_t> fit_budget(const std::vector<size_t>& order,
+                               const std::vector<FrameGroup>& groups, const Budget& budget) {
+  std::vector<size_t> chosen;
+  double spent_ms = 0.0;
+  for (size_t index : order) {
+    if (static_cast<int>(chosen.size()) >= budget.captures_per_frame) break;
+    const double cost_ms = groups[index].predicted_ms;
+    if (budget.budget_ms > 0.0 && !chosen.empty() && spent_ms + cost_ms > budget.budget_ms) break;
+    chosen.push_back(index);
+    spent_ms += cost_ms;
+  }
+  return chosen;
+}
+
+}  // namespace
+
+ScheduleOptions options_from(const ScheduleSettings& settings) {
+  ScheduleOptions options;
+  options.policy = settings.policy;
+  options.budget.captures_per_frame = settings.captures_per_frame;
+  options.budget.budget_ms = settings.budget_ms;
+  options.weights.distance = settings.weights.distance;
+  options.weights.angle = settings.weights.angle;
+  options.weights.area = settings.weights.area;
+  options.weights.staleness = settings.weights.staleness;
+  options.interpolate = settings.interpolate;
+  return options;
+}
+
+struct ReflectionScheduler::State {
+  SchedulerTuning tuning;
+  std::map<int, GroupState> groups;  // by group id
+  std::map<int, double> cost_ms;     // moving average of measured capture ms, by group id
+  std::optional<double> last_now_s;
+  std::optional<int> round_robin_last;  // group id round-robin captured last
+};
+
+ReflectionScheduler::ReflectionScheduler(SchedulerTuning tuning)
+    : state_(std::make_unique<State>()) {
+  state_->tuning = tuning;
+}
+
+ReflectionScheduler::~ReflectionScheduler() = default;
+ReflectionScheduler::ReflectionScheduler(ReflectionScheduler&&) noexcept = default;
+ReflectionScheduler& ReflectionScheduler::operator=(ReflectionScheduler&&) noexcept = default;
+
+void ReflectionScheduler::report_capture_ms(int group, double ms) {
+  if (!std::isfinite(ms) || ms < 0.0) return;
+  auto [it, inserted] = state_->cost_ms.try_emplace(group, ms);
+  if (!inserted) it->second += state_->tuning.cost_smoothing * (ms - it->second);
+}
+
+CapturePlan ReflectionScheduler::plan(const CameraState& camera,
+                                      std::span<const ReflectiveSurface> surfaces,
+                                      const ScheduleOptions& options, double now_s) {
+  State& s = *state_;
+  const SchedulerTuning& tuning = s.tuning;
+  assert(options.budget.captures_per_frame >= 0);
+
+  double frame_s = tuning.default_frame_s;
+  if (s.last_now_s && now_s > *s.last_now_s) frame_s = now_s - *s.last_now_s;
+  s.last_now_s = now_s;
+
+  // Coplanar groups, built in surface id order so the result does not depend on input order.
+  std::vector<glm::vec4> planes(surfaces.size());
+  std::vector<size_t> by_id(surfaces.size());
+  for (size_t i = 0; i < surfaces.size(); ++i)
+    planes[i] = normalised_plane(surfaces[i].plane);
+  std::iota(by_id.begin(), by_id.end(), size_t{0});
+  std::sort(by_id.begin(), by_id.end(),
+            [&](size_t x, size_t y) { return surfaces[x].id < surfaces[y].id; });
+  std::vector<FrameGroup> groups;
+  std::vector<size_t> group_of(surfaces.size());
+  for (size_t k = 0; k < by_id.size(); ++k) {
+    const size_t i = by_id[k];
+    assert((k == 0 || surfaces[by_id[k - 1]].id != surfaces[i].id) && "surface ids must be unique");
+    auto joins = [&](const FrameGroup& g) {
+      return planes_agree(g.plane, planes[i], tuning.coplanar_angle_deg, tuning.coplanar_offset_m);
+    };
+    auto found = std::find_if(groups.begin(), groups.end(), joins);
+    if (found == groups.end()) {
+      FrameGroup g;
+      g.id = surfaces[i].id;
+      g.plane = planes[i];
+      groups.push_back(std::move(g));
+      found = groups.end() - 1;
+    }
+    found->members.push_back(i);
+    group_of[i] = static_cast<size_t>(found - groups.begin());
+  }
+
+  // Carry state over by group id; a group whose plane has moved starts afresh (its captures
+  // mirror the old plane), and groups no longer present are forgotten.
+  std::map<int, GroupState> kept;
+  for (FrameGroup& g : groups) {
+    auto old = s.groups.find(g.id);
+    GroupState state;
+    if (old != s.groups.end() && planes_agree(old->second.plane, g.plane, tuning.coplanar_angle_deg,
+                                              tuning.coplanar_offset_m)) {
+      state = old->second;
+    }
+    state.plane = g.plane;
+    kept[g.id] = state;
+  }
+  s.groups = std::move(kept);
+  for (FrameGroup& g : groups)
+    g.state = &s.groups.at(g.id);
+
+  // Visibility and grades.
+  const glm::mat4 view_projection = camera.view_projection();
+  const std::array<glm::vec4, 6> frustum = frustum_planes(view_projection);
+  const glm::vec3 eye = camera.position_m;
+  const glm::vec3 forward = unit_or(camera.forward, glm::vec3(0.0f, 0.0f, -1.0f));
+  std::vector<bool> surface_visible(surfaces.size(), false);
+  const GradeWeights& weights = options.weights;
+  int visible_groups = 0;
+  for (FrameGroup& g : groups) {
+    double nearest_m = 0.0;
+    double best_angle = 0.0;
+    double area = 0.0;
+    double importance = 0.0;
+    for (size_t i : g.members) {
+      const ReflectiveSurface& surface = surfaces[i];
+      const Box box{glm::min(surface.bounds_min_m, surface.bounds_max_m),
+                    glm::max(surface.bounds_min_m, surface.bounds_max_m)};
+      if (height_above_plane_m(planes[i], eye) <= 0.0f) continue;
+      if (!box_intersects_frustum(frustum, box)) continue;
+      surface_visible[i] = true;
+      const double r_m = distance_to_box_m(eye, box);
+      const glm::vec3 to_centre = 0.5f * (box.min_m + box.max_m) - eye;
+      const float to_centre_m = glm::length(to_centre);
+      const double cos_theta = to_centre_m > 0.0f
+                                   ? std::abs(glm::dot(glm::vec3(planes[i]), to_centre)) /
+                                         static_cast<double>(to_centre_m)
+                                   : 1.0;
+      nearest_m = g.visible ? std::min(nearest_m, r_m) : r_m;
+      best_angle = std::max(best_angle, clamp01(1.0 - cos_theta));
+      area += static_cast<double>(screen_fraction(view_projection, box));
+      importance = std::max(importance, static_cast<double>(surface.importance));
+      g.visible = true;
+    }
+    auto cost = s.cost_ms.find(g.id);
+    g.predicted_ms = cost != s.cost_ms.end() ? cost->second : tuning.unmeasured_capture_ms;
+    if (!g.visible) continue;
+    ++visible_groups;
+    g.distance_m = nearest_m;
+
+    const GroupState& state = *g.state;
+    double staleness = 1.0;
+    double motion = 1.0;
+    if (state.b) {
+      staleness = clamp01((now_s - state.b->time_s) / tuning.staleness_scale_s);
+      const double moved_m = glm::length(eye - state.eye_at_b_m);
+      const double turned_rad = std::acos(
+          std::clamp(static_cast<double>(glm::dot(forward, state.forward_at_b)), -1.0, 1.0));
+      motion = clamp01(moved_m / tuning.motion_scale_m + turned_rad / tuning.motion_scale_rad);
+    }
+    const double distance = 1.0 / (1.0 + nearest_m / tuning.distance_scale_m);
+    const double sum = weights.distance * distance + weights.angle * best_angle +
+                       weights.area * std::min(1.0, area) + weights.staleness * staleness +
+                       weights.motion * motion;
+    g.grade = importance * sum;
+    g.state->priority += std::max(g.grade, tuning.min_grade);
+  }
+
+  // Selection.
+  std::vector<size_t> visible;  // indices into groups, ascending id
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    if (groups[gi].visible) visible.push_back(gi);
+  }
+  std::vector<size_t> chosen;
+  switch (options.policy) {
+    case SchedulePolicy::kEveryFrame:
+      chosen = visible;
+      break;
+    case SchedulePolicy::kGraded: {
+      std::vector<size_t> order = visible;
+      std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        return groups[x].state->priority > groups[y].state->priority;
+      });
+      chosen = fit_budget(order, groups, options.budget);
+      break;
+    }
+    case SchedulePolicy::kNearest: {
+      std::vector<size_t> order = visible;
+      std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        return groups[x].distance_m < groups[y].distance_m;
+      });
+      chosen = fit_budget(order, groups, options.budget);
+      break;
+    }
+    case SchedulePolicy::kRoundRobin: {
+      auto start = visible.begin();
+      if (s.round_robin_last) {
+        start = std::find_if(visible.begin(), visible.end(),
+                             [&](size_t gi) { return groups[gi].id > *s.round_robin_last; });
+      }
+      std::vector<size_t> order(start, visible.end());
+      order.insert(order.end(), visible.begin(), start);
+      chosen = fit_budget(order, groups, options.budget);
+      if (!chosen.empty()) s.round_robin_last = groups[chosen.back()].id;
+      break;
+    }
+  }
+
+  CapturePlan plan;
+  for (size_t gi : chosen) {
+    FrameGroup& g = groups[gi];
+    g.captured = true;
+    g.state->record_capture(camera, forward, now_s);
+    plan.captured_groups.push_back(g.id);
+    plan.predicted_ms += g.predicted_ms;
+  }
+
+  // Blend states, after this frame's captures.
+  int per_frame = options.policy == SchedulePolicy::kEveryFrame
+                      ? visible_groups
+                      : std::min(options.budget.captures_per_frame, visible_groups);
+  per_frame = std::max(per_frame, 1);
+  const double default_interval_s = frame_s * std::max(visible_groups, 1) / per_frame;
+  std::vector<BlendState> blends(groups.size());
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const GroupState& state = *groups[gi].state;
+    BlendState& blend = blends[gi];
+    blend.a = state.a;
+    blend.b = state.b;
+    blend.interval_s = state.interval_count > 0 ? state.mean_interval_s() : default_interval_s;
+    if (!state.b) {
+      blend.w = 0.0;
+    } else if (!options.interpolate) {
+      blend.w = 1.0;
+    } else {
+      blend.w =
+          blend.interval_s > 0.0 ? clamp01((now_s - state.b->time_s) / blend.interval_s) : 1.0;
+    }
+  }
+
+  plan.groups.reserve(groups.size());
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    const FrameGroup& g = groups[gi];
+    GroupPlan out;
+    out.id = g.id;
+    out.plane = g.plane;
+    for (size_t i : g.members)
+      out.surface_ids.push_back(surfaces[i].id);
+    out.visible = g.visible;
+    out.captured = g.captured;
+    out.grade = g.grade;
+    out.priority = g.state->priority;
+    out.predicted_ms = g.predicted_ms;
+    out.blend = blends[gi];
+    plan.groups.push_back(std::move(out));
+  }
+  plan.surfaces.reserve(surfaces.size());
+  for (size_t i = 0; i < surfaces.size(); ++i) {
+    const GroupPlan& g = plan.groups[group_of[i]];
+    SurfacePlan out;
+    out.id = surfaces[i].id;
+    out.group = g.id;
+    out.visible = surface_visible[i];
+    out.grade = g.grade;
+    out.priority = g.priority;
+    out.blend = g.blend;
+    plan.surfaces.push_back(std::move(out));
+  }
+  return plan;
+}
+
+}  // namespace tarn::reflect

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -22,9 +23,12 @@ Error io_error(const fs::path& path, const std::string& what, int err) {
 // A temporary name beside `name` that keeps its extension, so image writers that pick the
 // format from the extension still work: "water.png" -> ".water.tmp-1234.png".
 fs::path temp_path_for(const fs::path& folder, const std::string& name) {
+  // pid and a per-process counter: two saves in one process never share a temporary name.
+  static std::atomic<unsigned> counter{0};
   const fs::path target = folder / name;
-  return target.parent_path() / ("." + target.stem().string() + ".tmp-" +
-                                 std::to_string(::getpid()) + target.extension().string());
+  return target.parent_path() /
+         ("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+          std::to_string(counter++) + target.extension().string());
 }
 
 }  // namespace

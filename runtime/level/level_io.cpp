@@ -347,6 +347,18 @@ void validate_fields(const Level& level, const Validator& v) {
     v.fail("terrain.height_m", "the maximum must be above the minimum");
 
   v.relative_path(level.water.mask_file, "water.mask");
+  // Each file of the folder is written once per save: two fields naming the same file would
+  // overwrite one with the other.
+  auto same_file = [](const std::string& a, const std::string& b) {
+    return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
+  };
+  if (same_file(t.heightmap_file, "level.json"))
+    v.fail("terrain.heightmap", "must not be level.json");
+  if (same_file(level.water.mask_file, "level.json"))
+    v.fail("water.mask", "must not be level.json");
+  if (same_file(t.heightmap_file, level.water.mask_file)) {
+    v.fail("water.mask", "must be a different file from terrain.heightmap");
+  }
   std::map<int, size_t> seen;
   for (size_t i = 0; i < level.water.surfaces.size(); ++i) {
     const WaterSurface& s = level.water.surfaces[i];

@@ -91,6 +91,11 @@ void WaterSimulation::step(double dt_s) {
 bool WaterSimulation::is_free_at(size_t index, glm::vec2 point_m) const {
   const sim::HeightField& f = state_->domains[index].field;
   const glm::vec2 g = (point_m - f.origin_m()) / f.params().cell_m;
+  // Range-check as floats first: a far-away point must not wrap round when cast to int.
+  if (!(g.x >= -0.5f && g.y >= -0.5f && g.x < static_cast<float>(f.width()) - 0.5f &&
+        g.y < static_cast<float>(f.height()) - 0.5f)) {
+    return false;
+  }
   const int i = static_cast<int>(std::lround(g.x));
   const int j = static_cast<int>(std::lround(g.y));
   return i >= 0 && j >= 0 && i < f.width() && j < f.height() && !f.is_pinned(i, j);

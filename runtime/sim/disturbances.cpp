@@ -107,7 +107,7 @@ void apply_footprint(HeightField& field, const Footprint& fp, float dt_s) {
   // Water the object sweeps through this step: the horizontal motion pushes it down inside,
   // a downward vertical motion too.
   std::vector<std::pair<size_t, float>> pushed;
-  std::vector<size_t> bow;
+  std::vector<size_t> bow, rim;
   float removed = 0.0f;
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
@@ -123,19 +123,24 @@ void apply_footprint(HeightField& field, const Footprint& fp, float dt_s) {
         const float dent = std::min(submerged, 0.5f * sweep * submerged / std::max(h, 1e-3f));
         pushed.emplace_back(k, dent);
         removed += dent;
-      } else if (speed > 1e-4f) {
-        // Just outside the rectangle, on the side it is moving towards: the bow.
-        const glm::vec2 rel = p - fp.centre_m;
+      } else {
+        // Just outside the rectangle: the rim, and the part of it the object moves towards,
+        // the bow.
         const glm::vec2 edge = glm::abs(q) - fp.half_size_m;
-        if (glm::dot(rel, ahead) > 0.0f && std::max(edge.x, edge.y) <= 1.5f * h) bow.push_back(k);
+        if (std::max(edge.x, edge.y) > 1.5f * h) continue;
+        rim.push_back(k);
+        if (speed > 1e-4f && glm::dot(p - fp.centre_m, ahead) > 0.0f) bow.push_back(k);
       }
     }
   }
+  // The pushed-away volume goes ahead of the object, or all round it when it only sinks (or
+  // its bow is shore); with nowhere to go, nothing is pushed, so volume is always conserved.
+  const std::vector<size_t>& raised = bow.empty() ? rim : bow;
+  if (raised.empty() || removed <= 0.0f) return;
   for (const auto& [k, dent] : pushed)
     u[k] -= dent;
-  if (bow.empty() || removed <= 0.0f) return;
-  const float raise = removed / static_cast<float>(bow.size());  // the volume goes ahead
-  for (size_t k : bow)
+  const float raise = removed / static_cast<float>(raised.size());
+  for (size_t k : raised)
     u[k] += raise;
 }
 

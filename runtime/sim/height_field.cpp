@@ -130,6 +130,7 @@ void HeightField::rebuild_runs() {
 }
 
 void HeightField::step(double dt_s, ThreadPool* pool) {
+  const FlushToZeroScope flush_to_zero;
   last_substeps_ = substeps_for(params_, dt_s);
   const auto sub_dt = static_cast<float>(dt_s / last_substeps_);
   for (int s = 0; s < last_substeps_; ++s)
@@ -137,6 +138,7 @@ void HeightField::step(double dt_s, ThreadPool* pool) {
 }
 
 void HeightField::step_many(double dt_s, int count, ThreadPool* pool) {
+  const FlushToZeroScope flush_to_zero;
   if (params_.model != Model::kWave) {
     for (int k = 0; k < count; ++k)
       step(dt_s, pool);
@@ -309,14 +311,22 @@ DropCells drop_cells(glm::vec2 origin_m, float cell_m, int width, int height, gl
   cells.radius_cells = std::max(radius_m / cell_m, 0.5f);
   const glm::vec2 g = cells.centre_cells;
   const float r = cells.radius_cells;
-  cells.i0 = std::max(0, static_cast<int>(std::floor(g.x - r)));
-  cells.i1 = std::min(width - 1, static_cast<int>(std::ceil(g.x + r)));
-  cells.j0 = std::max(0, static_cast<int>(std::floor(g.y - r)));
-  cells.j1 = std::min(height - 1, static_cast<int>(std::ceil(g.y + r)));
+  // Wholly off the grid (this also keeps huge coordinates from overflowing the int casts).
+  if (!(g.x + r >= 0.0f && g.y + r >= 0.0f && g.x - r <= static_cast<float>(width - 1) &&
+        g.y - r <= static_cast<float>(height - 1))) {
+    return cells;
+  }
+  // Clamped as floats, then cast: every value is inside the grid by then.
+  const auto last_i = static_cast<float>(width - 1), last_j = static_cast<float>(height - 1);
+  cells.i0 = static_cast<int>(std::max(0.0f, std::floor(g.x - r)));
+  cells.i1 = static_cast<int>(std::min(last_i, std::ceil(g.x + r)));
+  cells.j0 = static_cast<int>(std::max(0.0f, std::floor(g.y - r)));
+  cells.j1 = static_cast<int>(std::min(last_j, std::ceil(g.y + r)));
   return cells;
 }
 
 void HeightField::add_drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
+  if (!std::isfinite(point_m.x) || !std::isfinite(point_m.y) || !std::isfinite(radius_m)) return;
   const DropCells cells = drop_cells(origin_m_, params_.cell_m, width_, height_, point_m, radius_m);
   const glm::vec2 g = cells.centre_cells;
   const float r_cells = cells.radius_cells;

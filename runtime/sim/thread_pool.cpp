@@ -13,8 +13,20 @@ void enable_flush_to_zero() {
 #endif
 }
 
-ThreadPool::ThreadPool(int threads) {
+FlushToZeroScope::FlushToZeroScope() {
+#if defined(__SSE__)
+  saved_ = _mm_getcsr();
+#endif
   enable_flush_to_zero();
+}
+
+FlushToZeroScope::~FlushToZeroScope() {
+#if defined(__SSE__)
+  _mm_setcsr(saved_);
+#endif
+}
+
+ThreadPool::ThreadPool(int threads) {
   for (int w = 1; w < std::max(threads, 1); ++w)
     workers_.emplace_back([this, w] { worker_loop(w); });
 }

@@ -1,7 +1,8 @@
 #pragma once
 // A fixed set of worker threads that split a range of rows between them. Each worker sets
 // flush-to-zero and denormals-are-zero once: decaying waves would otherwise slow the step
-// down 1.3-1.7x as heights fade into denormal floats.
+// down 1.3-1.7x as heights fade into denormal floats. (The calling thread's share runs under
+// HeightField's FlushToZeroScope; the pool leaves the caller's mode alone.)
 
 #include <condition_variable>
 #include <functional>
@@ -41,5 +42,18 @@ class ThreadPool {
 
 // Sets FTZ/DAZ on the calling thread (x86 SSE control register; no-op elsewhere).
 void enable_flush_to_zero();
+
+// FTZ/DAZ on the calling thread for as long as it lives, then the previous mode again, so a
+// step gives the same result whatever the caller's thread was set to before.
+class FlushToZeroScope {
+ public:
+  FlushToZeroScope();
+  ~FlushToZeroScope();
+  FlushToZeroScope(const FlushToZeroScope&) = delete;
+  FlushToZeroScope& operator=(const FlushToZeroScope&) = delete;
+
+ private:
+  unsigned saved_ = 0;
+};
 
 }  // namespace tarn::sim

@@ -20,3 +20,6 @@ set_tests_properties(sim.cli_interface PROPERTIES TIMEOUT 300)
 add_test(NAME schedule.cli_interface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/schedule_cli.sh $<TARGET_FILE_DIR:tarn-schedule>
           ${PROJECT_SOURCE_DIR})
+
+add_test(NAME dependency_rule.pure_libraries_have_no_gl
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pure_libraries_have_no_gl.sh ${PROJECT_SOURCE_DIR})

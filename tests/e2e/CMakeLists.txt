@@ -2,4 +2,5 @@
 add_test(NAME e2e.viewer_controls
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_controls.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})
-set_tests_properties(e2e.viewer_controls PROPERTIES TIMEOUT 120)
+# Alone: a busy llvmpipe beside it makes frames slow and input timing loose.
+set_tests_properties(e2e.viewer_controls PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)

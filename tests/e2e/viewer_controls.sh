@@ -14,15 +14,13 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# A free display number, then a private X server on it.
-display_number=$((90 + RANDOM % 400))
-while [[ -e /tmp/.X11-unix/X$display_number || -e /tmp/.X$display_number-lock ]]; do
-  display_number=$((display_number + 1))
-done
-export DISPLAY=:$display_number
-Xvfb "$DISPLAY" -screen 0 1024x768x24 -nolisten tcp >/dev/null 2>&1 &
+# A private X server on a display number it picks itself (-displayfd), so parallel tests
+# never share one.
+Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$scratch/display" >/dev/null 2>&1 &
 xvfb_pid=$!
-for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+for _ in $(seq 100); do [[ -s "$scratch/display" ]] && break; sleep 0.05; done
+kill -0 "$xvfb_pid" 2>/dev/null && [[ -s "$scratch/display" ]] || { echo "Xvfb did not start" >&2; exit 1; }
+export DISPLAY=:$(head -n 1 "$scratch/display")
 
 cd "$scratch"
 "$bin/tarn-viewer" "$src/levels/twin-lakes" --size 960x540 >"$scratch/stdout" 2>"$scratch/stderr" &
@@ -74,24 +72,32 @@ grep -q '^ripple at (.*) m on Lower lake$' "$scratch/stdout" ||
 frame_wait
 shot start
 
+# Frames can take a while on llvmpipe: the button stays down across several of them, and
+# the result is polled for rather than expected after a fixed wait.
 xdotool mousemove --window "$window" 480 320 mousedown 1
-for x in 520 560 600 640 680; do xdotool mousemove --window "$window" "$x" 320; sleep 0.05; done
-xdotool mouseup 1
 frame_wait
-shot orbited
-differs start orbited || { echo "a left drag did not move the orbit camera" >&2; exit 1; }
+for x in 520 560 600 640 680; do xdotool mousemove --window "$window" "$x" 320; sleep 0.1; done
+frame_wait
+xdotool mouseup 1
+eventually() {  # eventually BEFORE AFTER: poll screenshots AFTER until they differ from BEFORE
+  for _ in $(seq 20); do
+    frame_wait
+    shot "$2"
+    differs "$1" "$2" && return 0
+  done
+  return 1
+}
+eventually start orbited || { echo "a left drag did not move the orbit camera" >&2; exit 1; }
 
 xdotool key --window "$window" Tab
 frame_wait
 xdotool keydown --window "$window" w
 sleep 0.8
 xdotool keyup --window "$window" w
-frame_wait
-shot flown
-differs orbited flown || { echo "Tab then W did not move the fly camera" >&2; exit 1; }
+eventually orbited flown || { echo "Tab then W did not move the fly camera" >&2; exit 1; }
 
 xdotool key --window "$window" F12
-frame_wait
+for _ in $(seq 50); do [[ -s "$scratch/tarn-screenshot-1.png" ]] && break; sleep 0.1; done
 test -s "$scratch/tarn-screenshot-1.png" || { echo "F12 wrote no screenshot" >&2; exit 1; }
 
 xdotool key --window "$window" Escape
@@ -104,4 +110,4 @@ rc=0
 wait "$viewer_pid" || rc=$?
 viewer_pid=
 [[ $rc -eq 0 ]] || { echo "viewer exited with $rc after Esc" >&2; cat "$scratch/stderr" >&2; exit 1; }
-echo "clicks make ripples ($changed pixels); orbit drag, Tab + W fly, F12 and Esc work"
+echo "clicks drop ripples ($changed pixels changed); orbit drag, Tab + W fly, F12 and Esc work"

@@ -262,6 +262,13 @@ TEST_F(LevelValidation, CameraKeysOutOfOrder) {
   expect_refused("level.json", "cameras.overview.keys[1].t", "increase strictly");
 }
 
+TEST_F(LevelValidation, HeightmapAndMaskMustBeDifferentFiles) {
+  json j = read_json();
+  j["water"]["mask"] = "./terrain.png";
+  write_json(j);
+  expect_refused("level.json", "water.mask", "different file from terrain.heightmap");
+}
+
 TEST_F(LevelValidation, PathEscapingTheLevelFolder) {
   json j = read_json();
   j["water"]["mask"] = "../elsewhere/water.png";

@@ -188,16 +188,18 @@ TEST(WaveModel, SubStepsWhenTheStepIsTooLong) {
 }
 
 TEST(WaveModel, ThreadsGiveTheSameResultBitForBit) {
+  // The field without a pool steps first, before any pool exists, so a pool that changed the
+  // calling thread's float mode (flush-to-zero) would show up as a difference.
   HeightField alone = make_field(200, 150, wave()), shared = make_field(200, 150, wave());
-  ThreadPool pool(3);
   for (HeightField* f : {&alone, &shared}) {
     f->add_drop({100.0f, 80.0f}, 9.0f, 0.7f);
     f->add_drop({300.0f, 200.0f}, 5.0f, -0.4f);
   }
-  for (int k = 0; k < 200; ++k) {
+  for (int k = 0; k < 200; ++k)
     alone.step(0.016);
+  ThreadPool pool(3);
+  for (int k = 0; k < 200; ++k)
     shared.step(0.016, &pool);
-  }
   for (size_t k = 0; k < alone.heights().size(); ++k) {
     ASSERT_EQ(alone.heights()[k], shared.heights()[k]) << k;
   }
@@ -399,6 +401,22 @@ TEST(Disturbances, AFastMovingPointLeavesAVShapedWake) {
   EXPECT_GT(energy_near({20.0f, 4.5f}), 1e-3f);  // inside the V
   EXPECT_EQ(energy_near({20.0f, 12.0f}), 0.0f);  // well outside it
   EXPECT_EQ(energy_near({45.0f, 0.0f}), 0.0f);   // ahead of the point
+}
+
+TEST(Disturbances, ASinkingFootprintPushesWaterOutAllRoundAndKeepsVolume) {
+  HeightField field = make_field(64, 64, wave());
+  Footprint crate;
+  crate.centre_m = {64.0f, 64.0f};
+  crate.half_size_m = {2.0f, 2.0f};
+  crate.velocity_m_s = {0.0f, -1.0f, 0.0f};  // only sinking
+  apply_footprint(field, crate, 0.1f);
+  double volume = 0.0;
+  for (float v : field.heights())
+    volume += v;
+  EXPECT_NEAR(volume, 0.0, 1e-4);
+  EXPECT_LT(field.height_at({64.0f, 64.0f}), 0.0f);
+  EXPECT_GT(field.height_at({68.0f, 64.0f}), 0.0f);
+  EXPECT_GT(field.height_at({64.0f, 60.0f}), 0.0f);
 }
 
 TEST(Disturbances, AMovingFootprintPushesWaterDownInsideAndUpAhead) {

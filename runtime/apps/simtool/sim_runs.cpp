@@ -142,7 +142,6 @@ double plain_seconds_per_step(const sim::SimParams& params, int size) {
 }  // namespace
 
 int run_to_exr(const SimOptions& o) {
-  sim::enable_flush_to_zero();
   auto field = initial_field(o, o.size);
   if (!field) return report(field.error());
   std::unique_ptr<gl::HeadlessContext> context;
@@ -157,7 +156,6 @@ int run_to_exr(const SimOptions& o) {
 }
 
 int run_bench(const SimOptions& o) {
-  sim::enable_flush_to_zero();
   std::vector<Backend> backends;
   if (o.backend == Backend::kCpu || o.backend == Backend::kAll) backends.push_back(Backend::kCpu);
   if (o.backend == Backend::kGpu || o.backend == Backend::kAll) backends.push_back(Backend::kGpu);

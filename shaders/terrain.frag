@@ -29,5 +29,5 @@ void main() {
 
   float sun = max(dot(n, u_sun_dir), 0.0);
   vec3 lit = albedo * (kSunColor * sun * 1.1 + ambient_light(n) * 0.45);
-  o_color = vec4(to_display(apply_haze(lit, v_world_pos)), 1.0);
+  o_color = vec4(apply_haze(lit, v_world_pos), 1.0);  // linear HDR
 }

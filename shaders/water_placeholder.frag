@@ -34,5 +34,5 @@ void main() {
   vec3 body = u_fog_color * (kSunColor * max(dot(n, u_sun_dir), 0.0) * 0.6 + ambient_light(n) * 0.5);
   vec3 specular = kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 800.0) * 1.5;
   vec3 color = mix(body, reflected, fresnel) + specular;
-  o_color = vec4(to_display(apply_haze(color, v_world_pos)), mix(0.82, 1.0, fresnel));
+  o_color = vec4(apply_haze(color, v_world_pos), mix(0.82, 1.0, fresnel));  // linear HDR
 }

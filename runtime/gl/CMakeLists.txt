@@ -3,6 +3,7 @@ set(TARN_SHADER_FILES
   sky.frag
   sky.vert
   terrain.frag
+  tone_map.frag
   terrain.vert
   water_placeholder.frag
   water_placeholder.vert

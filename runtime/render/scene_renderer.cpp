@@ -11,12 +11,17 @@ Result<SceneRenderer> SceneRenderer::create(const Level& level, const SceneOptio
   if (!water_sim) return water_sim.error();
   auto water = WaterPlaceholderRenderer::create(level, *water_sim);
   if (!water) return water.error();
+  auto tone_mapper = ToneMapper::create();
+  if (!tone_mapper) return tone_mapper.error();
   return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*water_sim),
-                       std::move(*water));
+                       std::move(*water), std::move(*tone_mapper));
 }
 
 void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& target) {
-  target.bind();
+  if (!hdr_ || hdr_->width() != target.width() || hdr_->height() != target.height()) {
+    hdr_ = std::make_unique<gl::RenderTarget>(target.width(), target.height(), GL_RGBA16F);
+  }
+  hdr_->bind();
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -30,6 +35,7 @@ void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& targ
   glDisable(GL_CULL_FACE);  // water is seen from above and below
   water_.draw(frame.camera, lighting_, water_sim_);
   glDisable(GL_DEPTH_TEST);
+  tone_mapper_.draw(*hdr_, target, lighting_.exposure);
 }
 
 }  // namespace tarn::render

@@ -3,12 +3,15 @@
 // simulation, which this object owns and steps when told to. Takes the camera, time and
 // step sizes as values and decides nothing about which camera or when.
 
+#include <memory>
+
 #include "core/camera.h"
 #include "gl/render_target.h"
 #include "level/level.h"
 #include "render/scene_lighting.h"
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
+#include "render/tone_mapper.h"
 #include "render/water_placeholder_renderer.h"
 #include "render/water_simulation.h"
 
@@ -38,22 +41,27 @@ class SceneRenderer {
   WaterSimulation& water() { return water_sim_; }
   const WaterSimulation& water() const { return water_sim_; }
 
-  // Not const: CPU-simulated heights that changed are uploaded as the water is drawn.
+  // Renders into an RGBA16F target of target's size, then tone-maps into target. Not const:
+  // CPU-simulated heights that changed are uploaded as the water is drawn.
   void render(const FrameInput& frame, const gl::RenderTarget& target);
   const SceneLighting& lighting() const { return lighting_; }
+  void set_exposure(float exposure) { lighting_.exposure = exposure; }
 
  private:
   SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, WaterSimulation water_sim,
-                WaterPlaceholderRenderer water)
+                WaterPlaceholderRenderer water, ToneMapper tone_mapper)
       : sky_(std::move(sky)),
         terrain_(std::move(terrain)),
         water_sim_(std::move(water_sim)),
-        water_(std::move(water)) {}
+        water_(std::move(water)),
+        tone_mapper_(std::move(tone_mapper)) {}
   SceneLighting lighting_;
   SkyRenderer sky_;
   TerrainRenderer terrain_;
   WaterSimulation water_sim_;
   WaterPlaceholderRenderer water_;
+  ToneMapper tone_mapper_;
+  std::unique_ptr<gl::RenderTarget> hdr_;  // the scene in linear light, sized to the output
 };
 
 }  // namespace tarn::render

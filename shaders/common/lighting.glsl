@@ -30,9 +30,3 @@ vec3 apply_haze(vec3 color, vec3 world_pos) {
   float haze = 1.0 - exp(-distance_m * u_haze_per_m);
   return mix(color, sky_color(normalize(vec3(to_point.x, max(to_point.y, 0.0), to_point.z))), haze);
 }
-
-// Until the HDR pipeline lands: a gentle curve and display gamma.
-vec3 to_display(vec3 linear) {
-  vec3 mapped = linear / (1.0 + 0.15 * linear);
-  return pow(clamp(mapped, 0.0, 1.0), vec3(1.0 / 2.2));
-}

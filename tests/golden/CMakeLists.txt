@@ -38,3 +38,8 @@ foreach(line IN LISTS trace_cases)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace.sh check $<TARGET_FILE_DIR:tarn-schedule>
             ${PROJECT_SOURCE_DIR} ${GOLDEN_OUT} ${name} ${words})
 endforeach()
+
+# HDR rendering with a tone-mapping exposure.
+add_test(NAME viewer.exposure_scales_the_hdr_scene
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exposure.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})

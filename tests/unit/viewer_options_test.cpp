@@ -42,6 +42,7 @@ TEST(ViewerOptions, DropsAreRepeatable) {
   EXPECT_EQ(options->drops, (std::vector<DropPoint>{{120.0f, 88.5f}, {-3.0f, 4.0f}}));
   EXPECT_FALSE(options->gpu_water);
   EXPECT_TRUE(parse({"lvl", "--water-sim", "gpu"})->gpu_water);
+  EXPECT_FLOAT_EQ(parse({"lvl", "--exposure", "2.5"})->exposure, 2.5f);
 }
 
 TEST(ViewerOptions, HelpNeedsNoLevel) {
@@ -72,6 +73,7 @@ TEST(ViewerOptions, RefusesBadValues) {
   expect_refused({"a", "--turbo"}, "--turbo", "unknown option");
   expect_refused({"a", "--drop", "12"}, "--drop", "X,Z");
   expect_refused({"a", "--water-sim", "tpu"}, "--water-sim", "cpu or gpu");
+  expect_refused({"a", "--exposure", "0"}, "--exposure", "[0.01, 100]");
   expect_refused({"a", "--drop", "1,nan"}, "--drop", "X,Z");
 }
 

@@ -134,6 +134,7 @@ int Viewer::run_headless() {
   if (!context) return report(context.error());
   auto scene = render::SceneRenderer::create(level(), scene_options());
   if (!scene) return report(scene.error());
+  scene->set_exposure(options_.exposure);
   gl::RenderTarget target(options_.width, options_.height);
   const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
   const ViewState view = initial_view(aspect);
@@ -242,6 +243,7 @@ int Viewer::run_window() {
   GLFWwindow* handle = (*window)->handle();
   auto scene = render::SceneRenderer::create(level(), scene_options());
   if (!scene) return report(scene.error());
+  scene->set_exposure(options_.exposure);
 
   int fb_width = 0, fb_height = 0;
   (*window)->framebuffer_size(fb_width, fb_height);

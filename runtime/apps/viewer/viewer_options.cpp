@@ -17,6 +17,7 @@ std::string viewer_usage() {
   --screenshot FILE.png write the last frame to FILE.png
   --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
   --water-sim cpu|gpu   where the wave-model water steps (default cpu: repeatable bit for bit)
+  --exposure E          scales the HDR scene before tone mapping (default 1)
   --help                this text
 )";
 }
@@ -78,6 +79,11 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
         return fail(arg, "needs a world point X,Z in metres, like 120,88");
       }
       options.drops.push_back({*x, *z});
+    } else if (arg == "--exposure") {
+      auto v = value();
+      auto e = v ? parse_number<float>(*v) : std::nullopt;
+      if (!e || *e < 0.01f || *e > 100.0f) return fail(arg, "needs an exposure in [0.01, 100]");
+      options.exposure = *e;
     } else if (arg == "--water-sim") {
       auto v = value();
       if (!v || (*v != "cpu" && *v != "gpu")) return fail(arg, "must be cpu or gpu");

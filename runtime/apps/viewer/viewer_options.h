@@ -27,6 +27,7 @@ struct ViewerOptions {
   std::optional<std::string> screenshot_png;
   std::vector<DropPoint> drops;  // ripples dropped at frame 0 (--drop X,Z)
   bool gpu_water = false;        // --water-sim gpu: wave-model surfaces step on the GPU
+  float exposure = 1.0f;         // multiplies the HDR scene before tone mapping
   bool show_help = false;
 };
 

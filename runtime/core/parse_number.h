@@ -22,4 +22,18 @@ std::optional<T> parse_number(const std::string& text) {
   return value;
 }
 
+// "WxH" (like 1280x720) as width and height, each in [16, 8192] pixels.
+struct PixelSize {
+  int width = 0;
+  int height = 0;
+};
+inline std::optional<PixelSize> parse_pixel_size(const std::string& text) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  auto w = parse_number<int>(text.substr(0, x));
+  auto h = parse_number<int>(text.substr(x + 1));
+  if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192) return std::nullopt;
+  return PixelSize{*w, *h};
+}
+
 }  // namespace tarn

@@ -64,6 +64,7 @@ TEST(ViewerOptions, RefusesBadValues) {
   expect_refused({"a", "b"}, "b", "only one LEVEL");
   expect_refused({"a", "--size", "1280"}, "--size", "expected WxH");
   expect_refused({"a", "--size", "10x10"}, "--size", "between 16 and 8192");
+  expect_refused({"a", "--size", "640x"}, "--size", "expected WxH");
   expect_refused({"a", "--size"}, "--size", "needs a value");
   expect_refused({"a", "--frames", "0"}, "--frames", "at least 1");
   expect_refused({"a", "--frames", "2.5"}, "--frames", "whole number");

@@ -64,15 +64,10 @@ Result<ScheduleToolOptions> parse_schedule_options(const std::vector<std::string
     } else if (arg == "--no-interp") {
       o.no_interp = true;
     } else if (arg == "--size") {
-      const std::string v = value();
-      const size_t x = v.find('x');
-      auto w = x == std::string::npos ? std::nullopt : parse_number<int>(v.substr(0, x));
-      auto h = x == std::string::npos ? std::nullopt : parse_number<int>(v.substr(x + 1));
-      if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192) {
-        return fail(arg, "expected WxH like 1280x720, each side in [16, 8192]");
-      }
-      o.width = *w;
-      o.height = *h;
+      auto size = parse_pixel_size(value());
+      if (!size) return fail(arg, "expected WxH like 1280x720, each side in [16, 8192]");
+      o.width = size->width;
+      o.height = size->height;
     } else if (arg == "--trace") {
       o.trace_file = value();
       if (o.trace_file.empty()) return fail(arg, "needs a FILE.jsonl path");

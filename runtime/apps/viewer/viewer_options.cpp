@@ -40,15 +40,13 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
     } else if (arg == "--size") {
       auto v = value();
       if (!v) return fail(arg, "needs a value like 1280x720");
-      const size_t x = v->find('x');
-      auto w = x == std::string::npos ? std::nullopt : parse_number<int>(v->substr(0, x));
-      auto h = x == std::string::npos ? std::nullopt : parse_number<int>(v->substr(x + 1));
-      if (!w || !h) return fail(arg, "expected WxH like 1280x720, got '" + *v + "'");
-      if (*w < 16 || *h < 16 || *w > 8192 || *h > 8192) {
-        return fail(arg, "each side must be between 16 and 8192 pixels, got '" + *v + "'");
+      auto size = parse_pixel_size(*v);
+      if (!size) {
+        return fail(arg, "expected WxH like 1280x720, each side between 16 and 8192 pixels, got '" +
+                             *v + "'");
       }
-      options.width = *w;
-      options.height = *h;
+      options.width = size->width;
+      options.height = size->height;
     } else if (arg == "--camera") {
       auto v = value();
       if (!v || v->empty()) return fail(arg, "needs a camera path name");

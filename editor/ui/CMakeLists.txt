@@ -1,0 +1,1 @@
+# tarn-editor: the Dear ImGui level editor.

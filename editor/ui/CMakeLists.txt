@@ -1,1 +1,11 @@
 # tarn-editor: the Dear ImGui level editor.
+
+# The command line, parsed without GL so the unit tests can cover it.
+add_library(tarn_editor_options STATIC editor_options.cpp)
+target_include_directories(tarn_editor_options PUBLIC ${PROJECT_SOURCE_DIR}/editor)
+target_link_libraries(tarn_editor_options PUBLIC tarn_core PRIVATE tarn_warnings)
+
+add_executable(tarn_editor_ui_tests ${PROJECT_SOURCE_DIR}/tests/unit/editor_options_test.cpp)
+target_link_libraries(tarn_editor_ui_tests PRIVATE tarn_editor_options tarn_warnings GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(tarn_editor_ui_tests TEST_PREFIX "editor_ui." DISCOVERY_TIMEOUT 60)

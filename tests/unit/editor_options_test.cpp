@@ -1,0 +1,81 @@
+// tarn-editor's command line: the contract in DESIGN.md, and refusals that name the option.
+
+#include <gtest/gtest.h>
+
+#include "ui/editor_options.h"
+
+namespace tarn::editor {
+namespace {
+
+Result<EditorOptions> parse(std::vector<std::string> args) {
+  return parse_editor_options(args);
+}
+
+TEST(EditorOptions, NoArgumentsOpenNothingAt1280x720) {
+  auto options = parse({});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_TRUE(options->level_path.empty());
+  EXPECT_EQ(options->width, 1280);
+  EXPECT_EQ(options->height, 720);
+  EXPECT_DOUBLE_EQ(options->autosave_interval_s, 120.0);
+  EXPECT_TRUE(options->state_dir.empty());
+  EXPECT_FALSE(options->show_help);
+}
+
+TEST(EditorOptions, LevelAndEveryOption) {
+  auto options = parse(
+      {"levels/twin-lakes", "--size", "960x540", "--autosave", "30", "--state-dir", "/tmp/s"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_EQ(options->level_path, "levels/twin-lakes");
+  EXPECT_EQ(options->width, 960);
+  EXPECT_EQ(options->height, 540);
+  EXPECT_DOUBLE_EQ(options->autosave_interval_s, 30.0);
+  EXPECT_EQ(options->state_dir, "/tmp/s");
+}
+
+TEST(EditorOptions, OptionsMayComeBeforeTheLevel) {
+  auto options = parse({"--size", "640x480", "lvl/level.json"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_EQ(options->level_path, "lvl/level.json");
+  EXPECT_EQ(options->width, 640);
+}
+
+TEST(EditorOptions, AutosaveZeroTurnsItOff) {
+  auto options = parse({"--autosave", "0"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_DOUBLE_EQ(options->autosave_interval_s, 0.0);
+}
+
+TEST(EditorOptions, Help) {
+  auto options = parse({"--help"});
+  ASSERT_TRUE(options.ok());
+  EXPECT_TRUE(options->show_help);
+  EXPECT_NE(editor_usage().find("--size WxH"), std::string::npos);
+}
+
+// Each refusal names the option it is about.
+TEST(EditorOptions, BadInputIsRefusedNamingTheOption) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--size"}, "--size"},
+      {{"--size", "1280"}, "--size"},
+      {{"--size", "10x10"}, "--size"},
+      {{"--size", "1280x720x3"}, "--size"},
+      {{"--autosave"}, "--autosave"},
+      {{"--autosave", "-5"}, "--autosave"},
+      {{"--autosave", "0.5"}, "--autosave"},
+      {{"--autosave", "nan"}, "--autosave"},
+      {{"--autosave", "2m"}, "--autosave"},
+      {{"--state-dir"}, "--state-dir"},
+      {{"--frobnicate"}, "--frobnicate"},
+      {{"a", "b"}, "b"},
+  };
+  for (const auto& [args, option] : cases) {
+    auto options = parse(args);
+    ASSERT_FALSE(options.ok()) << "accepted: " << args.front();
+    EXPECT_EQ(options.error().place, option);
+    EXPECT_FALSE(options.error().reason.empty());
+  }
+}
+
+}  // namespace
+}  // namespace tarn::editor

@@ -38,6 +38,7 @@ endif()
 # The reflection scheduler: grading, priorities, budgets, coplanar groups and blend states.
 add_library(tarn_reflect STATIC
   reflect/level_surfaces.cpp
+  reflect/mirror.cpp
   reflect/reflection_scheduler.cpp
   reflect/trace.cpp
   reflect/view_geometry.cpp)

@@ -3,6 +3,7 @@ add_executable(tarn_unit_tests
   level_fixture.cpp
   level_io_test.cpp
   level_validation_test.cpp
+  mirror_test.cpp
   reflect_test.cpp
   schedule_options_test.cpp
   sim_options_test.cpp

@@ -1,0 +1,52 @@
+#pragma once
+// The round brush's geometry on the heightmap/mask grid, shared by the editor model, the UI
+// (to draw the brush outline) and the tests. Pure functions of plain values.
+//
+// Sample (i, j) of a W x H grid over a terrain of size (size_x, size_z) metres lies at world
+// x = i * size_x / (W - 1), z = j * size_z / (H - 1). A dab of radius r centred at c covers
+// sample s exactly when (s.x - c.x)^2 + (s.z - c.y)^2 <= r^2 (the glm::dvec2's .y is world z).
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "level/level.h"
+
+namespace tarn::editor {
+
+// A rectangle of mask samples, inclusive bounds; empty when max < min.
+struct SampleRect {
+  int min_i = 0, min_j = 0, max_i = -1, max_j = -1;
+  bool empty() const { return max_i < min_i || max_j < min_j; }
+  void add(int i, int j);
+  void add(const SampleRect& other);
+  bool operator==(const SampleRect&) const = default;
+};
+
+// Distance between neighbouring samples along x and z, metres.
+glm::dvec2 sample_spacing_m(const Terrain& terrain);
+// World (x, z) of sample (i, j), metres.
+glm::dvec2 sample_position_m(const Terrain& terrain, int i, int j);
+// Whether (x, z) lies on the terrain extent [0, size_x] x [0, size_z].
+bool on_terrain(const Terrain& terrain, glm::dvec2 point_m);
+// The sample nearest to (x, z), clamped to the grid.
+glm::ivec2 nearest_sample(const Terrain& terrain, glm::dvec2 point_m);
+
+// The samples a dab may cover (the brush's bounding box clipped to the grid); empty when the
+// dab lies wholly off the terrain.
+SampleRect dab_bounds(const Terrain& terrain, glm::dvec2 center_m, double radius_m);
+bool dab_covers(glm::dvec2 center_m, double radius_m, glm::dvec2 sample_m);
+
+// Dab centres along the segment from `from_m` (already dabbed, not included) to `to_m`
+// (included): ceil(length / max_spacing_m) evenly spaced points, so neighbouring dabs are at most
+// max_spacing_m apart. A zero-length segment gives none (the brush has not moved).
+std::vector<glm::dvec2> dab_points_between(glm::dvec2 from_m, glm::dvec2 to_m,
+                                           double max_spacing_m);
+
+// The spacing strokes use: radius / 2 (half the radius keeps a drag's edge smooth: the
+// scallops between dabs are under 7% of the radius deep).
+inline double stroke_dab_spacing_m(double radius_m) {
+  return radius_m * 0.5;
+}
+
+}  // namespace tarn::editor

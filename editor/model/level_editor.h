@@ -1,0 +1,158 @@
+#pragma once
+// Edit operations on a Level, every one an undoable step. Pure: no GL, no ImGui, no clocks,
+// no file IO (see document.h for files). The UI calls these on clicks and drags and redraws
+// from level(); change_count() and take_changed_mask_region() say what to re-upload.
+//
+// Mask edits (paint, erase, fill, delete surface) change the 16-bit water mask in place; their
+// undo step keeps only the tiles of kUndoTileSide x kUndoTileSide samples they changed, each
+// as its bytes before and after (so undo memory per step is 2 * 2 bytes * changed tile area).
+// Surface and schedule edits keep the surface list or the schedule before and after (small).
+//
+// Conventions (see also brush.h):
+// - World points are metres on the terrain plane: x along the heightmap's columns, z along its
+//   rows, sample (i, j) at (i * size_x / (width - 1), j * size_z / (height - 1)).
+// - Paint writes the selected surface's id into every sample the brush covers, whatever was
+//   there (painting one lake over another takes those samples over).
+// - Erase sets to 0 only the covered samples that hold the *selected* surface's id, so erasing
+//   the edge of one lake never eats a neighbouring one. (Select the other one to erase it.)
+// - Fill: from the sample nearest a terrain point, the 4-connected region of samples whose
+//   terrain height is strictly below the water level and which are dry or already hold the
+//   selected surface; samples of other surfaces are walls, so a fill never swallows another lake.
+// - A new edit after undo cuts the redo history.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "level/level.h"
+#include "model/brush.h"
+#include "model/undo_history.h"
+
+namespace tarn::editor {
+
+enum class BrushMode { kPaint, kErase };
+
+class LevelEditor {
+ public:
+  // Takes a validated level (load_level's, or new_level_from_heightmap's). Selects the first
+  // surface, if any.
+  explicit LevelEditor(Level level);
+
+  const Level& level() const { return level_; }
+
+  // --- Selection (not an undo step) ---
+  // The selected surface's id, 0 when there is none. Paint, erase and fill use it.
+  int selected_surface_id() const { return selected_id_; }
+  // Selects `id` if such a surface exists (returns false otherwise, selection unchanged);
+  // 0 selects nothing.
+  bool select_surface(int id);
+  const WaterSurface* selected_surface() const;
+
+  // --- Brush strokes: begin_stroke, stroke_to..., end_stroke is ONE undo step ---
+  // Starts a stroke with a round brush of `radius_m` metres (> 0). Nothing is painted yet.
+  // An unfinished stroke is ended first. With no surface selected the stroke paints nothing.
+  void begin_stroke(BrushMode mode, double radius_m);
+  // Moves the brush to world point `point_m` (x, z metres) and dabs there; the first call of a
+  // stroke dabs once, later calls also dab along the segment from the previous point with a
+  // spacing of at most radius/2, so fast drags leave no gaps. Changes the mask at once (the UI
+  // sees it in level()). Returns the samples changed by this call (empty if none).
+  SampleRect stroke_to(glm::dvec2 point_m);
+  // Commits the stroke as one undo step (only if it changed something). Returns true if a step
+  // was recorded.
+  bool end_stroke();
+  bool stroke_active() const { return stroke_.has_value(); }
+  // Puts the mask back as it was at begin_stroke and records nothing (e.g. Esc mid-drag).
+  void cancel_stroke();
+
+  // --- Fill and surfaces: each call is one undo step (none if nothing changed) ---
+  // Fills from the sample nearest `point_m` (see the rule above) with the selected surface.
+  // Returns the number of samples changed; 0 (and no step) when no surface is selected, the
+  // point lies off the terrain, or the terrain there is not below `water_level_m`.
+  size_t flood_fill(glm::dvec2 point_m, double water_level_m);
+
+  // Adds a surface at the terrain height under `point_m` (bilinear, metres) plus `offset_m`,
+  // with a fresh id (one more than the largest used, or the smallest free one after 65535) and
+  // the name "Water <id>"; selects it. Returns the id, or 0 if all 65535 ids are used.
+  int add_surface_at(glm::dvec2 point_m, double offset_m);
+  // Adds a surface at `level_m`, otherwise as above.
+  int add_surface(double level_m);
+  // Renames / removes / changes a surface; false (no step) if `id` does not exist or nothing
+  // changes. delete_surface also clears its samples in the mask (undo brings them back);
+  // if it was selected the first remaining surface is selected.
+  bool rename_surface(int id, const std::string& name);
+  bool delete_surface(int id);
+  bool set_surface_level(int id, double level_m, bool coalesce = false);
+  // Replaces every property of surface `id` except its id (name, level, fog, sim,
+  // reflection) with `settings`'; the id in `settings` is ignored.
+  //
+  // `coalesce`: while a slider is being dragged, pass true on every change after the first:
+  // consecutive coalescing edits of the same surface merge into one undo step (until another
+  // kind of edit, an undo, or mark_saved() comes between).
+  bool set_surface(int id, const WaterSurface& settings, bool coalesce = false);
+  bool set_fog(int id, const FogSettings& fog, bool coalesce = false);
+  bool set_sim(int id, const SimSettings& sim, bool coalesce = false);
+  bool set_reflection(int id, const ReflectionSettings& reflection, bool coalesce = false);
+  bool set_schedule(const ScheduleSettings& schedule, bool coalesce = false);
+  bool set_level_name(const std::string& name);
+
+  // --- Undo / redo ---
+  bool can_undo() const;
+  bool can_redo() const;
+  // Labels for menus ("Paint", "Fill", "Rename surface", ...); empty when there is none.
+  std::string undo_label() const;
+  std::string redo_label() const;
+  // An active stroke is ended first. Return false when there is nothing to undo / redo.
+  bool undo();
+  bool redo();
+  const UndoHistory& history() const { return history_; }
+
+  // --- Change tracking for the UI and the document ---
+  // Grows by one on every change to level() (edit, undo, redo, stroke dab).
+  uint64_t change_count() const { return change_count_; }
+  // The union of mask samples changed since the last call (for partial texture uploads), then
+  // forgets it. Empty when the mask did not change.
+  SampleRect take_changed_mask_region();
+  // Identifies the current state in the undo history: equal values mean the same level
+  // contents. The document stores it on save to tell whether the level is dirty.
+  uint64_t state_id() const;
+  // Ends coalescing, so the next slider edit starts a new step (call after saving).
+  void break_coalescing() { coalesce_open_ = false; }
+
+  // Bytes the whole undo history holds (tile bytes plus surface lists), for the status bar.
+  size_t undo_memory_bytes() const { return history_.memory_bytes(); }
+
+ private:
+  struct Stroke {
+    BrushMode mode = BrushMode::kPaint;
+    double radius_m = 1.0;
+    uint16_t id = 0;
+    std::optional<glm::dvec2> last_point_m;
+    TileSnapshot snapshot;  // tiles as they were before the stroke first touched them
+    SampleRect changed;
+  };
+
+  void record(EditStep step, bool coalesce, int coalesce_surface, int coalesce_kind);
+  void apply(const EditStep& step, bool forward);
+  void note_mask_change(const SampleRect& rect);
+  void fix_selection();
+  WaterSurface* find_surface(int id);
+  bool edit_surfaces(const std::string& label, std::vector<WaterSurface> after, bool coalesce,
+                     int coalesce_surface, int coalesce_kind);
+  SampleRect dab(const glm::dvec2& center_m);
+
+  Level level_;
+  int selected_id_ = 0;
+  std::optional<Stroke> stroke_;
+  UndoHistory history_;
+  uint64_t change_count_ = 0;
+  SampleRect changed_region_;
+  bool coalesce_open_ = false;
+  int coalesce_surface_ = 0;
+  int coalesce_kind_ = 0;
+};
+
+}  // namespace tarn::editor

@@ -1,0 +1,106 @@
+#pragma once
+// The undo history: a list of EditSteps with a cursor. Each step holds only what it changed:
+// the mask tiles it touched (bytes before and after, per kUndoTileSide-sample tile) and, for
+// surface or schedule edits, the small lists before and after. Applying a step backwards or
+// forwards copies those bytes back, so undo and redo restore the level exactly.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "level/level.h"
+#include "model/brush.h"
+
+namespace tarn::editor {
+
+// Side of an undo tile in samples: 64 x 64 x 2 bytes = 8 KiB per tile and side.
+inline constexpr int kUndoTileSide = 64;
+
+// One tile's samples before and after a step; tiles on the right and bottom edges of the mask
+// may be smaller than kUndoTileSide (width = min(64, mask width - tile_x * 64)).
+struct TileDelta {
+  int tile_x = 0;                // tile column: samples [tile_x * 64, tile_x * 64 + width)
+  int tile_y = 0;                // tile row
+  int width = 0;                 // samples
+  int height = 0;                // samples
+  std::vector<uint16_t> before;  // row-major width x height
+  std::vector<uint16_t> after;
+};
+
+struct MaskDelta {
+  std::vector<TileDelta> tiles;  // sorted by (tile_y, tile_x), each tile once
+  size_t memory_bytes() const;   // bytes of before + after
+  SampleRect samples() const;    // the samples the tiles span
+  bool empty() const { return tiles.empty(); }
+};
+
+// Copies of mask tiles as they were before an edit touched them, taken on first touch, so a
+// stroke of any length copies each tile at most once.
+class TileSnapshot {
+ public:
+  // Forgets all copies; `mask` gives the grid (tile counts).
+  void reset(const WaterMask& mask);
+  // Copies every tile overlapping `rect` that has no copy yet. Call before changing samples.
+  void touch(const WaterMask& mask, const SampleRect& rect);
+  // The touched tiles whose samples differ now, with their before and after bytes.
+  MaskDelta diff(const WaterMask& now) const;
+  // Writes every copied tile back into `mask`.
+  void restore(WaterMask& mask) const;
+  size_t touched_tile_count() const { return touched_.size(); }
+
+ private:
+  int tiles_x_ = 0;
+  int tiles_y_ = 0;
+  std::vector<int> slot_of_tile_;   // per tile: index into touched_, or -1
+  std::vector<TileDelta> touched_;  // `before` filled, `after` empty
+};
+
+// One undo step.
+struct EditStep {
+  std::string label;  // for menus: "Paint", "Erase", "Fill", "Rename surface", ...
+  MaskDelta mask;
+  std::optional<std::vector<WaterSurface>> surfaces_before, surfaces_after;
+  std::optional<ScheduleSettings> schedule_before, schedule_after;
+  std::optional<std::string> name_before, name_after;  // the level's name
+  uint64_t serial = 0;  // set by UndoHistory: unique per recorded (or merged) state
+  size_t memory_bytes() const;
+};
+
+class UndoHistory {
+ public:
+  // Records `step` after the cursor, dropping every step that could have been redone.
+  // Gives it a fresh serial. Oldest steps are dropped while memory_bytes() > the limit (the
+  // newest step always stays).
+  void push(EditStep step);
+  // Replaces the step just before the cursor (a coalesced slider edit) and gives it a fresh
+  // serial. Contract: can_undo().
+  void replace_top(EditStep step);
+  bool can_undo() const { return cursor_ > 0; }
+  bool can_redo() const { return cursor_ < steps_.size(); }
+  // The step undo() / redo() would apply; contract: can_undo() / can_redo().
+  const EditStep& undo_step() const { return steps_[cursor_ - 1]; }
+  const EditStep& redo_step() const { return steps_[cursor_]; }
+  // Move the cursor (the caller applies the step it got from undo_step/redo_step).
+  void step_back() { --cursor_; }
+  void step_forward() { ++cursor_; }
+
+  size_t size() const { return steps_.size(); }
+  size_t cursor() const { return cursor_; }
+  const std::vector<EditStep>& steps() const { return steps_; }
+  // The serial of the step before the cursor; 0 at the bottom (the level as opened).
+  uint64_t state_id() const { return cursor_ == 0 ? bottom_serial_ : steps_[cursor_ - 1].serial; }
+  size_t memory_bytes() const { return memory_bytes_; }
+  void set_memory_limit_bytes(size_t limit) { memory_limit_bytes_ = limit; }
+
+ private:
+  std::vector<EditStep> steps_;
+  size_t cursor_ = 0;
+  uint64_t next_serial_ = 1;
+  uint64_t bottom_serial_ = 0;  // changes when old steps are dropped off the bottom
+  size_t memory_bytes_ = 0;
+  size_t memory_limit_bytes_ = size_t{1} << 30;  // 1 GiB
+};
+
+}  // namespace tarn::editor

@@ -121,6 +121,26 @@ struct ScheduleSettings {
   bool operator==(const ScheduleSettings&) const = default;
 };
 
+// What the water shader does. Every effect can be switched off, for debugging and for golden
+// tests of each effect on its own (the viewer's keys 1-7 toggle them at run time).
+struct WaterEffects {
+  bool reflection = true;      // planar captures; off: the sky alone is reflected
+  bool refraction = true;      // the scene under the surface, bent by the normal
+  bool fresnel = true;         // Schlick; off: reflection and refraction mix evenly
+  bool fog = true;             // exp(-density * distance through water)
+  bool specular = true;        // the sun's highlight
+  bool detail_normals = true;  // the animated fBm normal layers
+  bool displacement = true;    // simulated heights raise the mesh and bend the normal
+  bool operator==(const WaterEffects&) const = default;
+};
+
+struct RenderSettings {
+  WaterEffects effects;
+  double fresnel_exponent = 5.0;  // Schlick's power; 5 is the physical fit
+  double distortion = 0.04;       // lookup offset per unit of normal tilt, in screen fractions
+  bool operator==(const RenderSettings&) const = default;
+};
+
 struct CameraKey {
   double t_s = 0.0;
   glm::dvec3 position_m{0.0};
@@ -142,6 +162,7 @@ struct Level {
   Water water;
   std::vector<Prop> props;
   ScheduleSettings schedule;
+  RenderSettings render;
   std::map<std::string, CameraPath> cameras;  // sorted by name, so saves are stable
   bool operator==(const Level&) const = default;
 };

@@ -217,6 +217,26 @@ ScheduleSettings parse_schedule(const json& j, const std::string& at, const std:
   return s;
 }
 
+RenderSettings parse_render(const json& j, const std::string& at, const std::string& file) {
+  ObjectReader r(j, at, file);
+  RenderSettings s;
+  if (r.has("effects")) {
+    ObjectReader e(r.required("effects"), r.place("effects"), file);
+    e.boolean("reflection", s.effects.reflection);
+    e.boolean("refraction", s.effects.refraction);
+    e.boolean("fresnel", s.effects.fresnel);
+    e.boolean("fog", s.effects.fog);
+    e.boolean("specular", s.effects.specular);
+    e.boolean("detail_normals", s.effects.detail_normals);
+    e.boolean("displacement", s.effects.displacement);
+    e.finish();
+  }
+  r.number("fresnel_exponent", s.fresnel_exponent);
+  r.number("distortion", s.distortion);
+  r.finish();
+  return s;
+}
+
 CameraPath parse_camera(const json& j, const std::string& at, const std::string& file) {
   ObjectReader r(j, at, file);
   CameraPath path;
@@ -274,6 +294,7 @@ Level parse_level(const json& root, const std::string& file) {
     }
   }
   if (r.has("schedule")) level.schedule = parse_schedule(r.required("schedule"), "schedule", file);
+  if (r.has("render")) level.render = parse_render(r.required("render"), "render", file);
   if (r.has("cameras")) {
     const json& cameras = r.required("cameras");
     if (!cameras.is_object()) r.fail("cameras", "must be an object of named camera paths");
@@ -401,6 +422,9 @@ void validate_fields(const Level& level, const Validator& v) {
   v.non_negative(s.weights.angle, "schedule.weights.angle");
   v.non_negative(s.weights.area, "schedule.weights.area");
   v.non_negative(s.weights.staleness, "schedule.weights.staleness");
+
+  v.in_range(level.render.fresnel_exponent, 0.5, 16.0, "render.fresnel_exponent");
+  v.in_range(level.render.distortion, 0.0, 0.25, "render.distortion");
 
   for (const auto& [name, path] : level.cameras) {
     const std::string at = "cameras." + name;
@@ -621,6 +645,21 @@ std::string level_to_json_text(const Level& level) {
                         {"area", s.weights.area},
                         {"staleness", s.weights.staleness}}},
                       {"interpolate", s.interpolate}};
+  // Written only when it differs from the defaults, so levels that never touch it stay as
+  // they were.
+  if (level.render != RenderSettings{}) {
+    const WaterEffects& e = level.render.effects;
+    root["render"] = {{"effects",
+                       {{"reflection", e.reflection},
+                        {"refraction", e.refraction},
+                        {"fresnel", e.fresnel},
+                        {"fog", e.fog},
+                        {"specular", e.specular},
+                        {"detail_normals", e.detail_normals},
+                        {"displacement", e.displacement}}},
+                      {"fresnel_exponent", level.render.fresnel_exponent},
+                      {"distortion", level.render.distortion}};
+  }
   ordered_json cameras = ordered_json::object();
   for (const auto& [name, path] : level.cameras) {
     ordered_json keys = ordered_json::array();

@@ -59,6 +59,22 @@ TEST(LevelIo, LoadSaveLoadRoundTripsAndSavingTwiceGivesIdenticalBytes) {
   EXPECT_EQ(read_text(a / "water.png"), mask_before);
 }
 
+TEST(LevelIo, RenderSettingsRoundTripAndDefaultsAreNotWritten) {
+  ScratchDir plain, tuned;
+  Level level = make_small_level();
+  ASSERT_TRUE(save_level(level, plain.path()).ok());
+  EXPECT_EQ(read_text(plain / "level.json").find("\"render\""), std::string::npos);
+  level.render.effects.fog = false;
+  level.render.effects.detail_normals = false;
+  level.render.fresnel_exponent = 3.5;
+  ASSERT_TRUE(save_level(level, tuned.path()).ok());
+  auto loaded = load_level(tuned.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level.render, level.render);
+  EXPECT_FALSE(loaded->level.render.effects.fog);
+  EXPECT_TRUE(loaded->level.render.effects.reflection);
+}
+
 TEST(LevelIo, SavedJsonKeepsDecimalValuesAsWritten) {
   Level level = make_small_level();
   level.water.surfaces[0].level_m = 42.1;

@@ -170,6 +170,20 @@ TEST_F(LevelValidation, UnknownEnumValue) {
   expect_refused("level.json", "schedule.policy", "graded, every-frame, round-robin, nearest");
 }
 
+TEST_F(LevelValidation, UnknownRenderEffectIsRefused) {
+  json j = read_json();
+  j["render"]["effects"]["bloom"] = true;
+  write_json(j);
+  expect_refused("level.json", "render.effects.bloom", "is not a known field");
+}
+
+TEST_F(LevelValidation, FresnelExponentOutOfRange) {
+  json j = read_json();
+  j["render"]["fresnel_exponent"] = 40.0;
+  write_json(j);
+  expect_refused("level.json", "render.fresnel_exponent", "must be in");
+}
+
 TEST_F(LevelValidation, MissingRequiredField) {
   json j = read_json();
   j["terrain"].erase("heightmap");

@@ -6,10 +6,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # OpenCV is installed; pkg-config gives the same library without that stray directory.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(GTest REQUIRED)
+# glTF assets are loaded by a pure library (tarn_assets), so the unit-test-only build needs it too.
+find_package(TinyGLTF REQUIRED)
 
 if(NOT TARN_UNIT_TESTS_ONLY)
   find_package(benchmark REQUIRED)
-  find_package(TinyGLTF REQUIRED)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
   pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
   pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

@@ -35,6 +35,10 @@ if(NOT TARN_SANITIZE)
   set_source_files_properties(sim/reference_step.cpp PROPERTIES COMPILE_OPTIONS "-O2;-march=x86-64;-mtune=generic")
 endif()
 
+# glTF 2.0 assets flattened into triangle lists, validated so malformed files fail cleanly.
+add_library(tarn_assets STATIC assets/gltf_asset.cpp)
+target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE tarn_warnings TinyGLTF::TinyGLTF)
+
 # The reflection scheduler: grading, priorities, budgets, coplanar groups and blend states.
 add_library(tarn_reflect STATIC
   reflect/level_surfaces.cpp

@@ -65,6 +65,8 @@ class LevelEditor {
   // was recorded.
   bool end_stroke();
   bool stroke_active() const { return stroke_.has_value(); }
+  // Whether the active stroke has changed any sample so far.
+  bool stroke_has_changes() const { return stroke_ && !stroke_->changed.empty(); }
   // Puts the mask back as it was at begin_stroke and records nothing (e.g. Esc mid-drag).
   void cancel_stroke();
 
@@ -140,6 +142,7 @@ class LevelEditor {
   void note_mask_change(const SampleRect& rect);
   void fix_selection();
   WaterSurface* find_surface(int id);
+  bool set_surface_kind(int id, const WaterSurface& settings, bool coalesce, int kind);
   bool edit_surfaces(const std::string& label, std::vector<WaterSurface> after, bool coalesce,
                      int coalesce_surface, int coalesce_kind);
   SampleRect dab(const glm::dvec2& center_m);

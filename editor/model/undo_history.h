@@ -36,6 +36,9 @@ struct MaskDelta {
   bool empty() const { return tiles.empty(); }
 };
 
+// Writes each tile's `after` (forward) or `before` bytes into `mask`.
+void apply_mask_delta(WaterMask& mask, const MaskDelta& delta, bool forward);
+
 // Copies of mask tiles as they were before an edit touched them, taken on first touch, so a
 // stroke of any length copies each tile at most once.
 class TileSnapshot {

@@ -1,0 +1,299 @@
+#include "model/document.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <system_error>
+
+#include <nlohmann/json.hpp>
+
+#include "level/atomic_file.h"
+#include "level/level_images.h"
+#include "level/level_io.h"
+
+namespace fs = std::filesystem;
+
+namespace tarn::editor {
+
+namespace {
+
+constexpr const char* kRecoveryFormat = "tarn-recovery";
+constexpr int kRecoveryVersion = 1;
+constexpr const char* kRecoveryFile = "recovery.json";
+
+fs::path normal_absolute(const fs::path& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec);
+  if (ec) absolute = path;
+  absolute = absolute.lexically_normal();
+  if (!absolute.has_filename() && absolute.has_parent_path() && absolute != absolute.root_path())
+    absolute = absolute.parent_path();
+  return absolute;
+}
+
+uint64_t fnv1a_64(const std::string& text) {
+  uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+std::string hex16(uint64_t value) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+  return buffer;
+}
+
+// Whether the recovery's level.json was written after the level's (or the level is gone).
+bool recovery_is_newer(const fs::path& recovery_folder, const fs::path& level_folder) {
+  std::error_code ec;
+  const auto recovered = fs::last_write_time(recovery_folder / "level.json", ec);
+  if (ec) return false;
+  if (level_folder.empty()) return true;
+  const auto level = fs::last_write_time(level_folder / "level.json", ec);
+  if (ec) return true;
+  return recovered > level;
+}
+
+// Reads <folder>/recovery.json; none when it is missing or not a recovery file.
+std::optional<RecoveryInfo> read_recovery(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_regular_file(folder / kRecoveryFile, ec) ||
+      !fs::is_regular_file(folder / "level.json", ec)) {
+    return std::nullopt;
+  }
+  auto text = read_file(folder / kRecoveryFile);
+  if (!text) return std::nullopt;
+  const nlohmann::json root = nlohmann::json::parse(*text, nullptr, false);
+  if (!root.is_object() || root.value("format", "") != kRecoveryFormat ||
+      !root.contains("level_folder") || !root["level_folder"].is_string()) {
+    return std::nullopt;
+  }
+  RecoveryInfo info;
+  info.recovery_folder = folder;
+  info.level_folder = root["level_folder"].get<std::string>();
+  info.newer_than_level = recovery_is_newer(folder, info.level_folder);
+  return info;
+}
+
+Status remove_recovery_folder(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::exists(folder, ec)) return Ok{};
+  // Only ever delete what autosave made: a folder holding recovery.json.
+  if (!fs::is_regular_file(folder / kRecoveryFile, ec))
+    return Error{folder.string(), "discard recovery", "is not a recovery folder"};
+  fs::remove_all(folder, ec);
+  if (ec) return Error{folder.string(), "discard recovery", ec.message()};
+  return Ok{};
+}
+
+std::string heightmap_name_for(const fs::path& image, SampleFormat format) {
+  std::string extension = image.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".png" || extension == ".exr" || extension == ".tif" || extension == ".tiff")
+    return "terrain" + extension;
+  return format == SampleFormat::kHalf || format == SampleFormat::kFloat ? "terrain.exr"
+                                                                         : "terrain.png";
+}
+
+}  // namespace
+
+fs::path default_recovery_root(const char* xdg_state_home, const char* home) {
+  if (xdg_state_home && *xdg_state_home && fs::path(xdg_state_home).is_absolute())
+    return fs::path(xdg_state_home) / "tarn" / "recovery";
+  if (home && *home && fs::path(home).is_absolute())
+    return fs::path(home) / ".local" / "state" / "tarn" / "recovery";
+  return {};
+}
+
+Result<Level> new_level_from_heightmap(const fs::path& image, const NewLevelOptions& options) {
+  const std::string shown = image.string();
+  auto heightmap = read_heightmap(image, shown);
+  if (!heightmap) return heightmap.error();
+  Level level;
+  level.name = options.name;
+  level.terrain.size_m = options.size_m;
+  level.terrain.height_m = options.height_m;
+  level.terrain.heightmap_file = heightmap_name_for(image, heightmap->format);
+  level.terrain.heightmap = std::move(*heightmap);
+  WaterMask& mask = level.water.mask;
+  mask.width = level.terrain.heightmap.width;
+  mask.height = level.terrain.heightmap.height;
+  mask.ids.assign(static_cast<size_t>(mask.width) * mask.height, 0);
+  if (Status valid = validate_level(level, shown); !valid) return valid.error();
+
+  std::vector<float> values = level.terrain.heightmap.values;
+  const size_t k = values.size() * 3 / 10;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  WaterSurface surface;
+  surface.id = 1;
+  surface.name = "Water 1";
+  surface.level_m = options.height_m.x + (options.height_m.y - options.height_m.x) * values[k];
+  level.water.surfaces.push_back(surface);
+  return level;
+}
+
+fs::path recovery_folder_for(const SessionConfig& config, const fs::path& level_folder) {
+  if (config.recovery_root.empty()) return {};
+  if (level_folder.empty()) return config.recovery_root / config.untitled_recovery_name;
+  const fs::path absolute = normal_absolute(level_folder);
+  return config.recovery_root /
+         (absolute.filename().string() + "-" + hex16(fnv1a_64(absolute.string())));
+}
+
+std::optional<RecoveryInfo> find_recovery(const SessionConfig& config,
+                                          const fs::path& level_folder) {
+  const fs::path folder = recovery_folder_for(config, level_folder);
+  if (folder.empty()) return std::nullopt;
+  std::optional<RecoveryInfo> info = read_recovery(folder);
+  if (!info || !info->newer_than_level) return std::nullopt;
+  return info;
+}
+
+std::vector<RecoveryInfo> list_recoveries(const SessionConfig& config) {
+  std::vector<RecoveryInfo> found;
+  std::error_code ec;
+  if (config.recovery_root.empty() || !fs::is_directory(config.recovery_root, ec)) return found;
+  for (fs::directory_iterator it(config.recovery_root, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    if (!it->is_directory(ec)) continue;
+    if (std::optional<RecoveryInfo> info = read_recovery(it->path())) found.push_back(*info);
+  }
+  std::sort(found.begin(), found.end(), [](const RecoveryInfo& a, const RecoveryInfo& b) {
+    return a.recovery_folder.filename() < b.recovery_folder.filename();
+  });
+  return found;
+}
+
+Status discard_recovery(const RecoveryInfo& recovery) {
+  return remove_recovery_folder(recovery.recovery_folder);
+}
+
+// --- Document ---
+
+Document::Document(Level level, fs::path folder, SessionConfig config, double now_s)
+    : editor_(std::move(level)),
+      folder_(std::move(folder)),
+      config_(std::move(config)),
+      last_autosave_s_(now_s) {}
+
+Result<Document> Document::open(const fs::path& path, SessionConfig config, double now_s) {
+  auto loaded = load_level(path);
+  if (!loaded) return loaded.error();
+  Document document(std::move(loaded->level), loaded->folder, std::move(config), now_s);
+  document.saved_state_id_ = document.editor_.state_id();
+  document.warnings_ = std::move(loaded->warnings);
+  return document;
+}
+
+Document Document::create_untitled(Level level, SessionConfig config, double now_s) {
+  return Document(std::move(level), fs::path(), std::move(config), now_s);
+}
+
+Result<Document> Document::recover(const RecoveryInfo& recovery, SessionConfig config,
+                                   double now_s) {
+  auto loaded = load_level(recovery.recovery_folder);
+  if (!loaded) return loaded.error();
+  // Prop assets are looked up beside the level, not beside its recovery, so load_level's
+  // warnings about them do not apply.
+  return Document(std::move(loaded->level), recovery.level_folder, std::move(config), now_s);
+}
+
+std::string Document::display_name() const {
+  if (!has_folder()) return "Untitled";
+  const fs::path absolute = normal_absolute(folder_);
+  return absolute.filename().string();
+}
+
+bool Document::dirty() const {
+  if (editor_.stroke_has_changes()) return true;
+  return !saved_state_id_ || *saved_state_id_ != editor_.state_id();
+}
+
+std::string Document::title() const {
+  return display_name() + (dirty() ? " *" : "");
+}
+
+Status Document::save() {
+  if (!has_folder())
+    return Error{"", "save", "the level has no folder yet: use Save As to choose one"};
+  editor_.end_stroke();
+  if (Status s = save_level(editor_.level(), folder_); !s) return s;
+  saved_state_id_ = editor_.state_id();
+  editor_.break_coalescing();
+  // The level on disk is now the newest state; an older recovery would only confuse. A
+  // failure to remove it is harmless: it is older than the level, so it is not offered.
+  (void)remove_recovery_folder(recovery_folder());
+  return Ok{};
+}
+
+Status Document::save_as(const fs::path& folder) {
+  if (folder.empty()) return Error{"", "save as", "no folder given"};
+  editor_.end_stroke();
+  std::error_code ec;
+  // Props name their assets relative to the level folder: bring the files along first, so the
+  // saved level loads with its props.
+  if (has_folder() && normal_absolute(folder) != normal_absolute(folder_)) {
+    for (const Prop& prop : editor_.level().props) {
+      const fs::path from = folder_ / prop.asset;
+      const fs::path to = folder / prop.asset;
+      if (!fs::is_regular_file(from, ec) || fs::exists(to, ec)) continue;
+      fs::create_directories(to.parent_path(), ec);
+      if (ec) return Error{to.parent_path().string(), "create folder", ec.message()};
+      fs::copy_file(from, to, ec);
+      if (ec) return Error{to.string(), "copy prop asset", ec.message()};
+    }
+  }
+  if (Status s = save_level(editor_.level(), folder); !s) return s;
+  (void)remove_recovery_folder(recovery_folder());
+  folder_ = folder;
+  saved_state_id_ = editor_.state_id();
+  editor_.break_coalescing();
+  (void)remove_recovery_folder(recovery_folder());
+  return Ok{};
+}
+
+bool Document::autosave_due(double now_s) const {
+  if (!(config_.autosave_interval_s > 0.0) || !dirty()) return false;
+  if (autosaved_change_count_ && *autosaved_change_count_ == editor_.change_count()) return false;
+  return now_s - last_autosave_s_ >= config_.autosave_interval_s;
+}
+
+Result<bool> Document::autosave(double now_s) {
+  if (!autosave_due(now_s)) return false;
+  if (Status s = write_recovery(now_s); !s) {
+    last_autosave_s_ = now_s;  // retry after another interval, not every frame
+    return s.error();
+  }
+  return true;
+}
+
+fs::path Document::recovery_folder() const {
+  return recovery_folder_for(config_, folder_);
+}
+
+Status Document::write_recovery(double now_s) {
+  const fs::path folder = recovery_folder();
+  if (folder.empty())
+    return Error{"", "autosave", "no recovery folder (neither XDG_STATE_HOME nor HOME is set)"};
+  // An active stroke is saved as far as it got; it stays active.
+  if (Status s = save_level(editor_.level(), folder); !s) return s;
+  nlohmann::ordered_json root;
+  root["format"] = kRecoveryFormat;
+  root["version"] = kRecoveryVersion;
+  root["level_folder"] = has_folder() ? normal_absolute(folder_).string() : std::string();
+  FileTransaction transaction(folder, FileTransaction::Backups::kNone);
+  if (Status s = transaction.stage_bytes(kRecoveryFile, root.dump(2) + "\n"); !s) return s;
+  if (Status s = transaction.commit(); !s) return s;
+  last_autosave_s_ = now_s;
+  autosaved_change_count_ = editor_.change_count();
+  return Ok{};
+}
+
+Status Document::discard_recovery() {
+  return remove_recovery_folder(recovery_folder());
+}
+
+}  // namespace tarn::editor

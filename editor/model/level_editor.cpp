@@ -1,0 +1,480 @@
+#include "model/level_editor.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <set>
+
+namespace tarn::editor {
+
+namespace {
+
+// Kinds of coalescing edit: consecutive edits of one kind on one surface merge.
+enum CoalesceKind : int {
+  kNoCoalescing = 0,
+  kLevelEdit,
+  kSurfaceEdit,
+  kFogEdit,
+  kSimEdit,
+  kReflectionEdit,
+  kScheduleEdit,
+};
+
+bool finite_in(double v, double lo, double hi) {
+  return std::isfinite(v) && v >= lo && v <= hi;
+}
+
+// The ranges load_level accepts (validate_level in level_io.cpp), so an edit can never make a
+// level that will not save.
+bool surface_is_valid(const WaterSurface& s) {
+  if (!std::isfinite(s.level_m)) return false;
+  for (int c = 0; c < 3; ++c)
+    if (!finite_in(s.fog.color[c], 0.0, 1.0)) return false;
+  if (!std::isfinite(s.fog.density) || s.fog.density < 0.0) return false;
+  if (!std::isfinite(s.sim.cell_m) || s.sim.cell_m <= 0.0) return false;
+  if (!std::isfinite(s.sim.wave_speed) || s.sim.wave_speed <= 0.0) return false;
+  if (!std::isfinite(s.sim.damping) || s.sim.damping <= 0.0 || s.sim.damping > 1.0) return false;
+  if (!std::isfinite(s.reflection.scale) || s.reflection.scale <= 0.0 || s.reflection.scale > 1.0)
+    return false;
+  if (!std::isfinite(s.reflection.importance) || s.reflection.importance < 0.0) return false;
+  return true;
+}
+
+bool schedule_is_valid(const ScheduleSettings& s) {
+  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  return s.captures_per_frame >= 0 && s.captures_per_frame <= 64 && non_negative(s.budget_ms) &&
+         non_negative(s.weights.distance) && non_negative(s.weights.angle) &&
+         non_negative(s.weights.area) && non_negative(s.weights.staleness);
+}
+
+}  // namespace
+
+LevelEditor::LevelEditor(Level level) : level_(std::move(level)) {
+  if (!level_.water.surfaces.empty()) selected_id_ = level_.water.surfaces.front().id;
+  // A mask that does not match the heightmap would make every index wrong; load_level and
+  // new_level_from_heightmap never produce one.
+  assert(level_.water.mask.width == level_.terrain.heightmap.width &&
+         level_.water.mask.height == level_.terrain.heightmap.height);
+}
+
+bool LevelEditor::select_surface(int id) {
+  if (id != 0 && !level_.water.find(id)) return false;
+  selected_id_ = id;
+  return true;
+}
+
+const WaterSurface* LevelEditor::selected_surface() const {
+  return selected_id_ == 0 ? nullptr : level_.water.find(selected_id_);
+}
+
+WaterSurface* LevelEditor::find_surface(int id) {
+  for (WaterSurface& s : level_.water.surfaces)
+    if (s.id == id) return &s;
+  return nullptr;
+}
+
+void LevelEditor::fix_selection() {
+  if (selected_id_ != 0 && level_.water.find(selected_id_)) return;
+  selected_id_ = level_.water.surfaces.empty() ? 0 : level_.water.surfaces.front().id;
+}
+
+void LevelEditor::note_mask_change(const SampleRect& rect) {
+  if (rect.empty()) return;
+  changed_region_.add(rect);
+}
+
+SampleRect LevelEditor::take_changed_mask_region() {
+  SampleRect region = changed_region_;
+  changed_region_ = {};
+  return region;
+}
+
+uint64_t LevelEditor::state_id() const {
+  return history_.state_id();
+}
+
+// --- Strokes ---
+
+void LevelEditor::begin_stroke(BrushMode mode, double radius_m) {
+  if (stroke_) end_stroke();
+  Stroke stroke;
+  stroke.mode = mode;
+  stroke.radius_m = radius_m > 0.0 && std::isfinite(radius_m) ? radius_m : 0.0;
+  stroke.id = static_cast<uint16_t>(selected_id_);
+  stroke.snapshot.reset(level_.water.mask);
+  stroke_ = std::move(stroke);
+  coalesce_open_ = false;
+}
+
+SampleRect LevelEditor::dab(const glm::dvec2& center_m) {
+  Stroke& stroke = *stroke_;
+  SampleRect changed;
+  if (stroke.id == 0 || stroke.radius_m <= 0.0) return changed;
+  const SampleRect box = dab_bounds(level_.terrain, center_m, stroke.radius_m);
+  if (box.empty()) return changed;
+  WaterMask& mask = level_.water.mask;
+  stroke.snapshot.touch(mask, box);
+  const glm::dvec2 spacing = sample_spacing_m(level_.terrain);
+  const double r2 = stroke.radius_m * stroke.radius_m;
+  const uint16_t from = stroke.mode == BrushMode::kPaint ? 0 : stroke.id;
+  const uint16_t to = stroke.mode == BrushMode::kPaint ? stroke.id : 0;
+  for (int j = box.min_j; j <= box.max_j; ++j) {
+    // Same arithmetic as sample_position_m and dab_covers, so the covered set is exactly theirs.
+    const double dz = j * spacing.y - center_m.y;
+    const double dz2 = dz * dz;
+    if (dz2 > r2) continue;
+    uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
+    for (int i = box.min_i; i <= box.max_i; ++i) {
+      const double dx = i * spacing.x - center_m.x;
+      if (dx * dx + dz2 > r2) continue;
+      uint16_t& id = row[i];
+      // Paint overwrites anything but its own id; erase clears only its own id.
+      const bool change = stroke.mode == BrushMode::kPaint ? id != to : id == from;
+      if (!change) continue;
+      id = to;
+      changed.add(i, j);
+    }
+  }
+  return changed;
+}
+
+SampleRect LevelEditor::stroke_to(glm::dvec2 point_m) {
+  if (!stroke_) return {};
+  SampleRect changed;
+  if (!std::isfinite(point_m.x) || !std::isfinite(point_m.y)) return changed;
+  if (!stroke_->last_point_m) {
+    changed.add(dab(point_m));
+  } else {
+    for (const glm::dvec2& p : dab_points_between(*stroke_->last_point_m, point_m,
+                                                  stroke_dab_spacing_m(stroke_->radius_m))) {
+      changed.add(dab(p));
+    }
+  }
+  stroke_->last_point_m = point_m;
+  if (!changed.empty()) {
+    stroke_->changed.add(changed);
+    note_mask_change(changed);
+    ++change_count_;
+  }
+  return changed;
+}
+
+bool LevelEditor::end_stroke() {
+  if (!stroke_) return false;
+  Stroke stroke = std::move(*stroke_);
+  stroke_.reset();
+  if (stroke.changed.empty()) return false;
+  EditStep step;
+  step.label = stroke.mode == BrushMode::kPaint ? "Paint" : "Erase";
+  step.mask = stroke.snapshot.diff(level_.water.mask);
+  if (step.mask.empty()) return false;  // e.g. painted and erased back within one stroke
+  history_.push(std::move(step));
+  coalesce_open_ = false;
+  return true;
+}
+
+void LevelEditor::cancel_stroke() {
+  if (!stroke_) return;
+  const SampleRect changed = stroke_->changed;
+  stroke_->snapshot.restore(level_.water.mask);
+  stroke_.reset();
+  if (!changed.empty()) {
+    note_mask_change(changed);
+    ++change_count_;
+  }
+}
+
+// --- Fill ---
+
+size_t LevelEditor::flood_fill(glm::dvec2 point_m, double water_level_m) {
+  if (stroke_) end_stroke();
+  const Terrain& terrain = level_.terrain;
+  if (selected_id_ == 0 || !on_terrain(terrain, point_m) || !std::isfinite(water_level_m)) return 0;
+  WaterMask& mask = level_.water.mask;
+  const uint16_t fill_id = static_cast<uint16_t>(selected_id_);
+  const int w = mask.width;
+  const int h = mask.height;
+  auto fillable = [&](int i, int j) {
+    const uint16_t id = mask.ids[static_cast<size_t>(j) * w + i];
+    return (id == 0 || id == fill_id) && terrain.sample_height_m(i, j) < water_level_m;
+  };
+  const glm::ivec2 start = nearest_sample(terrain, point_m);
+  if (!fillable(start.x, start.y)) return 0;
+
+  TileSnapshot snapshot;
+  snapshot.reset(mask);
+  std::vector<uint8_t> visited(static_cast<size_t>(w) * h, 0);
+  std::vector<int> stack;  // sample indices j * w + i
+  stack.push_back(start.y * w + start.x);
+  visited[static_cast<size_t>(stack.back())] = 1;
+  size_t changed_count = 0;
+  SampleRect changed;
+  while (!stack.empty()) {
+    const int index = stack.back();
+    stack.pop_back();
+    const int i = index % w;
+    const int j = index / w;
+    uint16_t& id = mask.ids[static_cast<size_t>(index)];
+    if (id != fill_id) {
+      snapshot.touch(mask, SampleRect{i, j, i, j});
+      id = fill_id;
+      ++changed_count;
+      changed.add(i, j);
+    }
+    const int neighbours[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
+    for (const auto& n : neighbours) {
+      if (n[0] < 0 || n[1] < 0 || n[0] >= w || n[1] >= h) continue;
+      const size_t k = static_cast<size_t>(n[1]) * w + n[0];
+      if (visited[k] || !fillable(n[0], n[1])) continue;
+      visited[k] = 1;
+      stack.push_back(static_cast<int>(k));
+    }
+  }
+  if (changed_count == 0) return 0;
+  EditStep step;
+  step.label = "Fill";
+  step.mask = snapshot.diff(mask);
+  history_.push(std::move(step));
+  coalesce_open_ = false;
+  note_mask_change(changed);
+  ++change_count_;
+  return changed_count;
+}
+
+// --- Surfaces ---
+
+bool LevelEditor::edit_surfaces(const std::string& label, std::vector<WaterSurface> after,
+                                bool coalesce, int coalesce_surface, int coalesce_kind) {
+  if (stroke_) end_stroke();
+  if (after == level_.water.surfaces) return false;
+  EditStep step;
+  step.label = label;
+  step.surfaces_before = level_.water.surfaces;
+  step.surfaces_after = after;
+  record(std::move(step), coalesce, coalesce_surface, coalesce_kind);
+  level_.water.surfaces = std::move(after);
+  fix_selection();
+  ++change_count_;
+  return true;
+}
+
+void LevelEditor::record(EditStep step, bool coalesce, int coalesce_surface, int coalesce_kind) {
+  const bool merge = coalesce && coalesce_kind != kNoCoalescing && coalesce_open_ &&
+                     coalesce_surface_ == coalesce_surface && coalesce_kind_ == coalesce_kind &&
+                     history_.can_undo() && !history_.can_redo();
+  if (merge) {
+    // Keep the state before the first edit of the drag, take the state after this one.
+    const EditStep& top = history_.undo_step();
+    step.surfaces_before = top.surfaces_before;
+    step.schedule_before = top.schedule_before;
+    step.name_before = top.name_before;
+    history_.replace_top(std::move(step));
+  } else {
+    history_.push(std::move(step));
+  }
+  coalesce_open_ = coalesce_kind != kNoCoalescing;
+  coalesce_surface_ = coalesce_surface;
+  coalesce_kind_ = coalesce_kind;
+}
+
+int LevelEditor::add_surface_at(glm::dvec2 point_m, double offset_m) {
+  const double x = std::isfinite(point_m.x) ? point_m.x : 0.0;
+  const double z = std::isfinite(point_m.y) ? point_m.y : 0.0;
+  return add_surface(level_.terrain.height_at_m(x, z) + offset_m);
+}
+
+int LevelEditor::add_surface(double level_m) {
+  if (!std::isfinite(level_m)) return 0;
+  std::set<int> used;
+  for (const WaterSurface& s : level_.water.surfaces)
+    used.insert(s.id);
+  int id = used.empty() ? 1 : *used.rbegin() + 1;
+  if (id > 65535) {
+    id = 0;
+    for (int candidate = 1; candidate <= 65535; ++candidate) {
+      if (!used.count(candidate)) {
+        id = candidate;
+        break;
+      }
+    }
+    if (id == 0) return 0;
+  }
+  WaterSurface surface;
+  surface.id = id;
+  surface.name = "Water " + std::to_string(id);
+  surface.level_m = level_m;
+  std::vector<WaterSurface> after = level_.water.surfaces;
+  after.push_back(surface);
+  edit_surfaces("New surface", std::move(after), false, id, kNoCoalescing);
+  selected_id_ = id;
+  return id;
+}
+
+bool LevelEditor::rename_surface(int id, const std::string& name) {
+  if (!level_.water.find(id)) return false;
+  std::vector<WaterSurface> after = level_.water.surfaces;
+  for (WaterSurface& s : after)
+    if (s.id == id) s.name = name;
+  return edit_surfaces("Rename surface", std::move(after), false, id, kNoCoalescing);
+}
+
+bool LevelEditor::delete_surface(int id) {
+  if (stroke_) end_stroke();
+  if (!level_.water.find(id)) return false;
+  WaterMask& mask = level_.water.mask;
+  TileSnapshot snapshot;
+  snapshot.reset(mask);
+  SampleRect cleared;
+  const uint16_t target = static_cast<uint16_t>(id);
+  for (int j = 0; j < mask.height; ++j) {
+    uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
+    for (int i = 0; i < mask.width; ++i) {
+      if (row[i] != target) continue;
+      snapshot.touch(mask, SampleRect{i, j, i, j});
+      row[i] = 0;
+      cleared.add(i, j);
+    }
+  }
+  EditStep step;
+  step.label = "Delete surface";
+  step.mask = snapshot.diff(mask);
+  step.surfaces_before = level_.water.surfaces;
+  std::vector<WaterSurface> after = level_.water.surfaces;
+  std::erase_if(after, [id](const WaterSurface& s) { return s.id == id; });
+  step.surfaces_after = after;
+  history_.push(std::move(step));
+  coalesce_open_ = false;
+  level_.water.surfaces = std::move(after);
+  fix_selection();
+  note_mask_change(cleared);
+  ++change_count_;
+  return true;
+}
+
+bool LevelEditor::set_surface_level(int id, double level_m, bool coalesce) {
+  const WaterSurface* current = level_.water.find(id);
+  if (!current) return false;
+  WaterSurface changed = *current;
+  changed.level_m = level_m;
+  return set_surface_kind(id, changed, coalesce, kLevelEdit);
+}
+
+bool LevelEditor::set_surface(int id, const WaterSurface& settings, bool coalesce) {
+  return set_surface_kind(id, settings, coalesce, kSurfaceEdit);
+}
+
+bool LevelEditor::set_fog(int id, const FogSettings& fog, bool coalesce) {
+  const WaterSurface* current = level_.water.find(id);
+  if (!current) return false;
+  WaterSurface changed = *current;
+  changed.fog = fog;
+  return set_surface_kind(id, changed, coalesce, kFogEdit);
+}
+
+bool LevelEditor::set_sim(int id, const SimSettings& sim, bool coalesce) {
+  const WaterSurface* current = level_.water.find(id);
+  if (!current) return false;
+  WaterSurface changed = *current;
+  changed.sim = sim;
+  return set_surface_kind(id, changed, coalesce, kSimEdit);
+}
+
+bool LevelEditor::set_reflection(int id, const ReflectionSettings& reflection, bool coalesce) {
+  const WaterSurface* current = level_.water.find(id);
+  if (!current) return false;
+  WaterSurface changed = *current;
+  changed.reflection = reflection;
+  return set_surface_kind(id, changed, coalesce, kReflectionEdit);
+}
+
+bool LevelEditor::set_surface_kind(int id, const WaterSurface& settings, bool coalesce, int kind) {
+  if (!level_.water.find(id)) return false;
+  WaterSurface changed = settings;
+  changed.id = id;
+  if (!surface_is_valid(changed)) return false;
+  std::vector<WaterSurface> after = level_.water.surfaces;
+  for (WaterSurface& s : after)
+    if (s.id == id) s = changed;
+  static const char* const kLabels[] = {"Edit surface", "Set level",       "Edit surface",
+                                        "Edit fog",     "Edit simulation", "Edit reflection"};
+  const char* label = kind >= 0 && kind <= kReflectionEdit ? kLabels[kind] : "Edit surface";
+  return edit_surfaces(label, std::move(after), coalesce, id, kind);
+}
+
+bool LevelEditor::set_schedule(const ScheduleSettings& schedule, bool coalesce) {
+  if (stroke_) end_stroke();
+  if (schedule == level_.schedule || !schedule_is_valid(schedule)) return false;
+  EditStep step;
+  step.label = "Edit schedule";
+  step.schedule_before = level_.schedule;
+  step.schedule_after = schedule;
+  record(std::move(step), coalesce, 0, kScheduleEdit);
+  level_.schedule = schedule;
+  ++change_count_;
+  return true;
+}
+
+bool LevelEditor::set_level_name(const std::string& name) {
+  if (stroke_) end_stroke();
+  if (name == level_.name) return false;
+  EditStep step;
+  step.label = "Rename level";
+  step.name_before = level_.name;
+  step.name_after = name;
+  record(std::move(step), false, 0, kNoCoalescing);
+  level_.name = name;
+  ++change_count_;
+  return true;
+}
+
+// --- Undo / redo ---
+
+bool LevelEditor::can_undo() const {
+  return history_.can_undo() || stroke_active();
+}
+bool LevelEditor::can_redo() const {
+  return !stroke_active() && history_.can_redo();
+}
+
+std::string LevelEditor::undo_label() const {
+  if (stroke_ && !stroke_->changed.empty())
+    return stroke_->mode == BrushMode::kPaint ? "Paint" : "Erase";
+  return history_.can_undo() ? history_.undo_step().label : std::string();
+}
+
+std::string LevelEditor::redo_label() const {
+  return can_redo() ? history_.redo_step().label : std::string();
+}
+
+void LevelEditor::apply(const EditStep& step, bool forward) {
+  apply_mask_delta(level_.water.mask, step.mask, forward);
+  note_mask_change(step.mask.samples());
+  const auto& surfaces = forward ? step.surfaces_after : step.surfaces_before;
+  if (surfaces) level_.water.surfaces = *surfaces;
+  const auto& schedule = forward ? step.schedule_after : step.schedule_before;
+  if (schedule) level_.schedule = *schedule;
+  const auto& name = forward ? step.name_after : step.name_before;
+  if (name) level_.name = *name;
+  fix_selection();
+  ++change_count_;
+}
+
+bool LevelEditor::undo() {
+  if (stroke_) end_stroke();
+  coalesce_open_ = false;
+  if (!history_.can_undo()) return false;
+  apply(history_.undo_step(), false);
+  history_.step_back();
+  return true;
+}
+
+bool LevelEditor::redo() {
+  if (stroke_) end_stroke();
+  coalesce_open_ = false;
+  if (!history_.can_redo()) return false;
+  apply(history_.redo_step(), true);
+  history_.step_forward();
+  return true;
+}
+
+}  // namespace tarn::editor

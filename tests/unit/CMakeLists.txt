@@ -1,5 +1,6 @@
 add_executable(tarn_unit_tests
   camera_path_test.cpp
+  editor_model_test.cpp
   gltf_asset_test.cpp
   level_fixture.cpp
   level_io_test.cpp
@@ -10,7 +11,7 @@ add_executable(tarn_unit_tests
   sim_options_test.cpp
   sim_test.cpp
   viewer_options_test.cpp)
-target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_viewer_options tarn_warnings GTest::gtest_main
+target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_model tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_viewer_options tarn_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json PkgConfig::OIIO z)
 target_compile_definitions(tarn_unit_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)

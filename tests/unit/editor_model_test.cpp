@@ -1,0 +1,885 @@
+// The editor model: brush strokes, erase and fill give exact masks (expectations computed here
+// in integer arithmetic, not with the model's helpers); undo and redo restore the level byte for
+// byte; undo memory is bounded by the tiles a stroke changed; the document's dirty state, saves
+// that fail without harming the old files, autosave and recovery, recent files; picking.
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <random>
+#include <set>
+#include <utility>
+
+#include "level/level_images.h"
+#include "level/level_io.h"
+#include "level_fixture.h"
+#include "model/brush.h"
+#include "model/document.h"
+#include "model/level_editor.h"
+#include "model/picking.h"
+#include "model/recent_files.h"
+
+namespace tarn::editor {
+namespace {
+
+namespace fs = std::filesystem;
+using tarn::testing::make_small_level;
+using tarn::testing::read_text;
+using tarn::testing::ScratchDir;
+using tarn::testing::write_text;
+
+// A w x h grid with samples `spacing_m` apart (exactly representable spacings only), flat at
+// `height_value` (0..1 of height_m [0, 100]), all dry, surfaces 1 "A" at 10 m and 2 "B" at 20 m.
+Level grid_level(int w, int h, double spacing_m, float height_value = 0.0f) {
+  Level level;
+  level.name = "Grid";
+  level.terrain.size_m = {(w - 1) * spacing_m, (h - 1) * spacing_m};
+  level.terrain.height_m = {0.0, 100.0};
+  Heightmap& map = level.terrain.heightmap;
+  map.width = w;
+  map.height = h;
+  map.format = SampleFormat::kUint16;
+  map.values.assign(static_cast<size_t>(w) * h, height_value);
+  WaterMask& mask = level.water.mask;
+  mask.width = w;
+  mask.height = h;
+  mask.ids.assign(static_cast<size_t>(w) * h, 0);
+  WaterSurface a;
+  a.id = 1;
+  a.name = "A";
+  a.level_m = 10.0;
+  WaterSurface b;
+  b.id = 2;
+  b.name = "B";
+  b.level_m = 20.0;
+  level.water.surfaces = {a, b};
+  return level;
+}
+
+uint16_t id_at(const LevelEditor& editor, int i, int j) {
+  return editor.level().water.mask.at(i, j);
+}
+
+// Samples (i, j) of a grid with spacing 1/2 m covered by a disc, in quarter metres:
+// position (2i, 2j), centre (cx_q, cz_q), radius r_q, all integers, so the test is exact.
+bool covered_q(int i, int j, int cx_q, int cz_q, int r_q) {
+  const long dx = 2L * i - cx_q;
+  const long dz = 2L * j - cz_q;
+  return dx * dx + dz * dz <= static_cast<long>(r_q) * r_q;
+}
+
+// --- Brush ---
+
+TEST(EditorBrush, OneDabPaintsExactlyTheSamplesInsideTheCircle) {
+  LevelEditor editor(grid_level(64, 48, 0.5));
+  ASSERT_EQ(editor.selected_surface_id(), 1);
+  // Centre (10.25, 7.5) m = (41, 30) quarter metres, radius 3 m = 12 quarter metres.
+  editor.begin_stroke(BrushMode::kPaint, 3.0);
+  editor.stroke_to({10.25, 7.5});
+  EXPECT_TRUE(editor.end_stroke());
+  int painted = 0;
+  for (int j = 0; j < 48; ++j) {
+    for (int i = 0; i < 64; ++i) {
+      const uint16_t expected = covered_q(i, j, 41, 30, 12) ? 1 : 0;
+      ASSERT_EQ(id_at(editor, i, j), expected) << "sample " << i << ", " << j;
+      painted += expected;
+    }
+  }
+  EXPECT_GT(painted, 100);
+}
+
+TEST(EditorBrush, DabOverTheEdgeIsClippedToTheTerrain) {
+  LevelEditor editor(grid_level(32, 32, 0.5));
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  editor.stroke_to({0.0, 15.5});  // (0, 62) quarter metres, radius 8
+  editor.end_stroke();
+  for (int j = 0; j < 32; ++j)
+    for (int i = 0; i < 32; ++i)
+      ASSERT_EQ(id_at(editor, i, j), covered_q(i, j, 0, 62, 8) ? 1 : 0) << i << ", " << j;
+}
+
+TEST(EditorBrush, PaintOverwritesOtherSurfacesAndEraseClearsOnlyTheSelectedOne) {
+  LevelEditor editor(grid_level(64, 64, 0.5));
+  ASSERT_TRUE(editor.select_surface(2));
+  editor.begin_stroke(BrushMode::kPaint, 4.0);
+  editor.stroke_to({10.0, 10.0});  // (40, 40) q, r 16
+  editor.end_stroke();
+  ASSERT_TRUE(editor.select_surface(1));
+  editor.begin_stroke(BrushMode::kPaint, 4.0);
+  editor.stroke_to({14.0, 10.0});  // (56, 40) q, r 16
+  editor.end_stroke();
+  // Erase with surface 2 selected, over both: only 2's samples go.
+  ASSERT_TRUE(editor.select_surface(2));
+  editor.begin_stroke(BrushMode::kErase, 3.0);
+  editor.stroke_to({12.0, 10.0});  // (48, 40) q, r 12
+  editor.end_stroke();
+  for (int j = 0; j < 64; ++j) {
+    for (int i = 0; i < 64; ++i) {
+      uint16_t expected = 0;
+      if (covered_q(i, j, 40, 40, 16)) expected = 2;
+      if (covered_q(i, j, 56, 40, 16)) expected = 1;
+      if (expected == 2 && covered_q(i, j, 48, 40, 12)) expected = 0;
+      ASSERT_EQ(id_at(editor, i, j), expected) << i << ", " << j;
+    }
+  }
+}
+
+TEST(EditorBrush, FastDragLeavesNoGaps) {
+  LevelEditor editor(grid_level(256, 64, 0.5));
+  // Two mouse positions 100 m apart with a 2 m brush: the dabs between them must join up.
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  editor.stroke_to({10.0, 16.0});
+  editor.stroke_to({110.0, 16.0});
+  editor.end_stroke();
+  for (int j = 0; j < 64; ++j) {
+    for (int i = 0; i < 256; ++i) {
+      // Distance in metres from sample (i/2, j/2) to the segment z = 16, x in [10, 110].
+      const double x = i * 0.5;
+      const double z = j * 0.5;
+      const double dx = x < 10.0 ? 10.0 - x : (x > 110.0 ? x - 110.0 : 0.0);
+      const double distance = std::sqrt(dx * dx + (z - 16.0) * (z - 16.0));
+      // With dabs at most r/2 apart every sample within sqrt(r^2 - (r/4)^2) = 1.93 m of the
+      // segment is covered; nothing beyond r is.
+      if (distance <= 1.9) {
+        ASSERT_EQ(id_at(editor, i, j), 1) << i << ", " << j;
+      }
+      if (distance > 2.0) {
+        ASSERT_EQ(id_at(editor, i, j), 0) << i << ", " << j;
+      }
+    }
+  }
+}
+
+TEST(EditorBrush, DabPointsAreAtMostTheSpacingApart) {
+  const std::vector<glm::dvec2> points = dab_points_between({0.0, 0.0}, {10.0, 0.0}, 1.5);
+  ASSERT_EQ(points.size(), 7u);  // ceil(10 / 1.5)
+  glm::dvec2 previous{0.0, 0.0};
+  for (const glm::dvec2& p : points) {
+    EXPECT_LE(glm::length(p - previous), 1.5 + 1e-12);
+    previous = p;
+  }
+  EXPECT_EQ(points.back(), glm::dvec2(10.0, 0.0));
+  EXPECT_TRUE(dab_points_between({3.0, 4.0}, {3.0, 4.0}, 1.0).empty());
+}
+
+TEST(EditorBrush, NothingIsPaintedWithoutASelectedSurface) {
+  LevelEditor editor(grid_level(32, 32, 0.5));
+  ASSERT_TRUE(editor.select_surface(0));
+  editor.begin_stroke(BrushMode::kPaint, 3.0);
+  editor.stroke_to({8.0, 8.0});
+  EXPECT_FALSE(editor.end_stroke());
+  EXPECT_FALSE(editor.can_undo());
+  EXPECT_EQ(editor.level(), LevelEditor(grid_level(32, 32, 0.5)).level());
+  EXPECT_FALSE(editor.select_surface(99));
+}
+
+TEST(EditorBrush, ChangedRegionCoversTheDabForPartialUploads) {
+  LevelEditor editor(grid_level(64, 64, 0.5));
+  (void)editor.take_changed_mask_region();
+  editor.begin_stroke(BrushMode::kPaint, 1.0);
+  const SampleRect changed = editor.stroke_to({8.0, 8.0});  // samples 14..18
+  editor.end_stroke();
+  EXPECT_EQ(changed, (SampleRect{14, 14, 18, 18}));
+  EXPECT_EQ(editor.take_changed_mask_region(), changed);
+  EXPECT_TRUE(editor.take_changed_mask_region().empty());
+}
+
+// --- Strokes and undo ---
+
+TEST(EditorUndo, AStrokeIsOneUndoStep) {
+  const Level original = grid_level(128, 128, 0.5);
+  LevelEditor editor(original);
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  for (int k = 0; k < 50; ++k)
+    editor.stroke_to({5.0 + k, 5.0 + 0.5 * k});
+  EXPECT_TRUE(editor.stroke_active());
+  EXPECT_TRUE(editor.end_stroke());
+  EXPECT_EQ(editor.history().size(), 1u);
+  EXPECT_EQ(editor.undo_label(), "Paint");
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level(), original);
+  EXPECT_FALSE(editor.can_undo());
+}
+
+TEST(EditorUndo, CancelledStrokePutsTheMaskBackAndRecordsNothing) {
+  const Level original = grid_level(64, 64, 0.5);
+  LevelEditor editor(original);
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  editor.stroke_to({5.0, 5.0});
+  editor.stroke_to({25.0, 25.0});
+  ASSERT_NE(editor.level(), original);
+  editor.cancel_stroke();
+  EXPECT_EQ(editor.level(), original);
+  EXPECT_FALSE(editor.can_undo());
+}
+
+TEST(EditorUndo, UndoAndRedoRestoreEveryStateExactly) {
+  LevelEditor editor(grid_level(200, 150, 0.5, 0.0625f));
+  std::vector<Level> states{editor.level()};
+  std::mt19937 random(12345);
+  std::uniform_real_distribution<double> x(0.0, 99.5);
+  std::uniform_real_distribution<double> z(0.0, 74.5);
+  std::uniform_real_distribution<double> radius(0.3, 6.0);
+  auto stroke = [&](BrushMode mode) {
+    editor.begin_stroke(mode, radius(random));
+    for (int k = 0; k < 8; ++k)
+      editor.stroke_to({x(random), z(random)});
+    if (editor.end_stroke()) states.push_back(editor.level());
+  };
+  stroke(BrushMode::kPaint);
+  stroke(BrushMode::kPaint);
+  ASSERT_TRUE(editor.select_surface(2));
+  stroke(BrushMode::kPaint);
+  ASSERT_TRUE(editor.select_surface(1));
+  stroke(BrushMode::kErase);
+  ASSERT_GT(editor.flood_fill({99.0, 74.0}, 7.0), 0u);
+  states.push_back(editor.level());
+  ASSERT_TRUE(editor.delete_surface(2));
+  states.push_back(editor.level());
+  ASSERT_NE(editor.add_surface(3.5), 0);
+  states.push_back(editor.level());
+  ASSERT_TRUE(editor.rename_surface(1, "Mill pond"));
+  states.push_back(editor.level());
+  ASSERT_TRUE(editor.set_fog(1, FogSettings{{0.2, 0.3, 0.4}, 0.5}));
+  states.push_back(editor.level());
+  ScheduleSettings schedule = editor.level().schedule;
+  schedule.captures_per_frame = 5;
+  ASSERT_TRUE(editor.set_schedule(schedule));
+  states.push_back(editor.level());
+  stroke(BrushMode::kPaint);
+
+  for (size_t k = states.size() - 1; k > 0; --k) {
+    ASSERT_TRUE(editor.undo());
+    ASSERT_TRUE(editor.level() == states[k - 1]) << "after undoing step " << k;
+  }
+  EXPECT_FALSE(editor.undo());
+  for (size_t k = 1; k < states.size(); ++k) {
+    ASSERT_TRUE(editor.redo());
+    ASSERT_TRUE(editor.level() == states[k]) << "after redoing step " << k;
+  }
+  EXPECT_FALSE(editor.redo());
+}
+
+TEST(EditorUndo, ANewEditCutsTheRedoHistory) {
+  LevelEditor editor(grid_level(64, 64, 0.5));
+  for (int k = 0; k < 3; ++k) {
+    editor.begin_stroke(BrushMode::kPaint, 1.0);
+    editor.stroke_to({5.0 + 8 * k, 5.0});
+    ASSERT_TRUE(editor.end_stroke());
+  }
+  ASSERT_TRUE(editor.undo());
+  ASSERT_TRUE(editor.undo());
+  EXPECT_TRUE(editor.can_redo());
+  EXPECT_TRUE(editor.rename_surface(2, "Other"));
+  EXPECT_FALSE(editor.can_redo());
+  EXPECT_FALSE(editor.redo());
+  EXPECT_EQ(editor.history().size(), 2u);
+}
+
+TEST(EditorUndo, MemoryPerStrokeIsTheChangedTilesBeforeAndAfter) {
+  const int side = 300;  // 5 x 5 tiles, the last row and column 44 samples wide
+  LevelEditor editor(grid_level(side, side, 1.0));
+  const WaterMask before = editor.level().water.mask;
+  editor.begin_stroke(BrushMode::kPaint, 3.0);
+  editor.stroke_to({60.0, 60.0});
+  editor.stroke_to({140.0, 70.0});
+  editor.stroke_to({290.0, 297.0});
+  ASSERT_TRUE(editor.end_stroke());
+  const WaterMask& after = editor.level().water.mask;
+
+  // The tiles holding a changed sample, found by comparing the masks.
+  std::set<std::pair<int, int>> changed_tiles;
+  for (int j = 0; j < side; ++j)
+    for (int i = 0; i < side; ++i)
+      if (before.at(i, j) != after.at(i, j)) changed_tiles.insert({i / 64, j / 64});
+  size_t expected_bytes = 0;
+  for (const auto& [tx, ty] : changed_tiles) {
+    const int w = std::min(64, side - tx * 64);
+    const int h = std::min(64, side - ty * 64);
+    expected_bytes += 2u * 2u * static_cast<size_t>(w) * h;  // before + after, 2 bytes each
+  }
+  const EditStep& step = editor.history().undo_step();
+  EXPECT_EQ(step.mask.tiles.size(), changed_tiles.size());
+  EXPECT_EQ(step.mask.memory_bytes(), expected_bytes);
+  EXPECT_LT(changed_tiles.size(), 25u);  // far from the whole mask
+  EXPECT_LE(editor.undo_memory_bytes(), expected_bytes + 4096);
+}
+
+TEST(EditorUndo, StrokeThatChangesNothingRecordsNothing) {
+  LevelEditor editor(grid_level(64, 64, 0.5));
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  editor.stroke_to({8.0, 8.0});
+  ASSERT_TRUE(editor.end_stroke());
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  editor.stroke_to({8.0, 8.0});  // the same samples again
+  EXPECT_FALSE(editor.end_stroke());
+  EXPECT_EQ(editor.history().size(), 1u);
+}
+
+// --- Fill ---
+
+// 40 x 30 samples, 1 m apart: a basin at 6.25 m (value 1/16), a ridge at column 20 and an
+// island (5..7, 5..7) at 50 m. Surface 2 painted along row 20 of the left basin.
+Level basin_level() {
+  Level level = grid_level(40, 30, 1.0, 0.0625f);
+  Heightmap& map = level.terrain.heightmap;
+  for (int j = 0; j < 30; ++j)
+    map.values[static_cast<size_t>(j) * 40 + 20] = 0.5f;
+  for (int j = 5; j <= 7; ++j)
+    for (int i = 5; i <= 7; ++i)
+      map.values[static_cast<size_t>(j) * 40 + i] = 0.5f;
+  for (int i = 0; i < 20; ++i)
+    level.water.mask.ids[static_cast<size_t>(20) * 40 + i] = 2;
+  return level;
+}
+
+TEST(EditorFill, FillsTheConnectedRegionBelowTheLevelWithOtherSurfacesAsWalls) {
+  LevelEditor editor(basin_level());
+  EXPECT_EQ(editor.flood_fill({3.0, 3.0}, 10.0), 20u * 20u - 9u);
+  for (int j = 0; j < 30; ++j) {
+    for (int i = 0; i < 40; ++i) {
+      uint16_t expected = 0;
+      const bool island = i >= 5 && i <= 7 && j >= 5 && j <= 7;
+      if (i < 20 && j < 20 && !island) expected = 1;
+      if (i < 20 && j == 20) expected = 2;
+      ASSERT_EQ(id_at(editor, i, j), expected) << i << ", " << j;
+    }
+  }
+  EXPECT_EQ(editor.undo_label(), "Fill");
+}
+
+TEST(EditorFill, TerrainAtOrAboveTheLevelIsNotFilled) {
+  LevelEditor editor(basin_level());
+  EXPECT_EQ(editor.flood_fill({3.0, 3.0}, 6.25), 0u);    // equal is not below
+  EXPECT_EQ(editor.flood_fill({6.0, 6.0}, 10.0), 0u);    // the island
+  EXPECT_EQ(editor.flood_fill({-1.0, 3.0}, 100.0), 0u);  // off the terrain
+  EXPECT_FALSE(editor.can_undo());
+}
+
+TEST(EditorFill, ARidgeBelowTheLevelJoinsBothBasins) {
+  LevelEditor editor(basin_level());
+  EXPECT_EQ(editor.flood_fill({30.0, 3.0}, 60.0), 40u * 30u - 20u);  // all but row 20's wall
+}
+
+// --- Surfaces ---
+
+TEST(EditorSurfaces, NewSurfaceAtTheClickedHeightPlusOffsetGetsAFreshIdAndIsSelected) {
+  Level level = grid_level(11, 11, 1.0);
+  for (int j = 0; j < 11; ++j)
+    for (int i = 0; i < 11; ++i)
+      level.terrain.heightmap.values[static_cast<size_t>(j) * 11 + i] =
+          0.01f * static_cast<float>(i);
+  LevelEditor editor(level);
+  const int id = editor.add_surface_at({4.5, 2.0}, 0.75);
+  EXPECT_EQ(id, 3);
+  ASSERT_NE(editor.selected_surface(), nullptr);
+  EXPECT_EQ(editor.selected_surface()->id, 3);
+  EXPECT_EQ(editor.selected_surface()->name, "Water 3");
+  // Bilinear between x = 4 and 5: 100 m * 0.045 = 4.5 m, plus 0.75 m.
+  EXPECT_NEAR(editor.selected_surface()->level_m, 5.25, 1e-5);
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level().water.find(3), nullptr);
+  EXPECT_EQ(editor.selected_surface_id(), 1);  // the selection falls back to the first
+}
+
+TEST(EditorSurfaces, DeleteClearsTheSurfacesSamplesAndUndoBringsThemBack) {
+  LevelEditor editor(basin_level());
+  const Level before = editor.level();
+  ASSERT_TRUE(editor.delete_surface(2));
+  EXPECT_EQ(editor.level().water.find(2), nullptr);
+  for (uint16_t id : editor.level().water.mask.ids)
+    ASSERT_NE(id, 2);
+  EXPECT_FALSE(editor.delete_surface(2));
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level(), before);
+}
+
+TEST(EditorSurfaces, RenameSetLevelAndPropertiesAreUndoable) {
+  LevelEditor editor(grid_level(16, 16, 1.0));
+  EXPECT_TRUE(editor.rename_surface(1, "Duck pond"));
+  EXPECT_FALSE(editor.rename_surface(1, "Duck pond"));  // no change, no step
+  EXPECT_TRUE(editor.set_surface_level(1, 12.5));
+  SimSettings sim;
+  sim.model = SimModel::kColumns;
+  sim.damping = 0.95;
+  EXPECT_TRUE(editor.set_sim(1, sim));
+  EXPECT_TRUE(editor.set_reflection(1, ReflectionSettings{0.25, 2.0}));
+  const WaterSurface& s = *editor.level().water.find(1);
+  EXPECT_EQ(s.name, "Duck pond");
+  EXPECT_EQ(s.level_m, 12.5);
+  EXPECT_EQ(s.sim.model, SimModel::kColumns);
+  EXPECT_EQ(s.reflection.scale, 0.25);
+  EXPECT_EQ(editor.history().size(), 4u);
+  for (int k = 0; k < 4; ++k)
+    ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level(), grid_level(16, 16, 1.0));
+}
+
+TEST(EditorSurfaces, ValuesTheLevelFormatRefusesAreRefused) {
+  LevelEditor editor(grid_level(16, 16, 1.0));
+  EXPECT_FALSE(editor.set_surface_level(1, std::nan("")));
+  EXPECT_FALSE(editor.set_fog(1, FogSettings{{1.5, 0.0, 0.0}, 0.1}));
+  EXPECT_FALSE(editor.set_fog(1, FogSettings{{0.5, 0.0, 0.0}, -1.0}));
+  SimSettings sim;
+  sim.damping = 1.5;
+  EXPECT_FALSE(editor.set_sim(1, sim));
+  EXPECT_FALSE(editor.set_reflection(1, ReflectionSettings{0.0, 1.0}));
+  ScheduleSettings schedule;
+  schedule.captures_per_frame = 65;
+  EXPECT_FALSE(editor.set_schedule(schedule));
+  EXPECT_FALSE(editor.set_fog(42, FogSettings{}));
+  EXPECT_FALSE(editor.can_undo());
+}
+
+TEST(EditorSurfaces, CoalescedSliderEditsAreOneStep) {
+  LevelEditor editor(grid_level(16, 16, 1.0));
+  const Level original = editor.level();
+  FogSettings fog = original.water.find(1)->fog;
+  for (int k = 1; k <= 10; ++k) {
+    fog.density = 0.1 * k;
+    ASSERT_TRUE(editor.set_fog(1, fog, /*coalesce=*/k > 1));
+  }
+  EXPECT_EQ(editor.history().size(), 1u);
+  EXPECT_DOUBLE_EQ(editor.level().water.find(1)->fog.density, 1.0);
+  // Another surface's slider starts a new step even when coalescing.
+  ASSERT_TRUE(editor.set_fog(2, fog, true));
+  EXPECT_EQ(editor.history().size(), 2u);
+  ASSERT_TRUE(editor.undo());
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level(), original);
+}
+
+// --- Picking ---
+
+TEST(EditorPicking, StraightDownThroughTheCentreHitsTheTerrainBelow) {
+  const Level level = grid_level(101, 101, 1.0, 0.125f);  // flat at 12.5 m
+  const CameraState camera = look_at({50.0f, 100.0f, 50.0f}, {50.0f, 0.0f, 50.0f}, 55.0f, 1.0f);
+  const Ray ray = ray_through_pixel(camera, {200.0, 200.0}, {400.0, 400.0});
+  EXPECT_NEAR(ray.direction.y, -1.0, 1e-6);
+  const auto hit = pick_terrain(level.terrain, ray);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->point_m.x, 50.0, 1e-3);
+  EXPECT_NEAR(hit->point_m.y, 12.5, 1e-3);
+  EXPECT_NEAR(hit->point_m.z, 50.0, 1e-3);
+}
+
+TEST(EditorPicking, HitOnASlopeLiesOnTheTerrainAndProjectsBackToThePixel) {
+  Level level = grid_level(65, 65, 2.0);
+  level.terrain.heightmap.format = SampleFormat::kFloat;  // values below 0 are allowed
+  for (int j = 0; j < 65; ++j)
+    for (int i = 0; i < 65; ++i)
+      level.terrain.heightmap.values[static_cast<size_t>(j) * 65 + i] =
+          0.3f * static_cast<float>(i) / 64.0f + 0.1f * std::sin(static_cast<float>(j) * 0.3f);
+  const CameraState camera = look_at({-40.0f, 90.0f, 150.0f}, {70.0f, 10.0f, 60.0f}, 55.0f, 1.5f);
+  const glm::dvec2 viewport{900.0, 600.0};
+  for (const glm::dvec2 pixel :
+       {glm::dvec2{450.0, 300.0}, glm::dvec2{300.5, 400.5}, glm::dvec2{600.0, 250.0}}) {
+    const auto hit = pick_terrain(level.terrain, ray_through_pixel(camera, pixel, viewport));
+    ASSERT_TRUE(hit.has_value()) << pixel.x << ", " << pixel.y;
+    EXPECT_NEAR(hit->point_m.y, level.terrain.height_at_m(hit->point_m.x, hit->point_m.z), 1e-3);
+    const glm::dvec4 clip = glm::dmat4(camera.view_projection()) * glm::dvec4(hit->point_m, 1.0);
+    const double px = (clip.x / clip.w + 1.0) * 0.5 * viewport.x;
+    const double py = (1.0 - clip.y / clip.w) * 0.5 * viewport.y;
+    EXPECT_NEAR(px, pixel.x, 0.01);
+    EXPECT_NEAR(py, pixel.y, 0.01);
+  }
+}
+
+TEST(EditorPicking, RaysThatMissTheTerrainHitNothing) {
+  const Level level = grid_level(33, 33, 1.0, 0.125f);
+  EXPECT_FALSE(pick_terrain(level.terrain, Ray{{16.0, 50.0, 16.0}, {0.0, 1.0, 0.0}}));
+  EXPECT_FALSE(pick_terrain(level.terrain, Ray{{100.0, 50.0, 16.0}, {0.0, -1.0, 0.0}}));
+  EXPECT_FALSE(pick_terrain(level.terrain, Ray{{-10.0, 50.0, 16.0}, {-1.0, 0.0, 0.0}}));
+}
+
+TEST(EditorPicking, WaterIsPickedWherePaintedAndHiddenBehindHigherTerrain) {
+  Level level = grid_level(41, 41, 1.0, 0.05f);  // flat at 5 m; A at 10 m, B at 20 m
+  for (int j = 10; j <= 20; ++j)
+    for (int i = 10; i <= 20; ++i)
+      level.water.mask.ids[static_cast<size_t>(j) * 41 + i] = 1;
+  const Ray down_on_a{{15.0, 50.0, 15.0}, {0.0, -1.0, 0.0}};
+  const auto hit = pick_water(level, down_on_a);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_EQ(hit->surface_id, 1);
+  EXPECT_NEAR(hit->point_m.y, 10.0, 1e-9);
+  EXPECT_NEAR(hit->distance_m, 40.0, 1e-9);
+  EXPECT_FALSE(pick_water(level, Ray{{30.0, 50.0, 30.0}, {0.0, -1.0, 0.0}}));  // dry there
+  // Raise the terrain above the water: the shore hides it.
+  for (float& v : level.terrain.heightmap.values)
+    v = 0.15f;
+  EXPECT_FALSE(pick_water(level, down_on_a));
+}
+
+// --- Document: dirty state and saves ---
+
+struct EditorDocumentTest : ::testing::Test {
+  ScratchDir dir;
+  fs::path level_folder = dir / "pond";
+  SessionConfig config;
+
+  void SetUp() override {
+    ASSERT_TRUE(save_level(make_small_level(), level_folder).ok());
+    config.recovery_root = dir / "recovery";
+  }
+  Document open_document(double now_s = 0.0) {
+    auto document = Document::open(level_folder, config, now_s);
+    EXPECT_TRUE(document.ok()) << document.error().message();
+    return std::move(document.value());
+  }
+  static void paint(Document& document, glm::dvec2 point_m) {
+    document.editor().begin_stroke(BrushMode::kPaint, 2.0);
+    document.editor().stroke_to(point_m);
+    document.editor().end_stroke();
+  }
+  std::vector<std::string> folder_listing() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(level_folder))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+};
+
+TEST_F(EditorDocumentTest, DirtyAfterAnEditAndCleanAgainWhenUndoneToTheSavedState) {
+  Document document = open_document();
+  EXPECT_FALSE(document.dirty());
+  EXPECT_EQ(document.title(), "pond");
+  paint(document, {20.0, 16.0});
+  EXPECT_TRUE(document.dirty());
+  EXPECT_EQ(document.title(), "pond *");
+  ASSERT_TRUE(document.editor().undo());
+  EXPECT_FALSE(document.dirty());
+  ASSERT_TRUE(document.editor().redo());
+  EXPECT_TRUE(document.dirty());
+}
+
+TEST_F(EditorDocumentTest, ActiveStrokeMakesItDirty) {
+  Document document = open_document();
+  document.editor().begin_stroke(BrushMode::kPaint, 2.0);
+  EXPECT_FALSE(document.dirty());
+  document.editor().stroke_to({10.0, 10.0});
+  EXPECT_TRUE(document.dirty());
+}
+
+TEST_F(EditorDocumentTest, SaveCleansAndUndoAfterASaveMakesItDirty) {
+  Document document = open_document();
+  paint(document, {20.0, 16.0});
+  ASSERT_TRUE(document.save().ok());
+  EXPECT_FALSE(document.dirty());
+  auto reloaded = load_level(level_folder);
+  ASSERT_TRUE(reloaded.ok()) << reloaded.error().message();
+  EXPECT_EQ(reloaded->level.water.mask, document.level().water.mask);
+  ASSERT_TRUE(document.editor().undo());
+  EXPECT_TRUE(document.dirty());
+  ASSERT_TRUE(document.editor().redo());
+  EXPECT_FALSE(document.dirty());
+}
+
+TEST_F(EditorDocumentTest, CoalescingAfterASaveStartsANewStep) {
+  Document document = open_document();
+  FogSettings fog;
+  fog.density = 0.3;
+  ASSERT_TRUE(document.editor().set_fog(1, fog));
+  ASSERT_TRUE(document.save().ok());
+  fog.density = 0.4;
+  ASSERT_TRUE(document.editor().set_fog(1, fog, /*coalesce=*/true));
+  EXPECT_TRUE(document.dirty());
+  ASSERT_TRUE(document.editor().undo());
+  EXPECT_FALSE(document.dirty());  // back at the saved 0.3
+}
+
+TEST_F(EditorDocumentTest, UntitledLevelIsDirtyAndSaveAsksForAFolder) {
+  Document document = Document::create_untitled(make_small_level(), config, 0.0);
+  EXPECT_TRUE(document.dirty());
+  EXPECT_EQ(document.title(), "Untitled *");
+  const Status saved = document.save();
+  ASSERT_FALSE(saved.ok());
+  EXPECT_NE(saved.error().reason.find("Save As"), std::string::npos);
+  ASSERT_TRUE(document.save_as(dir / "new-pond").ok());
+  EXPECT_FALSE(document.dirty());
+  EXPECT_EQ(document.folder(), dir / "new-pond");
+  EXPECT_TRUE(load_level(dir / "new-pond").ok());
+}
+
+TEST_F(EditorDocumentTest, SaveAsBringsThePropAssetsAlong) {
+  write_text(level_folder / "props/rock.glb", "glTF stand-in");
+  Document document = open_document();
+  ASSERT_TRUE(document.save_as(dir / "copy").ok());
+  EXPECT_EQ(read_text(dir / "copy/props/rock.glb"), "glTF stand-in");
+}
+
+TEST_F(EditorDocumentTest, FailedSaveWithAFileInTheWayOfTheFolderKeepsDirty) {
+  Document document = open_document();
+  paint(document, {20.0, 16.0});
+  write_text(dir / "blocked", "not a folder");
+  const Status saved = document.save_as(dir / "blocked");
+  ASSERT_FALSE(saved.ok());
+  EXPECT_NE(saved.error().message().find("blocked"), std::string::npos) << saved.error().message();
+  EXPECT_TRUE(document.dirty());
+  EXPECT_EQ(document.folder(), level_folder);
+  EXPECT_EQ(read_text(dir / "blocked"), "not a folder");
+  // A folder below a file fails the same way.
+  EXPECT_FALSE(document.save_as(dir / "blocked" / "inner").ok());
+}
+
+TEST_F(EditorDocumentTest, FailedSaveWithAFolderInTheWayOfABackupLeavesTheOldFilesIntact) {
+  Document document = open_document();
+  paint(document, {20.0, 16.0});
+  const std::string json_before = read_text(level_folder / "level.json");
+  const std::string mask_before = read_text(level_folder / "water.png");
+  // save_level keeps each old file as <name>.bak; a non-empty folder there blocks the save.
+  write_text(level_folder / "terrain.png.bak" / "keep", "x");
+  const std::vector<std::string> listing = folder_listing();
+  const Status saved = document.save();
+  ASSERT_FALSE(saved.ok());
+  EXPECT_TRUE(document.dirty());
+  EXPECT_EQ(read_text(level_folder / "level.json"), json_before);
+  EXPECT_EQ(read_text(level_folder / "water.png"), mask_before);
+  EXPECT_EQ(folder_listing(), listing);  // no temporary files left behind
+  auto reloaded = load_level(level_folder);
+  ASSERT_TRUE(reloaded.ok()) << reloaded.error().message();
+  EXPECT_EQ(reloaded->level.water.mask, make_small_level().water.mask);
+}
+
+TEST_F(EditorDocumentTest, FailedSaveIntoAReadOnlyFolderLeavesTheOldFilesIntact) {
+  Document document = open_document();
+  paint(document, {20.0, 16.0});
+  const std::string json_before = read_text(level_folder / "level.json");
+  const std::string mask_before = read_text(level_folder / "water.png");
+  fs::permissions(level_folder, fs::perms::owner_read | fs::perms::owner_exec |
+                                    fs::perms::group_read | fs::perms::group_exec |
+                                    fs::perms::others_read | fs::perms::others_exec);
+  // Root writes into read-only folders, so the save runs in a child that has given up root
+  // (user nobody can read the folder but not write it either way).
+  EXPECT_EXIT(
+      {
+        if (::geteuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) std::_Exit(2);
+        const Status saved = document.save();
+        const bool intact = read_text(level_folder / "level.json") == json_before &&
+                            read_text(level_folder / "water.png") == mask_before;
+        std::_Exit(!saved.ok() && document.dirty() && intact ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
+  fs::permissions(level_folder, fs::perms::owner_all, fs::perm_options::add);
+}
+
+// --- Autosave and recovery ---
+
+TEST_F(EditorDocumentTest, AutosaveRunsOnlyWhenDueDirtyAndChangedAndNeverCleans) {
+  config.autosave_interval_s = 120.0;
+  Document document = open_document(1000.0);
+  EXPECT_FALSE(document.autosave_due(1200.0));  // clean
+  paint(document, {20.0, 16.0});
+  EXPECT_FALSE(document.autosave_due(1119.0));
+  auto saved = document.autosave(1119.0);
+  ASSERT_TRUE(saved.ok());
+  EXPECT_FALSE(*saved);
+  saved = document.autosave(1120.0);
+  ASSERT_TRUE(saved.ok()) << saved.error().message();
+  EXPECT_TRUE(*saved);
+  EXPECT_TRUE(document.dirty());
+  EXPECT_TRUE(fs::is_regular_file(document.recovery_folder() / "level.json"));
+  EXPECT_TRUE(fs::is_regular_file(document.recovery_folder() / "recovery.json"));
+  EXPECT_EQ(document.recovery_folder().parent_path(), config.recovery_root);
+  EXPECT_FALSE(document.autosave_due(1500.0));  // nothing changed since
+  paint(document, {4.0, 4.0});
+  EXPECT_FALSE(document.autosave_due(1239.0));
+  EXPECT_TRUE(document.autosave_due(1240.0));
+}
+
+TEST_F(EditorDocumentTest, AutosaveIntervalIsConfigurableAndZeroTurnsItOff) {
+  config.autosave_interval_s = 5.0;
+  Document document = open_document(0.0);
+  paint(document, {20.0, 16.0});
+  EXPECT_TRUE(document.autosave_due(5.0));
+  document.set_autosave_interval_s(0.0);
+  EXPECT_FALSE(document.autosave_due(1e9));
+}
+
+TEST_F(EditorDocumentTest, FailedAutosaveReturnsTheErrorAndRetriesAfterAnInterval) {
+  write_text(dir / "recovery", "a file where the recovery folder should be");
+  Document document = open_document(0.0);
+  paint(document, {20.0, 16.0});
+  auto saved = document.autosave(120.0);
+  ASSERT_FALSE(saved.ok());
+  EXPECT_TRUE(document.dirty());
+  EXPECT_FALSE(document.autosave_due(121.0));
+  EXPECT_TRUE(document.autosave_due(240.0));
+}
+
+TEST_F(EditorDocumentTest, RecoveryNewerThanTheLevelIsFoundAndRecoversTheAutosavedLevel) {
+  Document document = open_document(0.0);
+  EXPECT_FALSE(find_recovery(config, level_folder));
+  paint(document, {20.0, 16.0});
+  ASSERT_TRUE(document.write_recovery(0.0).ok());
+  const Level autosaved = document.level();
+  // Make the order of the writes unambiguous whatever the file system's time resolution.
+  const auto level_time = fs::last_write_time(level_folder / "level.json");
+  fs::last_write_time(document.recovery_folder() / "level.json",
+                      level_time + std::chrono::seconds(5));
+
+  const auto found = find_recovery(config, level_folder);
+  ASSERT_TRUE(found.has_value());
+  EXPECT_TRUE(found->newer_than_level);
+  EXPECT_EQ(found->level_folder, fs::absolute(level_folder).lexically_normal());
+  auto recovered = Document::recover(*found, config, 10.0);
+  ASSERT_TRUE(recovered.ok()) << recovered.error().message();
+  EXPECT_TRUE(recovered->dirty());
+  EXPECT_EQ(recovered->level().water, autosaved.water);
+  EXPECT_EQ(fs::absolute(recovered->folder()), fs::absolute(level_folder).lexically_normal());
+
+  // Saving the recovered level writes it over the old one and removes the recovery.
+  ASSERT_TRUE(recovered->save().ok());
+  EXPECT_FALSE(recovered->dirty());
+  EXPECT_FALSE(fs::exists(found->recovery_folder));
+  auto reloaded = load_level(level_folder);
+  ASSERT_TRUE(reloaded.ok());
+  EXPECT_EQ(reloaded->level.water, autosaved.water);
+}
+
+TEST_F(EditorDocumentTest, RecoveryOlderThanTheLevelIsNotOffered) {
+  Document document = open_document(0.0);
+  paint(document, {20.0, 16.0});
+  ASSERT_TRUE(document.write_recovery(0.0).ok());
+  const auto recovery_time = fs::last_write_time(document.recovery_folder() / "level.json");
+  fs::last_write_time(level_folder / "level.json", recovery_time + std::chrono::seconds(5));
+  EXPECT_FALSE(find_recovery(config, level_folder));
+  const std::vector<RecoveryInfo> all = list_recoveries(config);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_FALSE(all[0].newer_than_level);
+}
+
+TEST_F(EditorDocumentTest, SaveAndDiscardRemoveTheRecovery) {
+  Document document = open_document(0.0);
+  paint(document, {20.0, 16.0});
+  ASSERT_TRUE(document.write_recovery(0.0).ok());
+  ASSERT_TRUE(fs::exists(document.recovery_folder()));
+  ASSERT_TRUE(document.save().ok());
+  EXPECT_FALSE(fs::exists(document.recovery_folder()));
+  paint(document, {4.0, 4.0});
+  ASSERT_TRUE(document.write_recovery(0.0).ok());
+  ASSERT_TRUE(document.discard_recovery().ok());
+  EXPECT_FALSE(fs::exists(document.recovery_folder()));
+  EXPECT_TRUE(document.dirty());
+}
+
+TEST_F(EditorDocumentTest, UntitledRecoveriesAreListedAndDiscardRefusesOtherFolders) {
+  config.untitled_recovery_name = "untitled-42";
+  Document untitled = Document::create_untitled(make_small_level(), config, 0.0);
+  ASSERT_TRUE(untitled.write_recovery(0.0).ok());
+  Document named = open_document(0.0);
+  paint(named, {20.0, 16.0});
+  ASSERT_TRUE(named.write_recovery(0.0).ok());
+  const std::vector<RecoveryInfo> all = list_recoveries(config);
+  ASSERT_EQ(all.size(), 2u);
+  const auto untitled_it = std::find_if(all.begin(), all.end(), [](const RecoveryInfo& r) {
+    return r.recovery_folder.filename() == "untitled-42";
+  });
+  ASSERT_NE(untitled_it, all.end());
+  EXPECT_TRUE(untitled_it->level_folder.empty());
+  EXPECT_TRUE(untitled_it->newer_than_level);
+  EXPECT_FALSE(discard_recovery(RecoveryInfo{level_folder, {}, false}).ok());
+  EXPECT_TRUE(fs::exists(level_folder / "level.json"));
+}
+
+TEST(EditorDocument, RecoveryRootFollowsXdgStateHomeThenHome) {
+  EXPECT_EQ(default_recovery_root("/state", "/home/u"), fs::path("/state/tarn/recovery"));
+  EXPECT_EQ(default_recovery_root(nullptr, "/home/u"),
+            fs::path("/home/u/.local/state/tarn/recovery"));
+  EXPECT_EQ(default_recovery_root("relative", "/home/u"),
+            fs::path("/home/u/.local/state/tarn/recovery"));
+  EXPECT_TRUE(default_recovery_root(nullptr, nullptr).empty());
+}
+
+// --- New level from a heightmap ---
+
+TEST(EditorDocument, NewLevelFromAHeightmapImage) {
+  ScratchDir dir;
+  Heightmap map;
+  map.width = 40;
+  map.height = 30;
+  map.format = SampleFormat::kUint16;
+  for (int k = 0; k < 40 * 30; ++k)
+    map.values.push_back(static_cast<float>(k % 40) / 39.0f);
+  ASSERT_TRUE(write_heightmap(map, dir / "hills.tif", "hills.tif").ok());
+  NewLevelOptions options;
+  options.name = "Hills";
+  options.size_m = {390.0, 290.0};
+  auto level = new_level_from_heightmap(dir / "hills.tif", options);
+  ASSERT_TRUE(level.ok()) << level.error().message();
+  EXPECT_EQ(level->name, "Hills");
+  EXPECT_EQ(level->terrain.heightmap_file, "terrain.tif");
+  EXPECT_EQ(level->water.mask.width, 40);
+  EXPECT_EQ(level->water.mask.height, 30);
+  EXPECT_EQ(std::count(level->water.mask.ids.begin(), level->water.mask.ids.end(), 0), 40 * 30);
+  ASSERT_EQ(level->water.surfaces.size(), 1u);
+  EXPECT_EQ(level->water.surfaces[0].name, "Water 1");
+  EXPECT_NEAR(level->water.surfaces[0].level_m, 80.0 * 12.0 / 39.0, 1e-3);  // 30th percentile
+  Document document = Document::create_untitled(std::move(*level), SessionConfig{}, 0.0);
+  ASSERT_TRUE(document.save_as(dir / "hills").ok());
+  EXPECT_TRUE(load_level(dir / "hills").ok());
+}
+
+TEST(EditorDocument, NewLevelFromAMissingImageNamesIt) {
+  auto level = new_level_from_heightmap("/nonexistent/dir/height.png", NewLevelOptions{});
+  ASSERT_FALSE(level.ok());
+  EXPECT_NE(level.error().message().find("/nonexistent/dir/height.png"), std::string::npos);
+}
+
+// --- Recent files ---
+
+TEST(EditorRecentFiles, NewestFirstWithoutDuplicatesAndAtMostTen) {
+  ScratchDir dir;
+  RecentFiles recent(dir / "config/recent.json");
+  for (int k = 0; k < 12; ++k)
+    recent.add(dir / ("level" + std::to_string(k)));
+  recent.add(dir / "level5/");
+  recent.add(dir / "level7" / "level.json");
+  ASSERT_EQ(recent.levels().size(), kMaxRecentFiles);
+  EXPECT_EQ(recent.levels()[0], dir / "level7");
+  EXPECT_EQ(recent.levels()[1], dir / "level5");
+  EXPECT_EQ(recent.levels()[2], dir / "level11");
+  EXPECT_EQ(std::count(recent.levels().begin(), recent.levels().end(), dir / "level5"), 1);
+  recent.remove(dir / "level5");
+  EXPECT_EQ(recent.levels()[1], dir / "level11");
+}
+
+TEST(EditorRecentFiles, PersistsAndReloads) {
+  ScratchDir dir;
+  RecentFiles recent(dir / "config/tarn/recent.json");
+  EXPECT_TRUE(recent.load().ok());  // missing: empty
+  EXPECT_TRUE(recent.levels().empty());
+  recent.add(dir / "a");
+  recent.add(dir / "b");
+  ASSERT_TRUE(recent.save().ok());
+  RecentFiles again(dir / "config/tarn/recent.json");
+  ASSERT_TRUE(again.load().ok());
+  EXPECT_EQ(again.levels(), recent.levels());
+}
+
+TEST(EditorRecentFiles, MalformedFileIsAnErrorAndAnEmptyList) {
+  ScratchDir dir;
+  write_text(dir / "recent.json", "{ \"format\": \"tarn-recent-files\", \"version\": 1, ");
+  RecentFiles recent(dir / "recent.json");
+  const Status loaded = recent.load();
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message().find("recent.json"), std::string::npos);
+  EXPECT_TRUE(recent.levels().empty());
+  write_text(dir / "recent.json",
+             "{ \"format\": \"tarn-recent-files\", \"version\": 1, \"levels\": [3] }");
+  EXPECT_FALSE(recent.load().ok());
+}
+
+TEST(EditorRecentFiles, DefaultPathFollowsXdgConfigHomeThenHome) {
+  EXPECT_EQ(default_recent_files_path("/cfg", "/home/u"), fs::path("/cfg/tarn/recent.json"));
+  EXPECT_EQ(default_recent_files_path(nullptr, "/home/u"),
+            fs::path("/home/u/.config/tarn/recent.json"));
+  EXPECT_EQ(default_recent_files_path("", "/home/u"), fs::path("/home/u/.config/tarn/recent.json"));
+  EXPECT_TRUE(default_recent_files_path(nullptr, nullptr).empty());
+}
+
+}  // namespace
+}  // namespace tarn::editor

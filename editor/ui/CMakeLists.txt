@@ -9,3 +9,20 @@ add_executable(tarn_editor_ui_tests ${PROJECT_SOURCE_DIR}/tests/unit/editor_opti
 target_link_libraries(tarn_editor_ui_tests PRIVATE tarn_editor_options tarn_warnings GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(tarn_editor_ui_tests TEST_PREFIX "editor_ui." DISCOVERY_TIMEOUT 60)
+
+# The application. It needs the editor model (editor/model); until that library exists, only
+# the options above build.
+if(TARGET tarn_editor_model)
+  add_executable(tarn-editor
+    editor_app.cpp
+    editor_panels.cpp
+    editor_session.cpp
+    inline_program.cpp
+    mask_overlay.cpp
+    shortcuts.cpp
+    tarn_editor_main.cpp
+    viewer_launcher.cpp
+    viewport_camera.cpp)
+  target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_model tarn_render
+    tarn_reflect imgui_backends tarn_warnings)
+endif()

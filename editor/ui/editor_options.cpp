@@ -9,9 +9,9 @@ std::string editor_usage() {
   LEVEL              a level folder or its level.json to open (default: none; File > New/Open)
   --size WxH         window size in pixels (default 1280x720)
   --autosave S       seconds between autosaves to the recovery folder (default 120; 0 = off)
-  --state-dir DIR    where recent files and recovery copies live
-                     (default $XDG_STATE_HOME/tarn, else ~/.local/state/tarn)
   --help             this text
+Recovery copies go to $XDG_STATE_HOME/tarn/recovery (else ~/.local/state/tarn/recovery), the
+recent files list to $XDG_CONFIG_HOME/tarn/recent.json (else ~/.config/tarn/recent.json).
 Press F1 in the editor for every shortcut.
 )";
 }
@@ -47,10 +47,6 @@ Result<EditorOptions> parse_editor_options(const std::vector<std::string>& args)
         return fail(arg, "needs seconds between autosaves, 0 (off) or in [1, 86400]");
       }
       options.autosave_interval_s = *s;
-    } else if (arg == "--state-dir") {
-      auto v = value();
-      if (!v || v->empty()) return fail(arg, "needs a folder");
-      options.state_dir = *v;
     } else if (arg.starts_with("-")) {
       return fail(arg, "unknown option (see --help)");
     } else if (options.level_path.empty()) {

@@ -6,19 +6,15 @@
 #include <vector>
 
 #include "core/error.h"
+#include "model/document.h"  // kDefaultAutosaveIntervalS
 
 namespace tarn::editor {
-
-inline constexpr double kDefaultAutosaveIntervalS = 120.0;
 
 struct EditorOptions {
   std::string level_path;  // empty: start with no level open (File > New or Open)
   int width = 1280;        // window size in pixels
   int height = 720;
   double autosave_interval_s = kDefaultAutosaveIntervalS;  // 0 = autosave off
-  // Where recent files and crash-recovery copies live; empty = the per-user default
-  // ($XDG_STATE_HOME/tarn, else ~/.local/state/tarn). Tests give a private folder.
-  std::string state_dir;
   bool show_help = false;
 };
 

@@ -4,3 +4,11 @@ add_test(NAME e2e.viewer_controls
           ${PROJECT_SOURCE_DIR})
 # Alone: a busy llvmpipe beside it makes frames slow and input timing loose.
 set_tests_properties(e2e.viewer_controls PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# The editor: a stroke, save, undo, save, quit; and a SIGKILL in the middle of a save.
+if(TARGET tarn-editor)
+  add_test(NAME e2e.editor_edit_save
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_edit_save.sh $<TARGET_FILE_DIR:tarn-editor>
+            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_edit_save PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+endif()

@@ -18,19 +18,16 @@ TEST(EditorOptions, NoArgumentsOpenNothingAt1280x720) {
   EXPECT_EQ(options->width, 1280);
   EXPECT_EQ(options->height, 720);
   EXPECT_DOUBLE_EQ(options->autosave_interval_s, 120.0);
-  EXPECT_TRUE(options->state_dir.empty());
   EXPECT_FALSE(options->show_help);
 }
 
 TEST(EditorOptions, LevelAndEveryOption) {
-  auto options = parse(
-      {"levels/twin-lakes", "--size", "960x540", "--autosave", "30", "--state-dir", "/tmp/s"});
+  auto options = parse({"levels/twin-lakes", "--size", "960x540", "--autosave", "30"});
   ASSERT_TRUE(options.ok()) << options.error().message();
   EXPECT_EQ(options->level_path, "levels/twin-lakes");
   EXPECT_EQ(options->width, 960);
   EXPECT_EQ(options->height, 540);
   EXPECT_DOUBLE_EQ(options->autosave_interval_s, 30.0);
-  EXPECT_EQ(options->state_dir, "/tmp/s");
 }
 
 TEST(EditorOptions, OptionsMayComeBeforeTheLevel) {
@@ -65,7 +62,6 @@ TEST(EditorOptions, BadInputIsRefusedNamingTheOption) {
       {{"--autosave", "0.5"}, "--autosave"},
       {{"--autosave", "nan"}, "--autosave"},
       {{"--autosave", "2m"}, "--autosave"},
-      {{"--state-dir"}, "--state-dir"},
       {{"--frobnicate"}, "--frobnicate"},
       {{"a", "b"}, "b"},
   };

@@ -1,0 +1,633 @@
+// The editor's ImGui panels, menus and modal dialogs (EditorSession members; the frame loop and
+// input are in editor_session.cpp).
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "reflect/level_surfaces.h"
+#include "ui/editor_session.h"
+#include "ui/shortcuts.h"
+
+namespace tarn::editor {
+
+namespace {
+
+constexpr size_t kPriorityHistoryFrames = 300;
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+const char* tool_name(Tool tool) {
+  switch (tool) {
+    case Tool::kPaint:
+      return "Paint";
+    case Tool::kErase:
+      return "Erase";
+    case Tool::kFill:
+      return "Fill";
+    case Tool::kSelect:
+      return "Select";
+  }
+  return "?";
+}
+
+ImVec4 to_imvec(glm::vec3 rgb) {
+  return ImVec4(rgb.r, rgb.g, rgb.b, 1.0f);
+}
+
+bool drag_double(const char* label, double& value, float speed, double min, double max,
+                 const char* format) {
+  return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, &min, &max, format,
+                           ImGuiSliderFlags_AlwaysClamp);
+}
+
+}  // namespace
+
+bool EditorSession::coalesce_with_previous_change() {
+  // Called right after a widget reported a change: it continues the previous change when both
+  // happened during one activation of the same widget (one slider drag is one undo step).
+  const bool continues = edit_in_active_item_ && !ImGui::IsItemActivated();
+  edit_in_active_item_ = ImGui::IsItemActive();
+  return continues;
+}
+
+void EditorSession::draw_menu_bar() {
+  if (!ImGui::IsAnyItemActive()) edit_in_active_item_ = false;
+  if (!ImGui::BeginMainMenuBar()) return;
+  const bool has_document = document_.has_value();
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New from heightmap...", "Ctrl+N"))
+      modal_requests_.push_back("New level from heightmap");
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) modal_requests_.push_back("Open level");
+    if (ImGui::BeginMenu("Open recent", !recent_.levels().empty())) {
+      for (const std::filesystem::path& level : recent_.levels()) {
+        if (ImGui::MenuItem(level.c_str())) {
+          pending_open_path_ = level;
+          request(Pending::kOpen);
+        }
+      }
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Save", "Ctrl+S", false, has_document)) save();
+    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, has_document)) {
+      std::snprintf(path_input_, sizeof path_input_, "%s", document_->folder().c_str());
+      modal_requests_.push_back("Save level as");
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Play in tarn-viewer", "F5", false, has_document)) play();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request(Pending::kQuit);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    const std::string undo_label = has_document && document_->editor().can_undo()
+                                       ? "Undo " + document_->editor().undo_label()
+                                       : std::string("Undo");
+    const std::string redo_label = has_document && document_->editor().can_redo()
+                                       ? "Redo " + document_->editor().redo_label()
+                                       : std::string("Redo");
+    if (ImGui::MenuItem(undo_label.c_str(), "Ctrl+Z", false,
+                        has_document && document_->editor().can_undo()))
+      undo();
+    if (ImGui::MenuItem(redo_label.c_str(), "Ctrl+Shift+Z", false,
+                        has_document && document_->editor().can_redo()))
+      redo();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Tools")) {
+    const Tool tools[] = {Tool::kPaint, Tool::kErase, Tool::kFill, Tool::kSelect};
+    const char* keys[] = {"P", "E", "F", "S"};
+    for (size_t k = 0; k < 4; ++k) {
+      if (ImGui::MenuItem(tool_name(tools[k]), keys[k], tool_ == tools[k])) tool_ = tools[k];
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Top-down", "T", camera_.top_down()))
+      camera_.set_top_down(!camera_.top_down());
+    if (ImGui::MenuItem("Reset view", "R", false, has_document))
+      camera_.frame(document_->level().terrain, viewport_.width / viewport_.height);
+    ImGui::MenuItem("Mask tint", "M", &show_mask_);
+    ImGui::Separator();
+    ImGui::MenuItem("Help", "F1", &help_open_);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Simulation")) {
+    if (ImGui::MenuItem(sim_playing_ ? "Pause" : "Play", "Space")) sim_playing_ = !sim_playing_;
+    if (ImGui::MenuItem("Reset water", nullptr, false, has_document)) scene_.reset();
+    ImGui::EndMenu();
+  }
+  if (ImGui::SmallButton(sim_playing_ ? "Pause" : "Play water")) sim_playing_ = !sim_playing_;
+  if (ImGui::SmallButton("Play in viewer (F5)")) play();
+  ImGui::EndMainMenuBar();
+}
+
+void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
+  ImGui::Begin("Tools and surfaces", nullptr, kPanelFlags);
+
+  const Tool tools[] = {Tool::kPaint, Tool::kErase, Tool::kFill, Tool::kSelect};
+  const char* labels[] = {"Paint (P)", "Erase (E)", "Fill (F)", "Select (S)"};
+  for (size_t k = 0; k < 4; ++k) {
+    if (k > 0) ImGui::SameLine();
+    const bool active = tool_ == tools[k];
+    if (active)
+      ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(labels[k])) tool_ = tools[k];
+    if (active) ImGui::PopStyleColor();
+  }
+  {
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+    double radius = brush_radius_m_;
+    const double min = 0.5, max = 200.0;
+    if (ImGui::SliderScalar("Brush radius (m)", ImGuiDataType_Double, &radius, &min, &max, "%.1f",
+                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+      brush_radius_m_ = radius;
+    }
+  }
+  ImGui::Checkbox("Mask tint (M)", &show_mask_);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::SliderFloat("##opacity", &mask_opacity_, 0.1f, 0.9f, "opacity %.2f");
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Surfaces");
+  if (!document_) {
+    ImGui::TextDisabled("No level open.");
+    ImGui::End();
+    return;
+  }
+  LevelEditor& editor = document_->editor();
+  const Level& level = editor.level();
+  ImGui::BeginChild("surface list", ImVec2(0.0f, ImGui::GetTextLineHeightWithSpacing() * 6.5f),
+                    true);
+  for (const WaterSurface& surface : level.water.surfaces) {
+    ImGui::PushID(surface.id);
+    ImGui::ColorButton("##tint", to_imvec(surface_tint(surface.id)),
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
+                       ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
+    ImGui::SameLine();
+    char label[200];
+    std::snprintf(label, sizeof label, "%s  (id %d, %.1f m)", surface.name.c_str(), surface.id,
+                  surface.level_m);
+    if (ImGui::Selectable(label, surface.id == editor.selected_surface_id()))
+      editor.select_surface(surface.id);
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+  if (ImGui::Button(place_surface_armed_ ? "Click the terrain..." : "New surface")) {
+    place_surface_armed_ = !place_surface_armed_;
+    if (place_surface_armed_) set_status("click the terrain where the new surface goes");
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Adds a surface at the clicked ground height plus the offset");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90.0f);
+  drag_double("offset (m)", new_surface_offset_m_, 0.05f, -20.0, 50.0, "%.2f");
+  if (const WaterSurface* selected = editor.selected_surface()) {
+    ImGui::SameLine();
+    if (ImGui::Button("Delete")) {
+      const std::string name = selected->name;
+      editor.delete_surface(selected->id);
+      set_status("deleted " + name + " (Ctrl+Z brings it back)");
+    }
+  }
+
+  ImGui::Separator();
+  if (const WaterSurface* selected = editor.selected_surface()) {
+    draw_surface_properties(*selected);
+  } else {
+    ImGui::TextDisabled("No surface selected: add one to paint water.");
+  }
+  ImGui::End();
+}
+
+void EditorSession::draw_surface_properties(const WaterSurface& selected) {
+  LevelEditor& editor = document_->editor();
+  // A copy: an edit replaces the level's surface list, which `selected` points into.
+  WaterSurface surface = selected;
+  const int id = surface.id;
+  ImGui::PushID(id);
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+
+  if (rename_surface_id_ != id || !ImGui::IsAnyItemActive()) {
+    std::snprintf(rename_input_, sizeof rename_input_, "%s", surface.name.c_str());
+    rename_surface_id_ = id;
+  }
+  ImGui::InputText("Name", rename_input_, sizeof rename_input_);
+  if (ImGui::IsItemDeactivatedAfterEdit() && rename_input_[0] != '\0')
+    editor.rename_surface(id, rename_input_);
+
+  if (drag_double("Level (m)", surface.level_m, 0.05f, -10000.0, 10000.0, "%.2f"))
+    editor.set_surface_level(id, surface.level_m, coalesce_with_previous_change());
+
+  if (ImGui::CollapsingHeader("Fog", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float color[3] = {static_cast<float>(surface.fog.color.r),
+                      static_cast<float>(surface.fog.color.g),
+                      static_cast<float>(surface.fog.color.b)};
+    bool changed = false;
+    if (ImGui::ColorEdit3("Colour", color, ImGuiColorEditFlags_Float)) {
+      surface.fog.color = glm::dvec3(color[0], color[1], color[2]);
+      changed = true;
+    }
+    bool coalesce = changed && coalesce_with_previous_change();
+    if (drag_double("Density (/m)", surface.fog.density, 0.002f, 0.0, 10.0, "%.3f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (changed) editor.set_fog(id, surface.fog, coalesce);
+  }
+
+  if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool changed = false, coalesce = false;
+    int model = surface.sim.model == SimModel::kWave ? 0 : 1;
+    if (ImGui::Combo("Model", &model, "wave\0columns\0")) {
+      surface.sim.model = model == 0 ? SimModel::kWave : SimModel::kColumns;
+      changed = true;
+    }
+    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, 0.1, 16.0, "%.2f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f, 0.1, 50.0, "%.2f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (drag_double("Damping", surface.sim.damping, 0.0005f, 0.5, 1.0, "%.4f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (changed) editor.set_sim(id, surface.sim, coalesce);
+    ImGui::TextDisabled("stable while dt < cell / speed");
+  }
+
+  if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool changed = false, coalesce = false;
+    if (drag_double("Importance", surface.reflection.importance, 0.01f, 0.0, 10.0, "%.2f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (drag_double("Scale", surface.reflection.scale, 0.005f, 0.05, 1.0, "%.2f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (changed) editor.set_reflection(id, surface.reflection, coalesce);
+  }
+  ImGui::PopItemWidth();
+  ImGui::PopID();
+}
+
+void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
+  ImGui::Begin("Simulation and schedule", nullptr, kPanelFlags);
+  if (ImGui::Button(sim_playing_ ? "Pause (Space)" : "Play (Space)")) sim_playing_ = !sim_playing_;
+  ImGui::SameLine();
+  if (ImGui::Button("Reset water")) scene_.reset();
+  ImGui::SameLine();
+  ImGui::Text("t = %.1f s", sim_time_s_);
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
+  ImGui::SliderFloat("Ripple radius (m)", &ripple_radius_m_, 0.5f, 20.0f, "%.1f");
+  ImGui::SliderFloat("Ripple height (m)", &ripple_amplitude_m_, 0.05f, 3.0f, "%.2f");
+  ImGui::TextWrapped("Select tool (S): click water to drop a ripple.");
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Reflection schedule");
+  if (document_) {
+    LevelEditor& editor = document_->editor();
+    ScheduleSettings schedule = editor.level().schedule;
+    bool changed = false, coalesce = false;
+    int policy = static_cast<int>(schedule.policy);
+    if (ImGui::Combo("Policy", &policy, "graded\0every-frame\0round-robin\0nearest\0")) {
+      schedule.policy = static_cast<SchedulePolicy>(policy);
+      changed = true;
+    }
+    if (ImGui::SliderInt("Captures/frame", &schedule.captures_per_frame, 0, 8, "%d",
+                         ImGuiSliderFlags_AlwaysClamp)) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, 0.0, 100.0, "%.2f")) {
+      changed = true;
+      coalesce = coalesce_with_previous_change();
+    }
+    ImGui::TextDisabled("budget 0 = count only");
+    struct Weight {
+      const char* label;
+      double* value;
+    };
+    const Weight weights[] = {{"Distance weight", &schedule.weights.distance},
+                              {"Angle weight", &schedule.weights.angle},
+                              {"Area weight", &schedule.weights.area},
+                              {"Staleness weight", &schedule.weights.staleness}};
+    for (const Weight& weight : weights) {
+      if (drag_double(weight.label, *weight.value, 0.01f, 0.0, 10.0, "%.2f")) {
+        changed = true;
+        coalesce = coalesce_with_previous_change();
+      }
+    }
+    if (ImGui::Checkbox("Interpolate captures", &schedule.interpolate)) changed = true;
+    if (changed) editor.set_schedule(schedule, coalesce);
+    draw_priority_plot();
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+}
+
+void EditorSession::update_scheduler(double now_s) {
+  if (!document_ || viewport_.height <= 0.0f) return;
+  const LevelEditor& editor = document_->editor();
+  if (editor.change_count() != reflective_change_count_ && !editor.stroke_active()) {
+    reflective_surfaces_ = reflect::reflective_surfaces(editor.level());
+    reflective_change_count_ = editor.change_count();
+  }
+  const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
+  last_plan_ = scheduler_.plan(camera, reflective_surfaces_,
+                               reflect::options_from(editor.level().schedule), now_s);
+  std::map<int, std::deque<float>> history;
+  for (const reflect::GroupPlan& group : last_plan_.groups) {
+    std::deque<float>& samples = history[group.id];
+    if (auto it = priority_history_.find(group.id); it != priority_history_.end())
+      samples = std::move(it->second);
+    samples.push_back(static_cast<float>(group.priority));
+    while (samples.size() > kPriorityHistoryFrames)
+      samples.pop_front();
+  }
+  priority_history_ = std::move(history);
+}
+
+void EditorSession::draw_priority_plot() {
+  ImGui::Separator();
+  ImGui::Text("Priorities, last %zu frames (live)", kPriorityHistoryFrames);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 110.0f);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
+                      IM_COL32(20, 22, 26, 255));
+  float top = 1e-3f;
+  for (const auto& [id, samples] : priority_history_)
+    for (float p : samples)
+      top = std::max(top, p);
+  for (const auto& [id, samples] : priority_history_) {
+    std::vector<ImVec2> points;
+    for (size_t k = 0; k < samples.size(); ++k) {
+      const float x = origin.x + size.x * static_cast<float>(k) / (kPriorityHistoryFrames - 1);
+      const float y = origin.y + size.y - 2.0f - (size.y - 4.0f) * samples[k] / top;
+      points.push_back(ImVec2(x, y));
+    }
+    const glm::vec3 tint = surface_tint(id);
+    draw->AddPolyline(points.data(), static_cast<int>(points.size()),
+                      IM_COL32(static_cast<int>(tint.r * 255), static_cast<int>(tint.g * 255),
+                               static_cast<int>(tint.b * 255), 255),
+                      0, 1.5f);
+  }
+  ImGui::Dummy(size);
+  if (ImGui::BeginTable("groups", 4, ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("group");
+    ImGui::TableSetupColumn("grade");
+    ImGui::TableSetupColumn("priority");
+    ImGui::TableSetupColumn("state");
+    ImGui::TableHeadersRow();
+    for (const reflect::GroupPlan& group : last_plan_.groups) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextColored(to_imvec(surface_tint(group.id)), "%d", group.id);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", group.grade);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", group.priority);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(!group.visible ? "hidden" : group.captured ? "captured" : "waiting");
+    }
+    ImGui::EndTable();
+  }
+}
+
+void EditorSession::draw_status_bar(const PixelRect& rect) {
+  ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
+  ImGui::Begin("##status", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
+  ImGui::Text("%s", tool_name(tool_));
+  ImGui::SameLine(0.0f, 16.0f);
+  ImGui::Text("brush %.1f m", brush_radius_m_);
+  ImGui::SameLine(0.0f, 16.0f);
+  if (document_) {
+    const WaterSurface* surface = document_->editor().selected_surface();
+    ImGui::Text("surface: %s", surface ? surface->name.c_str() : "none");
+    ImGui::SameLine(0.0f, 16.0f);
+    if (brush_point_m_) {
+      ImGui::Text("x %.1f z %.1f m, ground %.1f m", brush_point_m_->x, brush_point_m_->z,
+                  brush_point_m_->y);
+    } else {
+      ImGui::TextDisabled("cursor off terrain");
+    }
+    ImGui::SameLine(0.0f, 16.0f);
+    ImGui::Text("%s", document_->dirty() ? "unsaved" : "saved");
+  }
+  ImGui::SameLine(0.0f, 16.0f);
+  ImGui::Text("%.1f ms/frame", frame_ms_smoothed_);
+  if (!status_message_.empty()) {
+    ImGui::SameLine(0.0f, 16.0f);
+    if (status_message_.starts_with("error")) {
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", status_message_.c_str());
+    } else {
+      ImGui::TextUnformatted(status_message_.c_str());
+    }
+  }
+  ImGui::End();
+}
+
+void EditorSession::draw_help_window() {
+  if (!help_open_) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  if (ImGui::Begin("Help (F1)", &help_open_,
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+      for (const Shortcut& shortcut : editor_shortcuts()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(shortcut.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(shortcut.action);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+void EditorSession::draw_modals() {
+  for (const std::string& name : modal_requests_)
+    ImGui::OpenPopup(name.c_str());
+  modal_requests_.clear();
+  const ImVec2 center(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+  auto centre_next = [&] {
+    ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  };
+  constexpr ImGuiWindowFlags kModalFlags =
+      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+
+  centre_next();
+  if (ImGui::BeginPopupModal("Open level", nullptr, kModalFlags)) {
+    ImGui::TextUnformatted("Level folder (or its level.json):");
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::SetNextItemWidth(520.0f);
+    const bool entered = ImGui::InputText("##path", path_input_, sizeof path_input_,
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+    if (!recent_.levels().empty()) {
+      ImGui::TextDisabled("Recent:");
+      for (const std::filesystem::path& level : recent_.levels()) {
+        if (ImGui::Selectable(level.c_str()))
+          std::snprintf(path_input_, sizeof path_input_, "%s", level.c_str());
+      }
+    }
+    if (ImGui::Button("Open") || entered) {
+      pending_open_path_ = path_input_;
+      ImGui::CloseCurrentPopup();
+      request(Pending::kOpen);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  centre_next();
+  if (ImGui::BeginPopupModal("Save level as", nullptr, kModalFlags)) {
+    ImGui::TextUnformatted("Save into the level folder (created if missing):");
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::SetNextItemWidth(520.0f);
+    const bool entered = ImGui::InputText("##folder", path_input_, sizeof path_input_,
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+    if ((ImGui::Button("Save") || entered) && path_input_[0] != '\0') {
+      ImGui::CloseCurrentPopup();
+      if (save_as(path_input_) && pending_ != Pending::kNone) continue_pending();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      pending_ = Pending::kNone;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  centre_next();
+  if (ImGui::BeginPopupModal("New level from heightmap", nullptr, kModalFlags)) {
+    ImGui::TextUnformatted("Heightmap image (PNG, EXR, TIFF... any format OpenImageIO reads):");
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::SetNextItemWidth(520.0f);
+    ImGui::InputText("##heightmap", heightmap_input_, sizeof heightmap_input_);
+    ImGui::SetNextItemWidth(300.0f);
+    ImGui::InputText("Name", new_name_input_, sizeof new_name_input_);
+    const double min_size = 1.0, max_size = 100000.0;
+    ImGui::SetNextItemWidth(300.0f);
+    ImGui::DragScalarN("Size x, z (m)", ImGuiDataType_Double, new_size_m_, 2, 1.0f, &min_size,
+                       &max_size, "%.0f");
+    ImGui::SetNextItemWidth(300.0f);
+    ImGui::DragScalarN("Height of black, white (m)", ImGuiDataType_Double, new_height_m_, 2, 0.5f,
+                       nullptr, nullptr, "%.1f");
+    if (ImGui::Button("Create")) {
+      NewLevelOptions options;
+      options.name = new_name_input_[0] ? new_name_input_ : "Untitled";
+      options.size_m = {new_size_m_[0], new_size_m_[1]};
+      options.height_m = {new_height_m_[0], new_height_m_[1]};
+      auto level = new_level_from_heightmap(heightmap_input_, options);
+      ImGui::CloseCurrentPopup();
+      if (!level) {
+        show_error(level.error().message());
+      } else {
+        pending_new_level_ = std::move(*level);
+        request(Pending::kNew);
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  centre_next();
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, kModalFlags)) {
+    ImGui::Text("%s has unsaved changes.", document_ ? document_->display_name().c_str() : "");
+    ImGui::TextUnformatted(pending_ == Pending::kQuit ? "Save them before quitting?"
+                                                      : "Save them first?");
+    if (ImGui::Button("Save")) {
+      ImGui::CloseCurrentPopup();
+      if (save()) continue_pending();  // with no folder yet, Save As asks where, then goes on
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Don't save")) {
+      ImGui::CloseCurrentPopup();
+      if (document_) {
+        if (Status removed = document_->discard_recovery(); !removed)
+          std::fprintf(stderr, "warning: %s\n", removed.error().message().c_str());
+      }
+      continue_pending();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      pending_ = Pending::kNone;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  centre_next();
+  if (ImGui::BeginPopupModal("Recover unsaved work", nullptr, kModalFlags)) {
+    ImGui::TextUnformatted("The editor did not close normally; autosaved work was found:");
+    for (size_t k = 0; k < recoveries_.size(); ++k) {
+      const RecoveryInfo& info = recoveries_[k];
+      ImGui::PushID(static_cast<int>(k));
+      ImGui::Separator();
+      ImGui::Text("%s",
+                  info.level_folder.empty() ? "an untitled level" : info.level_folder.c_str());
+      ImGui::TextDisabled("%s", info.recovery_folder.c_str());
+      if (ImGui::Button("Recover")) {
+        auto recovered = Document::recover(info, session_config_, glfwGetTime());
+        if (!recovered) {
+          show_error(recovered.error().message());
+        } else {
+          set_document(std::move(*recovered));
+          set_status("recovered: save to keep it");
+        }
+        recoveries_.clear();
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Discard")) {
+        if (Status removed = discard_recovery(info); !removed)
+          show_error(removed.error().message());
+        recoveries_.erase(recoveries_.begin() + static_cast<std::ptrdiff_t>(k));
+        ImGui::PopID();
+        break;
+      }
+      ImGui::PopID();
+    }
+    ImGui::Separator();
+    if (recoveries_.empty() || ImGui::Button("Not now")) {
+      recoveries_.clear();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  centre_next();
+  if (ImGui::BeginPopupModal("Error", nullptr, kModalFlags)) {
+    ImGui::PushTextWrapPos(560.0f);
+    ImGui::TextUnformatted(error_message_.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
+        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
+      ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace tarn::editor

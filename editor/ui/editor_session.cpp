@@ -1,0 +1,736 @@
+#include "ui/editor_session.h"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+
+#include "level/level_io.h"
+#include "model/picking.h"
+#include "reflect/level_surfaces.h"
+
+namespace tarn::editor {
+
+namespace {
+
+// Brush radius limits and the factor one [ or ] (or wheel step with Ctrl) changes it by.
+constexpr double kMinBrushRadiusM = 0.5;
+constexpr double kMaxBrushRadiusM = 200.0;
+constexpr double kBrushStep = 1.2;
+// While a slider is dragged, the water is rebuilt at most this often (a rebuild re-creates the
+// simulation, tens of milliseconds on llvmpipe).
+constexpr double kSliderRebuildIntervalS = 0.25;
+// Idle frames wait for input at most this long, so timers (autosave, status fade) still run.
+constexpr double kIdleWaitS = 0.1;
+
+bool same_camera(const CameraState& a, const CameraState& b) {
+  return a.position_m == b.position_m && a.forward == b.forward && a.up == b.up &&
+         a.fov_y_deg == b.fov_y_deg && a.aspect == b.aspect && a.far_m == b.far_m &&
+         a.near_m == b.near_m;
+}
+
+bool any_popup_open() {
+  return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+}
+
+std::vector<InputEvent>& queue_of(GLFWwindow* window) {
+  return *static_cast<std::vector<InputEvent>*>(glfwGetWindowUserPointer(window));
+}
+
+glm::dvec2 cursor_of(GLFWwindow* window) {
+  glm::dvec2 p{0.0};
+  glfwGetCursorPos(window, &p.x, &p.y);
+  return p;
+}
+
+}  // namespace
+
+EditorSession::EditorSession(const EditorOptions& options, std::unique_ptr<gl::Window> window)
+    : options_(options),
+      window_(std::move(window)),
+      handle_(window_->handle()),
+      recent_(default_recent_files_path(std::getenv("XDG_CONFIG_HOME"), std::getenv("HOME"))),
+      launcher_(executable_folder() / "tarn-viewer") {
+  session_config_.recovery_root =
+      default_recovery_root(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"));
+  session_config_.autosave_interval_s = options_.autosave_interval_s;
+  // Two editors at once must not share the recovery of their untitled levels.
+  session_config_.untitled_recovery_name = "untitled-" + std::to_string(::getpid());
+}
+
+EditorSession::~EditorSession() = default;
+
+void EditorSession::install_callbacks() {
+  // Installed before ImGui's backend, which chains to them. Every event is queued with the
+  // cursor position and modifiers of its moment.
+  glfwSetWindowUserPointer(handle_, &events_);
+  glfwSetKeyCallback(handle_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    queue_of(w).push_back({InputEvent::Kind::kKey, key, action, mods, cursor_of(w), 0.0});
+  });
+  glfwSetMouseButtonCallback(handle_, [](GLFWwindow* w, int button, int action, int mods) {
+    queue_of(w).push_back({InputEvent::Kind::kButton, button, action, mods, cursor_of(w), 0.0});
+  });
+  glfwSetCursorPosCallback(handle_, [](GLFWwindow* w, double x, double y) {
+    queue_of(w).push_back({InputEvent::Kind::kMove, 0, 0, 0, {x, y}, 0.0});
+  });
+  glfwSetScrollCallback(handle_, [](GLFWwindow* w, double, double y) {
+    const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                      glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    queue_of(w).push_back(
+        {InputEvent::Kind::kScroll, 0, 0, ctrl ? GLFW_MOD_CONTROL : 0, cursor_of(w), y});
+  });
+}
+
+int EditorSession::run() {
+  install_callbacks();
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::StyleColorsDark();
+  ImGui::GetStyle().WindowRounding = 0.0f;
+  ImGui_ImplGlfw_InitForOpenGL(handle_, true);
+  ImGui_ImplOpenGL3_Init("#version 450 core");
+
+  if (Status loaded = recent_.load(); !loaded)
+    set_status("recent files: " + loaded.error().message());
+  if (!options_.level_path.empty()) open_level(options_.level_path);
+  // Work a crash left behind: untitled levels, and saved ones whose recovery is newer.
+  for (RecoveryInfo& info : list_recoveries(session_config_)) {
+    if (info.level_folder.empty() || info.newer_than_level) recoveries_.push_back(std::move(info));
+  }
+  if (!recoveries_.empty()) modal_requests_.push_back("Recover unsaved work");
+
+  double last_s = glfwGetTime();
+  while (!quit_) {
+    const bool animating = sim_playing_ || drag_ != Drag::kNone || scene_needs_render_ ||
+                           !modal_requests_.empty() ||
+                           (document_ && document_->editor().change_count() != scene_change_count_);
+    if (animating) {
+      glfwPollEvents();
+    } else {
+      glfwWaitEventsTimeout(kIdleWaitS);
+    }
+    const double now_s = glfwGetTime();
+    const double frame_ms = (now_s - last_s) * 1000.0;
+    last_s = now_s;
+    // Idle waits are not frame times: only frames that had work to do count.
+    if (animating || !events_.empty()) {
+      frame_ms_smoothed_ =
+          frame_ms_smoothed_ == 0.0 ? frame_ms : frame_ms_smoothed_ * 0.9 + frame_ms * 0.1;
+      frame_ms_all_.push_back(frame_ms);
+      if (drag_ == Drag::kStroke) frame_ms_painting_.push_back(frame_ms);
+    }
+
+    if (glfwWindowShouldClose(handle_)) {
+      glfwSetWindowShouldClose(handle_, GLFW_FALSE);
+      request(Pending::kQuit);
+    }
+
+    int fb_width = 0, fb_height = 0;
+    window_->framebuffer_size(fb_width, fb_height);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    viewport_ = layout_viewport();
+
+    std::vector<InputEvent> events;
+    events.swap(events_);
+    handle_events(events);
+    update_brush_cursor();
+
+    draw_menu_bar();
+    const float top = viewport_.y;
+    const float bottom = viewport_.y + viewport_.height;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    draw_tools_and_surfaces_panel({0.0f, top, viewport_.x, bottom - top});
+    draw_simulation_and_schedule_panel({viewport_.x + viewport_.width, top,
+                                        display.x - viewport_.x - viewport_.width, bottom - top});
+    draw_status_bar({0.0f, bottom, display.x, display.y - bottom});
+    draw_help_window();
+    if (!document_) draw_no_level_hint();
+    draw_modals();
+
+    autosave(now_s);
+    launcher_.reap();
+    sync_scene(now_s);
+    update_scheduler(now_s);
+    update_title();
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_width, fb_height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.08f, 0.09f, 0.10f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    render_viewport(fb_width, fb_height);
+    ImGui::Render();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_width, fb_height);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    window_->swap_buffers();
+  }
+
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+
+  auto summary = [](std::vector<double> ms) {
+    if (ms.empty()) return std::string("none");
+    std::sort(ms.begin(), ms.end());
+    const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(ms.size());
+    char text[128];
+    std::snprintf(text, sizeof text, "%zu, mean %.1f ms, median %.1f ms, p95 %.1f ms", ms.size(),
+                  mean, ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]);
+    return std::string(text);
+  };
+  std::printf("frames: %s; while painting: %s\n", summary(frame_ms_all_).c_str(),
+              summary(frame_ms_painting_).c_str());
+  return 0;
+}
+
+PixelRect EditorSession::layout_viewport() const {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float menu_h = ImGui::GetFrameHeight();
+  const float status_h = ImGui::GetFrameHeight() + 6.0f;
+  // Side panels take a fixed share of narrow windows and at most 320 px of wide ones.
+  const float left_w = std::min(320.0f, std::floor(display.x * 0.25f));
+  const float right_w = std::min(300.0f, std::floor(display.x * 0.23f));
+  return {left_w, menu_h, std::max(display.x - left_w - right_w, 16.0f),
+          std::max(display.y - menu_h - status_h, 16.0f)};
+}
+
+// --- Input ---
+
+void EditorSession::handle_events(const std::vector<InputEvent>& events) {
+  for (const InputEvent& event : events) {
+    switch (event.kind) {
+      case InputEvent::Kind::kKey:
+        if (event.action != GLFW_RELEASE) handle_key(event);
+        break;
+      case InputEvent::Kind::kButton:
+        handle_viewport_button(event);
+        break;
+      case InputEvent::Kind::kMove:
+        handle_viewport_move(event.cursor_px);
+        break;
+      case InputEvent::Kind::kScroll:
+        handle_scroll(event);
+        break;
+    }
+  }
+}
+
+void EditorSession::handle_key(const InputEvent& event) {
+  if (any_popup_open()) return;  // modals take their keys through ImGui
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool ctrl = (event.mods & GLFW_MOD_CONTROL) != 0;
+  const bool shift = (event.mods & GLFW_MOD_SHIFT) != 0;
+  const bool repeat = event.action == GLFW_REPEAT;
+  const int key = event.code;
+  if (ctrl) {
+    if (repeat && key != GLFW_KEY_Z && key != GLFW_KEY_Y) return;
+    switch (key) {
+      case GLFW_KEY_Q:
+        request(Pending::kQuit);
+        break;
+      case GLFW_KEY_S:
+        if (shift) {
+          if (document_) {
+            std::snprintf(path_input_, sizeof path_input_, "%s", document_->folder().c_str());
+            modal_requests_.push_back("Save level as");
+          }
+        } else {
+          save();
+        }
+        break;
+      case GLFW_KEY_O:
+        modal_requests_.push_back("Open level");
+        break;
+      case GLFW_KEY_N:
+        modal_requests_.push_back("New level from heightmap");
+        break;
+      case GLFW_KEY_Z:
+        if (!io.WantTextInput) shift ? redo() : undo();
+        break;
+      case GLFW_KEY_Y:
+        if (!io.WantTextInput) redo();
+        break;
+      default:
+        break;
+    }
+    return;
+  }
+  if (key == GLFW_KEY_F1 && !repeat) help_open_ = !help_open_;
+  if (key == GLFW_KEY_F5 && !repeat) play();
+  if (io.WantTextInput) return;  // plain keys belong to the text field being edited
+  if (key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET) {
+    const double factor = key == GLFW_KEY_RIGHT_BRACKET ? kBrushStep : 1.0 / kBrushStep;
+    brush_radius_m_ = std::clamp(brush_radius_m_ * factor, kMinBrushRadiusM, kMaxBrushRadiusM);
+    return;
+  }
+  if (repeat) return;
+  switch (key) {
+    case GLFW_KEY_P:
+      tool_ = Tool::kPaint;
+      break;
+    case GLFW_KEY_E:
+      tool_ = Tool::kErase;
+      break;
+    case GLFW_KEY_F:
+      tool_ = Tool::kFill;
+      break;
+    case GLFW_KEY_S:
+      tool_ = Tool::kSelect;
+      break;
+    case GLFW_KEY_T:
+      camera_.set_top_down(!camera_.top_down());
+      break;
+    case GLFW_KEY_R:
+      if (document_) camera_.frame(document_->level().terrain, viewport_.width / viewport_.height);
+      break;
+    case GLFW_KEY_M:
+      show_mask_ = !show_mask_;
+      break;
+    case GLFW_KEY_SPACE:
+      sim_playing_ = !sim_playing_;
+      break;
+    case GLFW_KEY_ESCAPE:
+      place_surface_armed_ = false;
+      if (document_ && document_->editor().stroke_active()) {
+        document_->editor().cancel_stroke();
+        drag_ = Drag::kNone;
+        set_status("stroke cancelled");
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+void EditorSession::handle_viewport_button(const InputEvent& event) {
+  cursor_px_ = event.cursor_px;
+  if (event.action == GLFW_RELEASE) {
+    if (drag_ == Drag::kStroke && event.code == GLFW_MOUSE_BUTTON_LEFT) {
+      if (document_) document_->editor().end_stroke();
+      drag_ = Drag::kNone;
+    } else if ((drag_ == Drag::kRotate || drag_ == Drag::kPan) &&
+               event.code != GLFW_MOUSE_BUTTON_LEFT) {
+      drag_ = Drag::kNone;
+    }
+    return;
+  }
+  if (drag_ != Drag::kNone || !document_) return;
+  if (!viewport_.contains(event.cursor_px) || ImGui::GetIO().WantCaptureMouse || any_popup_open())
+    return;
+  drag_last_px_ = event.cursor_px;
+  if (event.code == GLFW_MOUSE_BUTTON_RIGHT) {
+    drag_ = (event.mods & GLFW_MOD_SHIFT) ? Drag::kPan : Drag::kRotate;
+    return;
+  }
+  if (event.code == GLFW_MOUSE_BUTTON_MIDDLE) {
+    drag_ = Drag::kPan;
+    return;
+  }
+  if (event.code != GLFW_MOUSE_BUTTON_LEFT) return;
+
+  LevelEditor& editor = document_->editor();
+  const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
+  const glm::dvec2 pixel = event.cursor_px - glm::dvec2(viewport_.x, viewport_.y);
+  const Ray ray = ray_through_pixel(camera, pixel, {viewport_.width, viewport_.height});
+  const std::optional<TerrainHit> ground = pick_terrain(editor.level().terrain, ray);
+
+  if (place_surface_armed_) {
+    if (!ground) return;
+    place_surface_armed_ = false;
+    const int id =
+        editor.add_surface_at({ground->point_m.x, ground->point_m.z}, new_surface_offset_m_);
+    if (id == 0) {
+      show_error("every surface id (1..65535) is in use");
+    } else {
+      tool_ = Tool::kPaint;
+      set_status("added surface " + std::to_string(id) + ": paint or fill it now");
+    }
+    return;
+  }
+  switch (tool_) {
+    case Tool::kPaint:
+    case Tool::kErase:
+      if (!editor.selected_surface()) {
+        set_status("select or add a surface first (Surfaces panel)");
+        return;
+      }
+      editor.begin_stroke(tool_ == Tool::kPaint ? BrushMode::kPaint : BrushMode::kErase,
+                          brush_radius_m_);
+      if (ground) editor.stroke_to({ground->point_m.x, ground->point_m.z});
+      drag_ = Drag::kStroke;
+      break;
+    case Tool::kFill: {
+      const WaterSurface* surface = editor.selected_surface();
+      if (!surface || !ground) return;
+      const size_t filled =
+          editor.flood_fill({ground->point_m.x, ground->point_m.z}, surface->level_m);
+      set_status(filled == 0 ? "nothing to fill there: the ground is not below " + surface->name
+                             : "filled " + std::to_string(filled) + " samples");
+      break;
+    }
+    case Tool::kSelect: {
+      const std::optional<WaterHit> water = pick_water(editor.level(), ray);
+      if (!water) return;
+      editor.select_surface(water->surface_id);
+      if (scene_ && scene_->drop(glm::vec2(water->point_m.x, water->point_m.z), ripple_radius_m_,
+                                 ripple_amplitude_m_)) {
+        scene_needs_render_ = true;
+      }
+      break;
+    }
+  }
+}
+
+void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
+  const glm::dvec2 delta = cursor_px - drag_last_px_;
+  cursor_px_ = cursor_px;
+  drag_last_px_ = cursor_px;
+  switch (drag_) {
+    case Drag::kNone:
+      break;
+    case Drag::kRotate:
+      camera_.rotate_px(static_cast<float>(delta.x), static_cast<float>(delta.y));
+      break;
+    case Drag::kPan:
+      camera_.pan_px(static_cast<float>(delta.x), static_cast<float>(delta.y), viewport_.height);
+      break;
+    case Drag::kStroke: {
+      if (!document_ || !viewport_.contains(cursor_px)) break;
+      LevelEditor& editor = document_->editor();
+      const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
+      const Ray ray = ray_through_pixel(camera, cursor_px - glm::dvec2(viewport_.x, viewport_.y),
+                                        {viewport_.width, viewport_.height});
+      if (auto ground = pick_terrain(editor.level().terrain, ray)) {
+        editor.stroke_to({ground->point_m.x, ground->point_m.z});
+      }
+      break;
+    }
+  }
+}
+
+void EditorSession::handle_scroll(const InputEvent& event) {
+  if (!viewport_.contains(event.cursor_px) || ImGui::GetIO().WantCaptureMouse) return;
+  if (event.mods & GLFW_MOD_CONTROL) {
+    brush_radius_m_ = std::clamp(brush_radius_m_ * std::pow(kBrushStep, event.scroll_steps),
+                                 kMinBrushRadiusM, kMaxBrushRadiusM);
+  } else {
+    camera_.zoom_steps(static_cast<float>(event.scroll_steps));
+  }
+}
+
+void EditorSession::update_brush_cursor() {
+  brush_point_m_.reset();
+  if (!document_ || !viewport_.contains(cursor_px_)) return;
+  if (drag_ != Drag::kStroke && (ImGui::GetIO().WantCaptureMouse || any_popup_open())) return;
+  const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
+  const Ray ray = ray_through_pixel(camera, cursor_px_ - glm::dvec2(viewport_.x, viewport_.y),
+                                    {viewport_.width, viewport_.height});
+  if (auto ground = pick_terrain(document_->level().terrain, ray)) brush_point_m_ = ground->point_m;
+}
+
+// --- Scene ---
+
+void EditorSession::sync_scene(double now_s) {
+  if (!document_) return;
+  LevelEditor& editor = document_->editor();
+  if (overlay_) {
+    const SampleRect changed = editor.take_changed_mask_region();
+    if (!changed.empty()) overlay_->upload_mask(editor.level().water.mask, changed);
+  }
+  // The water is rebuilt from the level once a change is committed: not in the middle of a
+  // stroke (the overlay shows the stroke meanwhile), and not every frame of a slider drag.
+  const bool changed = editor.change_count() != scene_change_count_ || !scene_;
+  const bool throttled =
+      ImGui::IsAnyItemActive() && now_s - last_scene_build_s_ < kSliderRebuildIntervalS;
+  if (changed && !editor.stroke_active() && !throttled) {
+    const auto start = std::chrono::steady_clock::now();
+    auto scene = render::SceneRenderer::create(editor.level());
+    if (!scene) {
+      set_status("error: " + scene.error().message());
+    } else {
+      scene_.emplace(std::move(*scene));
+    }
+    scene_change_count_ = editor.change_count();
+    last_scene_build_s_ = now_s;
+    scene_needs_render_ = true;
+    scene_build_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  if (sim_playing_ && scene_) {
+    const double frame_s = ImGui::GetIO().DeltaTime;
+    for (int steps = sim_clock_.advance(frame_s); steps > 0; --steps) {
+      scene_->step_water(sim_clock_.step_s);
+      sim_time_s_ += sim_clock_.step_s;
+      scene_needs_render_ = true;
+    }
+  }
+}
+
+void EditorSession::render_viewport(int fb_width, int fb_height) {
+  if (!document_ || !scene_ || !overlay_) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float scale_x = static_cast<float>(fb_width) / std::max(display.x, 1.0f);
+  const float scale_y = static_cast<float>(fb_height) / std::max(display.y, 1.0f);
+  const int x0 = static_cast<int>(viewport_.x * scale_x);
+  const int y0 = static_cast<int>(viewport_.y * scale_y);
+  const int width = std::max(1, static_cast<int>(viewport_.width * scale_x));
+  const int height = std::max(1, static_cast<int>(viewport_.height * scale_y));
+  if (!scene_target_ || scene_target_->width() != width || scene_target_->height() != height) {
+    scene_target_ = std::make_unique<gl::RenderTarget>(width, height);
+    composite_target_ = std::make_unique<gl::RenderTarget>(width, height);
+    scene_needs_render_ = true;
+    overlay_has_positions_ = false;
+  }
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  if (!camera_framed_) {
+    camera_.frame(document_->level().terrain, aspect);
+    camera_framed_ = true;
+  }
+  const CameraState camera = camera_.camera(aspect);
+  if (!same_camera(camera, last_rendered_camera_)) scene_needs_render_ = true;
+  if (scene_needs_render_) {
+    scene_->render({camera, sim_time_s_}, *scene_target_);
+    if (!same_camera(camera, last_rendered_camera_) || !overlay_has_positions_) {
+      overlay_->render_positions(camera, width, height);
+      overlay_has_positions_ = true;
+    }
+    last_rendered_camera_ = camera;
+    scene_needs_render_ = false;
+  }
+
+  glBlitNamedFramebuffer(scene_target_->framebuffer(), composite_target_->framebuffer(), 0, 0,
+                         width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  composite_target_->bind();
+  OverlayStyle style;
+  style.show_mask = show_mask_;
+  style.selected_surface_id = document_->editor().selected_surface_id();
+  style.mask_opacity = mask_opacity_;
+  BrushOutline brush;
+  if (brush_point_m_ && !any_popup_open()) {
+    brush.visible = true;
+    brush.center_m = {static_cast<float>(brush_point_m_->x), static_cast<float>(brush_point_m_->z)};
+    if (place_surface_armed_) {
+      brush.radius_m = 2.0f;
+      brush.color = {0.3f, 0.9f, 1.0f};
+    } else if (tool_ == Tool::kPaint || tool_ == Tool::kErase) {
+      brush.radius_m = static_cast<float>(brush_radius_m_);
+      brush.color = tool_ == Tool::kPaint ? glm::vec3(1.0f) : glm::vec3(1.0f, 0.35f, 0.3f);
+    } else if (tool_ == Tool::kFill) {
+      brush.radius_m = 1.5f;
+      brush.color = {1.0f, 0.85f, 0.2f};
+    } else {
+      brush.visible = false;
+    }
+  }
+  overlay_->draw(style, brush);
+  // GL's window origin is the bottom-left corner; the layout's is the top-left.
+  glBlitNamedFramebuffer(composite_target_->framebuffer(), 0, 0, 0, width, height, x0,
+                         fb_height - y0 - height, x0 + width, fb_height - y0, GL_COLOR_BUFFER_BIT,
+                         GL_NEAREST);
+}
+
+void EditorSession::draw_no_level_hint() const {
+  ImGui::SetNextWindowPos(
+      ImVec2(viewport_.x + viewport_.width * 0.5f, viewport_.y + viewport_.height * 0.5f),
+      ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  ImGui::Begin("##no level", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::TextUnformatted("No level open.");
+  ImGui::TextUnformatted("File > New from heightmap (Ctrl+N) or File > Open (Ctrl+O).");
+  ImGui::End();
+}
+
+// --- Documents and files ---
+
+void EditorSession::open_level(const std::filesystem::path& path) {
+  auto document = Document::open(path, session_config_, glfwGetTime());
+  if (!document) {
+    show_error(document.error().message());
+    return;
+  }
+  for (const std::string& warning : document->warnings())
+    std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  recent_.add(document->folder());
+  if (Status saved = recent_.save(); !saved) set_status("recent files: " + saved.error().message());
+  set_document(std::move(*document));
+  set_status("opened " + document_->folder().string());
+}
+
+void EditorSession::set_document(Document document) {
+  if (document_ && document_->editor().stroke_active()) document_->editor().cancel_stroke();
+  drag_ = Drag::kNone;
+  document_.emplace(std::move(document));
+  scene_.reset();
+  overlay_.reset();
+  auto overlay = MaskOverlay::create(document_->level());
+  if (!overlay) {
+    show_error(overlay.error().message());
+  } else {
+    overlay_.emplace(std::move(*overlay));
+  }
+  overlay_has_positions_ = false;
+  document_->editor().take_changed_mask_region();  // the overlay has the whole mask already
+  scene_change_count_ = ~document_->editor().change_count();  // forces a build
+  camera_framed_ = false;
+  tool_ = Tool::kPaint;  // a drag over the terrain paints the first surface at once
+  place_surface_armed_ = false;
+  rename_surface_id_ = -1;
+  scheduler_ = reflect::ReflectionScheduler();
+  priority_history_.clear();
+  reflective_change_count_ = ~uint64_t{0};
+  sim_time_s_ = 0.0;
+}
+
+void EditorSession::request(Pending pending) {
+  pending_ = pending;
+  if (pending != Pending::kNone && document_ && document_->dirty()) {
+    modal_requests_.push_back("Unsaved changes");
+    return;
+  }
+  continue_pending();
+}
+
+void EditorSession::continue_pending() {
+  const Pending pending = std::exchange(pending_, Pending::kNone);
+  switch (pending) {
+    case Pending::kNone:
+      break;
+    case Pending::kQuit:
+      quit_ = true;
+      break;
+    case Pending::kOpen:
+      open_level(pending_open_path_);
+      break;
+    case Pending::kNew:
+      if (pending_new_level_) {
+        set_document(Document::create_untitled(std::move(*pending_new_level_), session_config_,
+                                               glfwGetTime()));
+        pending_new_level_.reset();
+        set_status("new level: paint or fill water, then File > Save As");
+      }
+      break;
+  }
+}
+
+bool EditorSession::save() {
+  if (!document_) return false;
+  if (!document_->has_folder()) {
+    path_input_[0] = '\0';
+    modal_requests_.push_back("Save level as");
+    return false;
+  }
+  if (Status saved = document_->save(); !saved) {
+    pending_ = Pending::kNone;  // a failed save never goes on to quit or open
+    show_error("save failed, nothing on disk changed: " + saved.error().message());
+    return false;
+  }
+  recent_.add(document_->folder());
+  if (Status saved = recent_.save(); !saved) set_status("recent files: " + saved.error().message());
+  set_status("saved " + document_->folder().string());
+  std::printf("saved %s\n", document_->folder().c_str());
+  std::fflush(stdout);
+  return true;
+}
+
+bool EditorSession::save_as(const std::filesystem::path& folder) {
+  if (!document_) return false;
+  if (Status saved = document_->save_as(folder); !saved) {
+    pending_ = Pending::kNone;
+    show_error("save failed, nothing on disk changed: " + saved.error().message());
+    return false;
+  }
+  recent_.add(document_->folder());
+  if (Status saved = recent_.save(); !saved) set_status("recent files: " + saved.error().message());
+  set_status("saved " + document_->folder().string());
+  std::printf("saved %s\n", document_->folder().c_str());
+  std::fflush(stdout);
+  return true;
+}
+
+void EditorSession::play() {
+  if (!document_) return;
+  if (document_->editor().stroke_active()) {
+    document_->editor().end_stroke();
+    drag_ = Drag::kNone;
+  }
+  std::filesystem::path folder = document_->folder();
+  if (!document_->has_folder() || document_->dirty()) {
+    // The viewer plays what is on screen: unsaved edits go to a scratch copy, never over the
+    // user's files.
+    folder = std::filesystem::temp_directory_path() / ("tarn-play-" + std::to_string(::getpid())) /
+             (document_->has_folder() ? document_->folder().filename().string() : "untitled");
+    if (Status saved = save_level(document_->level(), folder); !saved) {
+      show_error("could not write the copy to play: " + saved.error().message());
+      return;
+    }
+  }
+  auto pid = launcher_.launch(folder);
+  if (!pid) {
+    show_error(pid.error().message());
+    return;
+  }
+  set_status("tarn-viewer playing " + folder.string());
+  std::printf("playing %s in tarn-viewer (pid %d)\n", folder.c_str(), static_cast<int>(*pid));
+  std::fflush(stdout);
+}
+
+void EditorSession::undo() {
+  if (!document_) return;
+  drag_ = drag_ == Drag::kStroke ? Drag::kNone : drag_;
+  const std::string label = document_->editor().undo_label();
+  set_status(document_->editor().undo() ? "undid " + label : "nothing to undo");
+}
+
+void EditorSession::redo() {
+  if (!document_) return;
+  drag_ = drag_ == Drag::kStroke ? Drag::kNone : drag_;
+  const std::string label = document_->editor().redo_label();
+  set_status(document_->editor().redo() ? "redid " + label : "nothing to redo");
+}
+
+void EditorSession::autosave(double now_s) {
+  if (!document_ || document_->editor().stroke_active()) return;
+  auto written = document_->autosave(now_s);
+  if (!written) {
+    set_status("autosave failed: " + written.error().message());
+  } else if (*written) {
+    set_status("autosaved to " + document_->recovery_folder().string());
+  }
+}
+
+void EditorSession::show_error(const std::string& message) {
+  error_message_ = message;
+  std::fprintf(stderr, "error: %s\n", message.c_str());
+  set_status("error: " + message);
+  modal_requests_.push_back("Error");
+}
+
+void EditorSession::set_status(const std::string& message) {
+  status_message_ = message;
+  status_time_s_ = glfwGetTime();
+}
+
+void EditorSession::update_title() {
+  const std::string title =
+      document_ ? "tarn-editor — " + document_->title() : std::string("tarn-editor");
+  if (title != title_) {
+    window_->set_title(title);
+    title_ = title;
+  }
+}
+
+}  // namespace tarn::editor

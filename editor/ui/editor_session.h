@@ -1,0 +1,199 @@
+#pragma once
+// The editor application's state and frame loop (private to editor/ui; editor_app.h is the
+// public entry). One EditorSession owns the window, the open Document (editor/model), the
+// runtime's SceneRenderer showing it, the mask overlay, the viewport camera and the panels.
+//
+// Per frame: poll GLFW (callbacks queue key, button, cursor and wheel events, so a click or
+// drag shorter than a slow llvmpipe frame is still seen in order), start the ImGui frame, apply
+// queued viewport input (strokes go to the model at once), lay out the panels, rebuild the
+// scene if the level changed and no stroke is active, render the scene only when something it
+// shows changed, draw the overlay over a copy of it, then ImGui on top.
+
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/gl_context.h"
+#include "gl/render_target.h"
+#include "model/document.h"
+#include "model/recent_files.h"
+#include "reflect/reflection_scheduler.h"
+#include "render/fixed_step.h"
+#include "render/scene_renderer.h"
+#include "ui/editor_options.h"
+#include "ui/mask_overlay.h"
+#include "ui/viewer_launcher.h"
+#include "ui/viewport_camera.h"
+
+struct GLFWwindow;
+
+namespace tarn::editor {
+
+enum class Tool { kPaint, kErase, kFill, kSelect };
+
+// One GLFW input event, in the order it arrived. Positions are window pixels, y down.
+struct InputEvent {
+  enum class Kind { kKey, kButton, kMove, kScroll };
+  Kind kind = Kind::kMove;
+  int code = 0;    // GLFW key or mouse button
+  int action = 0;  // GLFW_PRESS, GLFW_RELEASE or GLFW_REPEAT
+  int mods = 0;    // GLFW_MOD_* at the time of the event
+  glm::dvec2 cursor_px{0.0};
+  double scroll_steps = 0.0;
+};
+
+// A rectangle in window pixels, y down.
+struct PixelRect {
+  float x = 0, y = 0, width = 0, height = 0;
+  bool contains(glm::dvec2 p) const {
+    return p.x >= x && p.y >= y && p.x < x + width && p.y < y + height;
+  }
+};
+
+class EditorSession {
+ public:
+  EditorSession(const EditorOptions& options, std::unique_ptr<gl::Window> window);
+  ~EditorSession();
+  EditorSession(const EditorSession&) = delete;
+  EditorSession& operator=(const EditorSession&) = delete;
+
+  // Opens the command line's level (if any), then runs until the user quits. Returns the exit
+  // code.
+  int run();
+
+ private:
+  // What to do once the unsaved-changes question is answered (or a pending Save As succeeds).
+  enum class Pending { kNone, kQuit, kOpen, kNew };
+  enum class Drag { kNone, kStroke, kRotate, kPan };
+
+  // --- Frame loop pieces (editor_session.cpp) ---
+  void install_callbacks();
+  void handle_events(const std::vector<InputEvent>& events);
+  void handle_key(const InputEvent& event);
+  void handle_viewport_button(const InputEvent& event);
+  void handle_viewport_move(glm::dvec2 cursor_px);
+  void handle_scroll(const InputEvent& event);
+  void update_brush_cursor();
+  void sync_scene(double now_s);
+  void render_viewport(int fb_width, int fb_height);
+  void draw_no_level_hint() const;
+  PixelRect layout_viewport() const;
+
+  // --- Documents and files ---
+  void open_level(const std::filesystem::path& path);
+  void set_document(Document document);
+  void request(Pending pending);  // asks about unsaved changes first when dirty
+  void continue_pending();
+  bool save();  // true on success; shows the error otherwise
+  bool save_as(const std::filesystem::path& folder);
+  void play();
+  void undo();
+  void redo();
+  void autosave(double now_s);
+  void show_error(const std::string& message);
+  void set_status(const std::string& message);
+  void update_title();
+
+  // --- Panels and modals (editor_panels.cpp) ---
+  void draw_menu_bar();
+  void draw_tools_and_surfaces_panel(const PixelRect& rect);
+  void draw_surface_properties(const WaterSurface& surface);
+  void draw_simulation_and_schedule_panel(const PixelRect& rect);
+  void draw_priority_plot();
+  void draw_status_bar(const PixelRect& rect);
+  void draw_help_window();
+  void draw_modals();
+  void update_scheduler(double now_s);
+  // For slider drags: true when this change continues the drag that the previous change
+  // started (so the model merges them into one undo step).
+  bool coalesce_with_previous_change();
+
+  // --- State ---
+  const EditorOptions& options_;
+  std::unique_ptr<gl::Window> window_;
+  GLFWwindow* handle_ = nullptr;
+  SessionConfig session_config_;
+  RecentFiles recent_;
+  ViewerLauncher launcher_;
+  std::optional<Document> document_;
+
+  // Rendering: the scene is rebuilt from the level after committed changes; scene_target_
+  // keeps the last scene image so idle frames only redraw the overlay and the UI.
+  std::optional<render::SceneRenderer> scene_;
+  std::optional<MaskOverlay> overlay_;
+  std::unique_ptr<gl::RenderTarget> scene_target_;
+  std::unique_ptr<gl::RenderTarget> composite_target_;
+  uint64_t scene_change_count_ = 0;  // the editor's change_count() the scene was built from
+  bool scene_needs_render_ = true;
+  double last_scene_build_s_ = -1.0;
+  double scene_build_ms_ = 0.0;
+  CameraState last_rendered_camera_;
+  bool overlay_has_positions_ = false;  // the overlay's position buffer matches the camera
+
+  ViewportCamera camera_;
+  PixelRect viewport_;
+  bool camera_framed_ = false;
+
+  // Input.
+  std::vector<InputEvent> events_;
+  glm::dvec2 cursor_px_{0.0};
+  Drag drag_ = Drag::kNone;
+  glm::dvec2 drag_last_px_{0.0};
+  std::optional<glm::dvec3> brush_point_m_;  // where the cursor meets the terrain
+
+  // Tools.
+  Tool tool_ = Tool::kPaint;
+  double brush_radius_m_ = 6.0;
+  bool place_surface_armed_ = false;  // the next viewport click adds a surface there
+  double new_surface_offset_m_ = 1.0;
+  bool show_mask_ = true;
+  float mask_opacity_ = 0.45f;
+  bool edit_in_active_item_ = false;
+
+  // Simulation preview.
+  bool sim_playing_ = false;
+  render::FixedStep sim_clock_;
+  double sim_time_s_ = 0.0;
+  float ripple_radius_m_ = 3.0f;
+  float ripple_amplitude_m_ = 0.8f;
+
+  // Schedule preview: the runtime's scheduler run on the editor's camera.
+  reflect::ReflectionScheduler scheduler_;
+  std::vector<reflect::ReflectiveSurface> reflective_surfaces_;
+  uint64_t reflective_change_count_ = ~uint64_t{0};
+  reflect::CapturePlan last_plan_;
+  std::map<int, std::deque<float>> priority_history_;  // per group id, oldest first
+
+  // Modals and messages.
+  bool help_open_ = false;
+  Pending pending_ = Pending::kNone;
+  std::filesystem::path pending_open_path_;
+  std::optional<Level> pending_new_level_;
+  bool quit_ = false;
+  std::vector<std::string> modal_requests_;  // popups to open this frame
+  std::string error_message_;
+  std::string status_message_;
+  double status_time_s_ = 0.0;
+  char path_input_[1024] = {};
+  char heightmap_input_[1024] = {};
+  char new_name_input_[128] = "Untitled";
+  double new_size_m_[2] = {512.0, 512.0};
+  double new_height_m_[2] = {0.0, 80.0};
+  char rename_input_[128] = {};
+  int rename_surface_id_ = -1;
+  std::vector<RecoveryInfo> recoveries_;
+  std::string title_;
+
+  // Frame times, for the status bar and the summary printed on exit.
+  double frame_ms_smoothed_ = 0.0;
+  std::vector<double> frame_ms_all_;
+  std::vector<double> frame_ms_painting_;
+};
+
+}  // namespace tarn::editor

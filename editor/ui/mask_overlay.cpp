@@ -1,0 +1,228 @@
+#include "ui/mask_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/terrain_renderer.h"
+#include "ui/inline_program.h"
+
+namespace tarn::editor {
+
+namespace {
+
+const char* const kPositionsVertexShader = R"(#version 450 core
+layout(location = 0) in vec3 position_m;
+uniform mat4 view_projection;
+out vec3 world_m;
+void main() {
+  world_m = position_m;
+  gl_Position = view_projection * vec4(position_m, 1.0);
+}
+)";
+
+// alpha 1 marks pixels that show terrain (the buffer is cleared to 0).
+const char* const kPositionsFragmentShader = R"(#version 450 core
+in vec3 world_m;
+out vec4 position;
+void main() { position = vec4(world_m, 1.0); }
+)";
+
+const char* const kScreenVertexShader = R"(#version 450 core
+void main() {
+  vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+// Mask sample (i, j) lies at world (i, j) * size / (mask_size - 1), so the sample nearest a
+// world point is round(point / size * (mask_size - 1)).
+const char* const kTintFragmentShader = R"(#version 450 core
+uniform sampler2D positions;
+uniform usampler2D mask;
+uniform ivec2 mask_size;
+uniform vec2 terrain_size_m;
+uniform int show_mask;
+uniform int selected_id;
+uniform float mask_opacity;
+uniform int brush_visible;
+uniform vec2 brush_center_m;
+uniform float brush_radius_m;
+uniform vec3 brush_color;
+out vec4 color;
+
+vec3 tint(uint id) {
+  // The golden angle spreads neighbouring ids around the hue circle.
+  float hue = fract(float(id) * 0.618034 + 0.55);
+  vec3 rgb = clamp(abs(mod(hue * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+  return mix(vec3(1.0), rgb, 0.75);
+}
+
+uint id_at(ivec2 texel) {
+  return texelFetch(mask, clamp(texel, ivec2(0), mask_size - 1), 0).r;
+}
+
+void main() {
+  vec4 world = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
+  if (world.a == 0.0) discard;  // sky
+  vec2 xz = world.xz;
+  vec4 c = vec4(0.0);
+  if (show_mask != 0) {
+    ivec2 texel = ivec2(floor(xz / terrain_size_m * vec2(mask_size - 1) + 0.5));
+    uint id = id_at(texel);
+    if (id != 0u) {
+      bool selected = int(id) == selected_id;
+      c = vec4(tint(id), selected ? mask_opacity : mask_opacity * 0.45);
+      // The selected surface's shore: a sample with a neighbour of another id.
+      if (selected && (id_at(texel + ivec2(1, 0)) != id || id_at(texel - ivec2(1, 0)) != id ||
+                       id_at(texel + ivec2(0, 1)) != id || id_at(texel - ivec2(0, 1)) != id)) {
+        c = vec4(mix(tint(id), vec3(1.0), 0.5), min(1.0, mask_opacity + 0.4));
+      }
+    }
+  }
+  if (brush_visible != 0) {
+    float d = distance(xz, brush_center_m);
+    // Metres per pixel here, for a ring about two pixels wide; capped where the buffer jumps
+    // from one hill to the ground behind it.
+    float metres_per_pixel = clamp(fwidth(d), 1e-4, brush_radius_m * 0.25);
+    float ring = 1.0 - smoothstep(0.75, 1.75, abs(d - brush_radius_m) / metres_per_pixel);
+    if (d < brush_radius_m) c = vec4(mix(c.rgb, brush_color, 0.25 / max(c.a + 0.25, 0.25)),
+                                     max(c.a, 0.12));
+    c = mix(c, vec4(brush_color, 1.0), ring);
+  }
+  if (c.a <= 0.0) discard;
+  color = c;
+}
+)";
+
+GLint uniform(GLuint program, const char* name) {
+  return glGetUniformLocation(program, name);
+}
+
+}  // namespace
+
+glm::vec3 surface_tint(int id) {
+  // Same as the shader's tint().
+  const float hue = std::fmod(static_cast<float>(id) * 0.618034f + 0.55f, 1.0f);
+  glm::vec3 rgb;
+  for (int k = 0; k < 3; ++k) {
+    const float offset = k == 0 ? 0.0f : k == 1 ? 4.0f : 2.0f;
+    rgb[k] = std::clamp(std::abs(std::fmod(hue * 6.0f + offset, 6.0f) - 3.0f) - 1.0f, 0.0f, 1.0f);
+  }
+  return glm::mix(glm::vec3(1.0f), rgb, 0.75f);
+}
+
+Result<MaskOverlay> MaskOverlay::create(const Level& level) {
+  auto positions = build_inline_program("mask overlay positions", kPositionsVertexShader,
+                                        kPositionsFragmentShader);
+  if (!positions) return positions.error();
+  auto tint = build_inline_program("mask overlay tint", kScreenVertexShader, kTintFragmentShader);
+  if (!tint) return tint.error();
+  MaskOverlay overlay;
+  overlay.positions_program_ = std::move(*positions);
+  overlay.tint_program_ = std::move(*tint);
+  overlay.screen_vao_ = gl::make_vertex_array();
+
+  // The same mesh the terrain renderer draws, so the tint lies exactly on the visible ground.
+  const render::TerrainMesh mesh = render::build_terrain_mesh(level.terrain);
+  overlay.vertices_ = gl::make_buffer();
+  glNamedBufferStorage(overlay.vertices_.get(),
+                       static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                       mesh.vertices.data(), 0);
+  overlay.indices_ = gl::make_buffer();
+  glNamedBufferStorage(overlay.indices_.get(),
+                       static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
+                       mesh.indices.data(), 0);
+  overlay.index_count_ = static_cast<GLsizei>(mesh.indices.size());
+  overlay.vao_ = gl::make_vertex_array();
+  const GLuint vao = overlay.vao_.get();
+  glVertexArrayVertexBuffer(vao, 0, overlay.vertices_.get(), 0, 6 * sizeof(float));
+  glVertexArrayElementBuffer(vao, overlay.indices_.get());
+  glEnableVertexArrayAttrib(vao, 0);
+  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(vao, 0, 0);
+
+  const WaterMask& mask = level.water.mask;
+  overlay.mask_size_ = {mask.width, mask.height};
+  overlay.terrain_size_m_ = glm::vec2(level.terrain.size_m);
+  overlay.mask_ = gl::make_texture(GL_TEXTURE_2D);
+  glTextureStorage2D(overlay.mask_.get(), 1, GL_R16UI, mask.width, mask.height);
+  glTextureParameteri(overlay.mask_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(overlay.mask_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  overlay.upload_whole_mask(mask);
+  return overlay;
+}
+
+void MaskOverlay::upload_whole_mask(const WaterMask& mask) {
+  upload_mask(mask, SampleRect{0, 0, mask.width - 1, mask.height - 1});
+}
+
+void MaskOverlay::upload_mask(const WaterMask& mask, const SampleRect& rect) {
+  if (mask.width != mask_size_.x || mask.height != mask_size_.y) return;  // a contract slip
+  const int min_i = std::max(rect.min_i, 0), min_j = std::max(rect.min_j, 0);
+  const int max_i = std::min(rect.max_i, mask.width - 1);
+  const int max_j = std::min(rect.max_j, mask.height - 1);
+  if (max_i < min_i || max_j < min_j) return;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, mask.width);
+  glTextureSubImage2D(mask_.get(), 0, min_i, min_j, max_i - min_i + 1, max_j - min_j + 1,
+                      GL_RED_INTEGER, GL_UNSIGNED_SHORT,
+                      mask.ids.data() + static_cast<size_t>(min_j) * mask.width + min_i);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
+void MaskOverlay::render_positions(const CameraState& camera, int width, int height) {
+  if (!positions_ || positions_->width() != width || positions_->height() != height) {
+    positions_ = std::make_unique<gl::RenderTarget>(width, height, GL_RGBA32F);
+  }
+  positions_->bind();
+  glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const GLuint program = positions_program_.get();
+  glUseProgram(program);
+  glUniformMatrix4fv(uniform(program, "view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(camera.view_projection()));
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glBindVertexArray(vao_.get());
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(0);
+}
+
+void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) const {
+  if (!positions_ || (!style.show_mask && !brush.visible)) return;
+  const GLuint program = tint_program_.get();
+  glUseProgram(program);
+  glUniform1i(uniform(program, "positions"), 0);
+  glUniform1i(uniform(program, "mask"), 1);
+  glUniform2i(uniform(program, "mask_size"), mask_size_.x, mask_size_.y);
+  glUniform2f(uniform(program, "terrain_size_m"), terrain_size_m_.x, terrain_size_m_.y);
+  glUniform1i(uniform(program, "show_mask"), style.show_mask ? 1 : 0);
+  glUniform1i(uniform(program, "selected_id"), style.selected_surface_id);
+  glUniform1f(uniform(program, "mask_opacity"), style.mask_opacity);
+  glUniform1i(uniform(program, "brush_visible"), brush.visible ? 1 : 0);
+  glUniform2f(uniform(program, "brush_center_m"), brush.center_m.x, brush.center_m.y);
+  glUniform1f(uniform(program, "brush_radius_m"), brush.radius_m);
+  glUniform3f(uniform(program, "brush_color"), brush.color.r, brush.color.g, brush.color.b);
+  glBindTextureUnit(0, positions_->color_texture());
+  glBindTextureUnit(1, mask_.get());
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(screen_vao_.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDisable(GL_BLEND);
+  glUseProgram(0);
+}
+
+}  // namespace tarn::editor

@@ -1,0 +1,68 @@
+#pragma once
+// The editor's own layer over the rendered scene: the water mask tinted per surface (the
+// selected one stronger, with its shore outlined) and the brush circle where the cursor meets
+// the terrain. The mask is re-uploaded in parts while painting, so a stroke shows at once,
+// before the water itself is rebuilt from the mask.
+//
+// Two passes, so painting stays cheap on a software rasteriser: when the camera moves, a copy
+// of the terrain mesh is drawn once into a buffer of world positions per pixel (with its own
+// depth test, so hills hide what lies behind them); every frame, one screen-filling pass reads
+// that buffer and tints each pixel from the mask and the brush.
+
+#include <memory>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "gl/gl_objects.h"
+#include "gl/render_target.h"
+#include "level/level.h"
+#include "model/brush.h"
+
+namespace tarn::editor {
+
+struct BrushOutline {
+  bool visible = false;
+  glm::vec2 center_m{0.0f};  // world x, z
+  float radius_m = 1.0f;
+  glm::vec3 color{1.0f};  // display RGB
+};
+
+struct OverlayStyle {
+  bool show_mask = true;
+  int selected_surface_id = 0;
+  float mask_opacity = 0.45f;  // of the selected surface's tint; others get less
+};
+
+class MaskOverlay {
+ public:
+  // Builds the mesh from the terrain and uploads the whole mask. Needs a current GL context.
+  static Result<MaskOverlay> create(const Level& level);
+
+  // Re-uploads the samples in `rect` (clipped to the mask) after an edit.
+  void upload_mask(const WaterMask& mask, const SampleRect& rect);
+  void upload_whole_mask(const WaterMask& mask);
+
+  // Redraws the world-position buffer for this camera at this size (call when either changes).
+  void render_positions(const CameraState& camera, int width, int height);
+  // Blends over the bound framebuffer, which must have the size given to render_positions.
+  void draw(const OverlayStyle& style, const BrushOutline& brush) const;
+
+ private:
+  MaskOverlay() = default;
+  gl::ProgramName positions_program_;
+  gl::ProgramName tint_program_;
+  gl::VertexArray screen_vao_;  // attribute-less screen triangle
+  std::unique_ptr<gl::RenderTarget> positions_;
+  gl::VertexArray vao_;
+  gl::Buffer vertices_;
+  gl::Buffer indices_;
+  GLsizei index_count_ = 0;
+  gl::Texture mask_;
+  glm::ivec2 mask_size_{0};
+  glm::vec2 terrain_size_m_{0.0f};
+};
+
+// The tint of surface `id` (display RGB), also used for the swatches in the surfaces panel.
+glm::vec3 surface_tint(int id);
+
+}  // namespace tarn::editor

@@ -11,4 +11,8 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_edit_save.sh $<TARGET_FILE_DIR:tarn-editor>
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_edit_save PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  add_test(NAME e2e.editor_kill_during_save
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_kill_during_save.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_kill_during_save PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 endif()

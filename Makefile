@@ -22,8 +22,8 @@ configure: $(DEPS_STAMP)
 build: configure
 	@cmake --build --preset default -j $(JOBS)
 
-# Opens the editor on the default sample level (the viewer until the editor exists). On a
-# machine with no display it renders the level headless and prints where the PNG went.
+# Opens the editor on the default sample level. On a machine with no display it renders the
+# level headless and prints where the PNG went.
 run: build
 	@scripts/run.sh $(LEVEL)
 

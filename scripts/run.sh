@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# `make run`: the viewer on a level in a window, or headless to a PNG when there is no display.
+# `make run`: the editor on a level in a window, or (no display) the viewer rendering it headless
+# to a PNG.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 level=${1:-levels/twin-lakes}
 if [[ -n ${DISPLAY:-} || -n ${WAYLAND_DISPLAY:-} ]]; then
-  exec build/bin/tarn-viewer "$level"
+  exec build/bin/tarn-editor "$level"
 fi
 out=build/screenshots/$(basename "$level").png
 mkdir -p "$(dirname "$out")"

@@ -92,13 +92,30 @@ struct Water {
   bool operator==(const Water&) const = default;
 };
 
+// A key of a prop's path: where the prop's origin is at time t_s (a boat's route).
+struct PropPathKey {
+  double t_s = 0.0;
+  glm::dvec3 position_m{0.0};
+  bool operator==(const PropPathKey&) const = default;
+};
+
+// Keys at strictly increasing times, sampled like camera paths (Catmull-Rom); the prop
+// faces along the path. Empty: the prop does not follow a path.
+struct PropPath {
+  std::vector<PropPathKey> keys;
+  bool loop = false;  // wrap around after the last key (which must equal the first)
+  bool operator==(const PropPath&) const = default;
+};
+
 struct Prop {
   std::string asset;  // glTF/GLB path relative to the level folder
   glm::dvec3 position_m{0.0};
   double yaw_deg = 0.0;
   double scale = 1.0;
-  bool floating = false;
-  bool obstacle = false;
+  bool floating = false;         // bobs on the water: buoyancy from floaters through its bounds
+  bool obstacle = false;         // pins the water cells under it: waves reflect off it
+  double density_kg_m3 = 500.0;  // of the whole bounding box, for floating props (water: 1000)
+  PropPath path{};               // (braces: aggregate-initialised Props may leave it out)
   bool operator==(const Prop&) const = default;
 };
 

@@ -192,6 +192,21 @@ Prop parse_prop(const json& j, const std::string& at, const std::string& file) {
   r.number("scale", p.scale);
   r.boolean("floating", p.floating);
   r.boolean("obstacle", p.obstacle);
+  r.number("density", p.density_kg_m3);
+  if (r.has("path")) {
+    ObjectReader path(r.required("path"), r.place("path"), file);
+    const json& keys = array_field(path, "keys");
+    for (size_t i = 0; i < keys.size(); ++i) {
+      ObjectReader k(keys[i], index(path.place("keys"), i), file);
+      PropPathKey key;
+      key.t_s = k.number("t");
+      key.position_m = k.vector<3>("pos");
+      k.finish();
+      p.path.keys.push_back(key);
+    }
+    path.boolean("loop", p.path.loop);
+    path.finish();
+  }
   r.finish();
   return p;
 }
@@ -411,6 +426,19 @@ void validate_fields(const Level& level, const Validator& v) {
     v.finite(p.position_m, at + ".position");
     v.finite(p.yaw_deg, at + ".yaw_deg");
     v.positive(p.scale, at + ".scale");
+    v.in_range(p.density_kg_m3, 1.0, 20000.0, at + ".density");
+    const std::vector<PropPathKey>& keys = p.path.keys;
+    for (size_t k = 0; k < keys.size(); ++k) {
+      const std::string key_at = index(at + ".path.keys", k);
+      v.finite(keys[k].t_s, key_at + ".t");
+      v.finite(keys[k].position_m, key_at + ".pos");
+      if (k > 0 && keys[k].t_s <= keys[k - 1].t_s) {
+        v.fail(key_at + ".t", "times must increase strictly from key to key");
+      }
+    }
+    if (p.path.loop && keys.size() > 1 && keys.front().position_m != keys.back().position_m) {
+      v.fail(at + ".path.keys", "a looping path must end where it starts");
+    }
   }
 
   const ScheduleSettings& s = level.schedule;
@@ -633,6 +661,15 @@ std::string level_to_json_text(const Level& level) {
                      {"scale", p.scale},
                      {"floating", p.floating},
                      {"obstacle", p.obstacle}});
+    // Written only when set, so levels without them keep their bytes.
+    if (p.density_kg_m3 != Prop{}.density_kg_m3) props.back()["density"] = p.density_kg_m3;
+    if (!p.path.keys.empty()) {
+      ordered_json keys = ordered_json::array();
+      for (const PropPathKey& k : p.path.keys) {
+        keys.push_back({{"t", k.t_s}, {"pos", vec_json(k.position_m)}});
+      }
+      props.back()["path"] = {{"loop", p.path.loop}, {"keys", keys}};
+    }
   }
   root["props"] = props;
   const ScheduleSettings& s = level.schedule;

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include <OpenImageIO/imageio.h>
+#include <nlohmann/json.hpp>
 
 #include "level/level_io.h"
 #include "level_fixture.h"
@@ -73,6 +74,24 @@ TEST(LevelIo, RenderSettingsRoundTripAndDefaultsAreNotWritten) {
   EXPECT_EQ(loaded->level.render, level.render);
   EXPECT_FALSE(loaded->level.render.effects.fog);
   EXPECT_TRUE(loaded->level.render.effects.reflection);
+}
+
+TEST(LevelIo, PropPathAndDensityRoundTripAndDefaultsAreNotWritten) {
+  ScratchDir plain, boat;
+  Level level = make_small_level();
+  ASSERT_TRUE(save_level(level, plain.path()).ok());
+  const auto plain_json = nlohmann::json::parse(read_text(plain / "level.json"));
+  EXPECT_FALSE(plain_json["props"][0].contains("path"));
+  EXPECT_FALSE(plain_json["props"][0].contains("density"));
+  Prop& p = level.props[0];
+  p.floating = true;
+  p.density_kg_m3 = 300.0;
+  p.path.loop = true;
+  p.path.keys = {{0.0, {3.0, 1.0, 4.0}}, {2.5, {5.0, 1.0, 4.0}}, {5.0, {3.0, 1.0, 4.0}}};
+  ASSERT_TRUE(save_level(level, boat.path()).ok());
+  auto loaded = load_level(boat.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level.props, level.props);
 }
 
 TEST(LevelIo, SavedJsonKeepsDecimalValuesAsWritten) {

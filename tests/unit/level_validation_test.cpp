@@ -163,6 +163,36 @@ TEST_F(LevelValidation, WrongTypeBoolean) {
   expect_refused("level.json", "props[0].floating", "must be true or false");
 }
 
+TEST_F(LevelValidation, PropPathTimesMustIncrease) {
+  json j = read_json();
+  j["props"][0]["path"] = {
+      {"keys", {{{"t", 0}, {"pos", {1, 2, 3}}}, {{"t", 0}, {"pos", {2, 2, 3}}}}}};
+  write_json(j);
+  expect_refused("level.json", "props[0].path.keys[1].t", "increase strictly");
+}
+
+TEST_F(LevelValidation, LoopingPropPathMustEndWhereItStarts) {
+  json j = read_json();
+  j["props"][0]["path"] = {
+      {"loop", true}, {"keys", {{{"t", 0}, {"pos", {1, 2, 3}}}, {{"t", 1}, {"pos", {2, 2, 3}}}}}};
+  write_json(j);
+  expect_refused("level.json", "props[0].path.keys", "must end where it starts");
+}
+
+TEST_F(LevelValidation, PropPathKeyNeedsAPosition) {
+  json j = read_json();
+  j["props"][0]["path"] = {{"keys", {{{"t", 0}}}}};
+  write_json(j);
+  expect_refused("level.json", "props[0].path.keys[0].pos", "");
+}
+
+TEST_F(LevelValidation, PropDensityMustBePositive) {
+  json j = read_json();
+  j["props"][0]["density"] = -5;
+  write_json(j);
+  expect_refused("level.json", "props[0].density", "");
+}
+
 TEST_F(LevelValidation, UnknownEnumValue) {
   json j = read_json();
   j["schedule"]["policy"] = "random";

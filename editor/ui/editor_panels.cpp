@@ -187,7 +187,7 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Adds a surface at the clicked ground height plus the offset");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(90.0f);
+  ImGui::SetNextItemWidth(60.0f);
   drag_double("offset (m)", new_surface_offset_m_, 0.05f, -20.0, 50.0, "%.2f");
   if (const WaterSurface* selected = editor.selected_surface()) {
     ImGui::SameLine();
@@ -291,6 +291,9 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
   if (ImGui::Button("Reset water")) scene_.reset();
   ImGui::SameLine();
   ImGui::Text("t = %.1f s", sim_time_s_);
+  ImGui::TextDisabled("water rebuilt from the level in %.0f ms", scene_build_ms_);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("after each stroke or edit; the tint shows strokes at once meanwhile");
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
   ImGui::SliderFloat("Ripple radius (m)", &ripple_radius_m_, 0.5f, 20.0f, "%.1f");
   ImGui::SliderFloat("Ripple height (m)", &ripple_amplitude_m_, 0.05f, 3.0f, "%.2f");
@@ -494,8 +497,7 @@ void EditorSession::draw_modals() {
       request(Pending::kOpen);
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || escape_pressed_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 
@@ -511,7 +513,7 @@ void EditorSession::draw_modals() {
       if (save_as(path_input_) && pending_ != Pending::kNone) continue_pending();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (ImGui::Button("Cancel") || escape_pressed_) {
       pending_ = Pending::kNone;
       ImGui::CloseCurrentPopup();
     }
@@ -548,8 +550,7 @@ void EditorSession::draw_modals() {
       }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || escape_pressed_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 
@@ -572,7 +573,7 @@ void EditorSession::draw_modals() {
       continue_pending();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+    if (ImGui::Button("Cancel") || escape_pressed_) {
       pending_ = Pending::kNone;
       ImGui::CloseCurrentPopup();
     }
@@ -623,9 +624,7 @@ void EditorSession::draw_modals() {
     ImGui::PushTextWrapPos(560.0f);
     ImGui::TextUnformatted(error_message_.c_str());
     ImGui::PopTextWrapPos();
-    if (ImGui::Button("OK") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter)) ||
-        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape)))
-      ImGui::CloseCurrentPopup();
+    if (ImGui::Button("OK") || enter_pressed_ || escape_pressed_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 }

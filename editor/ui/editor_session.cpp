@@ -210,7 +210,15 @@ PixelRect EditorSession::layout_viewport() const {
 // --- Input ---
 
 void EditorSession::handle_events(const std::vector<InputEvent>& events) {
+  // Modal dialogs answer Esc and Enter from the events, not ImGui's key-down state, so a key
+  // whose release went to another window (the viewer, say) cannot keep closing them.
+  escape_pressed_ = enter_pressed_ = false;
   for (const InputEvent& event : events) {
+    if (event.kind == InputEvent::Kind::kKey && event.action == GLFW_PRESS) {
+      escape_pressed_ = escape_pressed_ || event.code == GLFW_KEY_ESCAPE;
+      enter_pressed_ =
+          enter_pressed_ || event.code == GLFW_KEY_ENTER || event.code == GLFW_KEY_KP_ENTER;
+    }
     switch (event.kind) {
       case InputEvent::Kind::kKey:
         if (event.action != GLFW_RELEASE) handle_key(event);

@@ -142,6 +142,8 @@ class EditorSession {
 
   // Input.
   std::vector<InputEvent> events_;
+  bool escape_pressed_ = false;  // this frame's events held an Esc press
+  bool enter_pressed_ = false;
   glm::dvec2 cursor_px_{0.0};
   Drag drag_ = Drag::kNone;
   glm::dvec2 drag_last_px_{0.0};

@@ -166,7 +166,7 @@ bool LevelEditor::end_stroke() {
   if (stroke.changed.empty()) return false;
   EditStep step;
   step.label = stroke.mode == BrushMode::kPaint ? "Paint" : "Erase";
-  step.mask = stroke.snapshot.diff(level_.water.mask);
+  step.mask = stroke.snapshot.take_delta(level_.water.mask);
   if (step.mask.empty()) return false;  // e.g. painted and erased back within one stroke
   history_.push(std::move(step));
   coalesce_open_ = false;
@@ -201,39 +201,51 @@ size_t LevelEditor::flood_fill(glm::dvec2 point_m, double water_level_m) {
   const glm::ivec2 start = nearest_sample(terrain, point_m);
   if (!fillable(start.x, start.y)) return 0;
 
+  // Scanline fill: each popped seed grows into the whole run of fillable samples on its row,
+  // which is changed at once; the rows above and below get one seed per fillable run.
   TileSnapshot snapshot;
   snapshot.reset(mask);
   std::vector<uint8_t> visited(static_cast<size_t>(w) * h, 0);
-  std::vector<int> stack;  // sample indices j * w + i
-  stack.push_back(start.y * w + start.x);
-  visited[static_cast<size_t>(stack.back())] = 1;
+  std::vector<glm::ivec2> seeds{start};
   size_t changed_count = 0;
   SampleRect changed;
-  while (!stack.empty()) {
-    const int index = stack.back();
-    stack.pop_back();
-    const int i = index % w;
-    const int j = index / w;
-    uint16_t& id = mask.ids[static_cast<size_t>(index)];
-    if (id != fill_id) {
-      snapshot.touch(mask, SampleRect{i, j, i, j});
-      id = fill_id;
-      ++changed_count;
-      changed.add(i, j);
+  while (!seeds.empty()) {
+    const glm::ivec2 seed = seeds.back();
+    seeds.pop_back();
+    const size_t row_start = static_cast<size_t>(seed.y) * w;
+    if (visited[row_start + seed.x]) continue;
+    int left = seed.x;
+    int right = seed.x;
+    while (left > 0 && !visited[row_start + left - 1] && fillable(left - 1, seed.y))
+      --left;
+    while (right < w - 1 && !visited[row_start + right + 1] && fillable(right + 1, seed.y))
+      ++right;
+    snapshot.touch(mask, SampleRect{left, seed.y, right, seed.y});
+    for (int i = left; i <= right; ++i) {
+      visited[row_start + i] = 1;
+      uint16_t& id = mask.ids[row_start + i];
+      if (id != fill_id) {
+        id = fill_id;
+        ++changed_count;
+      }
     }
-    const int neighbours[4][2] = {{i - 1, j}, {i + 1, j}, {i, j - 1}, {i, j + 1}};
-    for (const auto& n : neighbours) {
-      if (n[0] < 0 || n[1] < 0 || n[0] >= w || n[1] >= h) continue;
-      const size_t k = static_cast<size_t>(n[1]) * w + n[0];
-      if (visited[k] || !fillable(n[0], n[1])) continue;
-      visited[k] = 1;
-      stack.push_back(static_cast<int>(k));
+    changed.add(left, seed.y);
+    changed.add(right, seed.y);
+    for (const int row : {seed.y - 1, seed.y + 1}) {
+      if (row < 0 || row >= h) continue;
+      const size_t other_start = static_cast<size_t>(row) * w;
+      bool in_run = false;
+      for (int i = left; i <= right; ++i) {
+        const bool open = !visited[other_start + i] && fillable(i, row);
+        if (open && !in_run) seeds.push_back({i, row});
+        in_run = open;
+      }
     }
   }
   if (changed_count == 0) return 0;
   EditStep step;
   step.label = "Fill";
-  step.mask = snapshot.diff(mask);
+  step.mask = snapshot.take_delta(mask);
   history_.push(std::move(step));
   coalesce_open_ = false;
   note_mask_change(changed);
@@ -337,7 +349,7 @@ bool LevelEditor::delete_surface(int id) {
   }
   EditStep step;
   step.label = "Delete surface";
-  step.mask = snapshot.diff(mask);
+  step.mask = snapshot.take_delta(mask);
   step.surfaces_before = level_.water.surfaces;
   std::vector<WaterSurface> after = level_.water.surfaces;
   std::erase_if(after, [id](const WaterSurface& s) { return s.id == id; });

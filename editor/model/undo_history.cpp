@@ -87,30 +87,64 @@ void TileSnapshot::touch(const WaterMask& mask, const SampleRect& rect) {
       tile.width = std::min(kUndoTileSide, mask.width - tx * kUndoTileSide);
       tile.height = std::min(kUndoTileSide, mask.height - ty * kUndoTileSide);
       copy_tile_out(mask, tile, tile.before);
+      // The buffer for the bytes after the edit is allocated and written now, while the
+      // stroke goes on, so committing copies into memory that is already mapped: page faults
+      // on fresh memory made a whole-mask commit take 100+ ms instead of 10.
+      tile.after = tile.before;
       slot = static_cast<int>(touched_.size());
       touched_.push_back(std::move(tile));
     }
   }
 }
 
-MaskDelta TileSnapshot::diff(const WaterMask& now) const {
-  MaskDelta delta;
-  std::vector<uint16_t> current;
-  for (const TileDelta& tile : touched_) {
-    copy_tile_out(now, tile, current);
-    if (current == tile.before) continue;
-    TileDelta changed;
-    changed.tile_x = tile.tile_x;
-    changed.tile_y = tile.tile_y;
-    changed.width = tile.width;
-    changed.height = tile.height;
-    changed.before = tile.before;
-    changed.after = current;
-    delta.tiles.push_back(std::move(changed));
+namespace {
+
+// Whether `tile` in `mask` still holds the bytes of `before`, row by row, without a copy.
+bool tile_equals(const WaterMask& mask, const TileDelta& tile,
+                 const std::vector<uint16_t>& before) {
+  const int i0 = tile.tile_x * kUndoTileSide;
+  const int j0 = tile.tile_y * kUndoTileSide;
+  for (int row = 0; row < tile.height; ++row) {
+    const uint16_t* now = mask.ids.data() + static_cast<size_t>(j0 + row) * mask.width + i0;
+    if (std::memcmp(now, before.data() + static_cast<size_t>(row) * tile.width,
+                    sizeof(uint16_t) * tile.width) != 0) {
+      return false;
+    }
   }
+  return true;
+}
+
+void sort_tiles(MaskDelta& delta) {
   std::sort(delta.tiles.begin(), delta.tiles.end(), [](const TileDelta& a, const TileDelta& b) {
     return a.tile_y != b.tile_y ? a.tile_y < b.tile_y : a.tile_x < b.tile_x;
   });
+}
+
+}  // namespace
+
+MaskDelta TileSnapshot::diff(const WaterMask& now) const {
+  MaskDelta delta;
+  for (const TileDelta& tile : touched_) {
+    if (tile_equals(now, tile, tile.before)) continue;
+    TileDelta changed = tile;
+    copy_tile_out(now, tile, changed.after);
+    delta.tiles.push_back(std::move(changed));
+  }
+  sort_tiles(delta);
+  return delta;
+}
+
+MaskDelta TileSnapshot::take_delta(const WaterMask& now) {
+  MaskDelta delta;
+  delta.tiles.reserve(touched_.size());
+  for (TileDelta& tile : touched_) {
+    if (tile_equals(now, tile, tile.before)) continue;
+    copy_tile_out(now, tile, tile.after);
+    delta.tiles.push_back(std::move(tile));
+  }
+  touched_.clear();
+  std::fill(slot_of_tile_.begin(), slot_of_tile_.end(), -1);
+  sort_tiles(delta);
   return delta;
 }
 

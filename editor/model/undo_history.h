@@ -49,6 +49,9 @@ class TileSnapshot {
   void touch(const WaterMask& mask, const SampleRect& rect);
   // The touched tiles whose samples differ now, with their before and after bytes.
   MaskDelta diff(const WaterMask& now) const;
+  // As diff(), but moves the copies into the delta instead of copying them (cheaper for big
+  // strokes) and leaves the snapshot empty, as after reset().
+  MaskDelta take_delta(const WaterMask& now);
   // Writes every copied tile back into `mask`.
   void restore(WaterMask& mask) const;
   size_t touched_tile_count() const { return touched_.size(); }
@@ -57,7 +60,7 @@ class TileSnapshot {
   int tiles_x_ = 0;
   int tiles_y_ = 0;
   std::vector<int> slot_of_tile_;   // per tile: index into touched_, or -1
-  std::vector<TileDelta> touched_;  // `before` filled, `after` empty
+  std::vector<TileDelta> touched_;  // `before` filled, `after` allocated (its bytes undefined)
 };
 
 // One undo step.

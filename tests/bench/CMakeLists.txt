@@ -1,0 +1,14 @@
+# tarn-bench: the benchmark suites, one file per suite (bench_<suite>.cpp), dispatched by
+# tarn_bench_main.cpp. Timings are reported (docs/benchmarks.md), never asserted.
+add_executable(tarn-bench
+  bench_paint.cpp
+  tarn_bench_main.cpp)
+target_link_libraries(tarn-bench PRIVATE tarn_editor_model tarn_warnings
+  nlohmann_json::nlohmann_json)
+
+# A smoke run: the paint suite in quick mode writes well-formed JSON (timings not checked).
+add_test(NAME bench.paint_quick_writes_json
+  COMMAND ${CMAKE_COMMAND} -DTARN_BENCH=$<TARGET_FILE:tarn-bench>
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/paint_smoke.cmake)
+set_tests_properties(bench.paint_quick_writes_json PROPERTIES TIMEOUT 120)

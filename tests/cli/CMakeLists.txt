@@ -3,6 +3,10 @@ add_test(NAME viewer.bad_input_is_refused_with_one_line
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.bad_input_is_refused_with_one_line PROPERTIES TIMEOUT 300)
 
+add_test(NAME viewer.check_asset
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_check_asset.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+
 add_test(NAME viewer.help_and_headless_smoke
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})

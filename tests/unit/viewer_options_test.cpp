@@ -51,6 +51,13 @@ TEST(ViewerOptions, HelpNeedsNoLevel) {
   EXPECT_TRUE(options->show_help);
 }
 
+TEST(ViewerOptions, CheckAssetNeedsNoLevel) {
+  auto options = parse({"--check-asset", "props/boat.glb"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_EQ(options->check_asset_path, "props/boat.glb");
+  EXPECT_FALSE(parse({"--check-asset"}).ok());
+}
+
 void expect_refused(std::vector<std::string> args, const std::string& place,
                     const std::string& reason_part) {
   auto options = parse(args);

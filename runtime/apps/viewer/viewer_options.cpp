@@ -18,6 +18,8 @@ std::string viewer_usage() {
   --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
   --water-sim cpu|gpu   where the wave-model water steps (default cpu: repeatable bit for bit)
   --exposure E          scales the HDR scene before tone mapping (default 1)
+  --check-asset FILE    load one .gltf/.glb, print a summary line (triangles, bounds,
+                        materials) and exit; no LEVEL needed
   --help                this text
 )";
 }
@@ -86,6 +88,10 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       auto v = value();
       if (!v || (*v != "cpu" && *v != "gpu")) return fail(arg, "must be cpu or gpu");
       options.gpu_water = *v == "gpu";
+    } else if (arg == "--check-asset") {
+      auto v = value();
+      if (!v || v->empty()) return fail(arg, "needs a .gltf or .glb FILE");
+      options.check_asset_path = *v;
     } else if (arg.starts_with("-")) {
       return fail(arg, "unknown option (see --help)");
     } else if (options.level_path.empty()) {
@@ -94,7 +100,7 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       return fail(arg, "only one LEVEL may be given");
     }
   }
-  if (!options.show_help && options.level_path.empty()) {
+  if (!options.show_help && !options.check_asset_path && options.level_path.empty()) {
     return fail("LEVEL", "missing: give a level folder or its level.json (see --help)");
   }
   return options;

@@ -28,6 +28,8 @@ struct ViewerOptions {
   std::vector<DropPoint> drops;  // ripples dropped at frame 0 (--drop X,Z)
   bool gpu_water = false;        // --water-sim gpu: wave-model surfaces step on the GPU
   float exposure = 1.0f;         // multiplies the HDR scene before tone mapping
+  // --check-asset FILE: load one glTF/GLB, print its summary and exit (no LEVEL needed).
+  std::optional<std::string> check_asset_path;
   bool show_help = false;
 };
 

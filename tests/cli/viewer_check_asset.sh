@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# tarn-viewer --check-asset FILE: one summary line with the triangle count, bounds and
+# materials and exit 0 for good glTF/GLB files; exit 1 and exactly one line
+# `error: FILE: reason` on stderr for malformed ones, truncated GLBs included.
+# usage: viewer_check_asset.sh BIN_DIR SOURCE_DIR
+set -uo pipefail
+bin=$1/tarn-viewer
+data=$2/tests/data
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+failures=0
+
+# good FILE PATTERN: exit 0, one stdout line matching PATTERN
+good() {
+  local out rc
+  out=$(timeout 60 "$bin" --check-asset "$1" 2>"$scratch/err")
+  rc=$?
+  if [[ $rc -ne 0 || $(wc -l <<<"$out") -ne 1 || ! $out =~ $2 || -s $scratch/err ]]; then
+    echo "FAIL $1: rc $rc, stdout '$out', stderr '$(cat "$scratch/err")'"; failures=$((failures + 1))
+  else
+    echo "ok   $out"
+  fi
+}
+
+# bad FILE: exit 1, nothing on stdout, one stderr line `error: FILE: ...`
+bad() {
+  local out rc
+  out=$(timeout 60 "$bin" --check-asset "$1" 2>"$scratch/err")
+  rc=$?
+  if [[ $rc -ne 1 || -n $out || $(wc -l <"$scratch/err") -ne 1 ]] ||
+    ! grep -Fq "error: $1: " "$scratch/err"; then
+    echo "FAIL $1: rc $rc, stdout '$out', stderr '$(cat "$scratch/err")'"; failures=$((failures + 1))
+  else
+    echo "ok   $(cat "$scratch/err")"
+  fi
+}
+
+good "$data/gltf/box01.glb" \
+  '^.*box01.glb: triangles 12, .*bounds \(-0.5, -0.5, -0.5\) \.\. \(0.5, 0.5, 0.5\) m, materials 1: '
+good "$data/gltf/Cube/Cube.gltf" '^.*: triangles 12, .*bounds \(-1, -1, -1\) \.\. \(1, 1, 1\) m, materials 1: "Cube" .* texture [0-9]+x[0-9]+$'
+good "$data/gltf-extra/CubeImageUriSpaces.gltf" 'triangles 12, .* texture 2x2$'
+good "$data/gltf-extra/zero-sized-bin-chunk-issue-440.glb" 'triangles 1, '
+
+for f in "$data"/gltf-malformed/*.gltf; do bad "$f"; done
+bad "$scratch/missing.glb"
+# A GLB cut short at a few lengths, and one whose BIN chunk is empty.
+size=$(stat -c %s "$data/gltf/box01.glb")
+for length in 0 7 12 19 20 100 $((size / 2)) $((size - 1)); do
+  head -c "$length" "$data/gltf/box01.glb" >"$scratch/cut-$length.glb"
+  bad "$scratch/cut-$length.glb"
+done
+python3 - "$data/gltf-extra/zero-sized-bin-chunk-issue-440.glb" "$scratch/zero-bin.glb" <<'PY'
+import struct, sys
+data = bytearray(open(sys.argv[1], 'rb').read())
+bin_header = 20 + struct.unpack_from('<I', data, 12)[0]
+struct.pack_into('<I', data, bin_header, 0)
+del data[bin_header + 8:]
+struct.pack_into('<I', data, 8, len(data))
+open(sys.argv[2], 'wb').write(data)
+PY
+bad "$scratch/zero-bin.glb"
+"$bin" --check-asset >/dev/null 2>&1
+if [[ $? -ne 1 ]]; then
+  echo "FAIL --check-asset without FILE is not refused"; failures=$((failures + 1))
+fi
+
+if [[ $failures -ne 0 ]]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all --check-asset checks passed"

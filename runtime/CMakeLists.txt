@@ -20,8 +20,10 @@ target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann
 # vectorise, and GCC 12 at -O2 does not. (Floating-point contraction is off project-wide, see
 # the top-level CMakeLists.txt, so -march=native does not change results through FMA.)
 add_library(tarn_sim STATIC
+  sim/buoyancy.cpp
   sim/disturbances.cpp
   sim/height_field.cpp
+  sim/prop_motion.cpp
   sim/reference_step.cpp
   sim/sim_params.cpp
   sim/surface_domain.cpp

@@ -1,4 +1,5 @@
 add_executable(tarn_unit_tests
+  buoyancy_test.cpp
   camera_path_test.cpp
   editor_model_test.cpp
   gltf_asset_test.cpp

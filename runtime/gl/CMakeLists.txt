@@ -1,5 +1,7 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
+  prop.frag
+  prop.vert
   sky.frag
   sky.vert
   terrain.frag

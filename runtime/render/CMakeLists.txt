@@ -1,10 +1,11 @@
 add_library(tarn_render STATIC
   gpu_wave_sim.cpp
   png_writer.cpp
+  prop_renderer.cpp
   scene_renderer.cpp
   sky_renderer.cpp
   terrain_renderer.cpp
   tone_mapper.cpp
   water_placeholder_renderer.cpp
   water_simulation.cpp)
-target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level tarn_sim PRIVATE tarn_warnings PkgConfig::OIIO)
+target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level tarn_sim PRIVATE tarn_assets tarn_warnings PkgConfig::OIIO)

@@ -13,8 +13,13 @@ Result<SceneRenderer> SceneRenderer::create(const Level& level, const SceneOptio
   if (!water) return water.error();
   auto tone_mapper = ToneMapper::create();
   if (!tone_mapper) return tone_mapper.error();
-  return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*water_sim),
-                       std::move(*water), std::move(*tone_mapper));
+  SceneRenderer renderer(std::move(*sky), std::move(*terrain), std::move(*water_sim),
+                         std::move(*water), std::move(*tone_mapper));
+  auto props = PropRenderer::create(level, options.level_folder);
+  if (!props) return props.error();
+  renderer.water_sim_.set_props(sim::PropMotion(level, props->shapes()));
+  renderer.props_.emplace(std::move(*props));
+  return renderer;
 }
 
 void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& target) {
@@ -32,6 +37,9 @@ void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& targ
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   terrain_.draw(frame.camera, lighting_);
+  // Props right after the terrain, in every pass that draws it (a reflection capture passes
+  // its water plane (n, d) as the clip plane so nothing under the water shows in the mirror).
+  if (props_) props_->draw(frame.camera.view_projection(), frame.camera.position_m, lighting_);
   glDisable(GL_CULL_FACE);  // water is seen from above and below
   water_.draw(frame.camera, lighting_, water_sim_);
   glDisable(GL_DEPTH_TEST);

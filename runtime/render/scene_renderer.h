@@ -3,11 +3,14 @@
 // simulation, which this object owns and steps when told to. Takes the camera, time and
 // step sizes as values and decides nothing about which camera or when.
 
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "core/camera.h"
 #include "gl/render_target.h"
 #include "level/level.h"
+#include "render/prop_renderer.h"
 #include "render/scene_lighting.h"
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
@@ -24,6 +27,7 @@ struct FrameInput {
 
 struct SceneOptions {
   WaterSimOptions water;  // CPU simulation by default: repeatable bit for bit
+  std::filesystem::path level_folder = ".";  // the props' asset paths are relative to it
 };
 
 class SceneRenderer {
@@ -32,7 +36,11 @@ class SceneRenderer {
 
   // Advances every water surface by one step of dt_s. Call it with a fixed dt (see
   // FixedStep) so the water depends on the number of steps, not on frame times.
-  void step_water(double dt_s) { water_sim_.step(dt_s); }
+  // The props float, sail and push water in the same step (WaterSimulation::step).
+  void step_water(double dt_s) {
+    water_sim_.step(dt_s);
+    if (props_ && water_sim_.props()) props_->update(*water_sim_.props());
+  }
   // Drops a ripple on whichever surface has free water at point_m (world x, z); false when
   // none does.
   bool drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
@@ -58,6 +66,7 @@ class SceneRenderer {
   SceneLighting lighting_;
   SkyRenderer sky_;
   TerrainRenderer terrain_;
+  std::optional<PropRenderer> props_;  // set in create(), after the water simulation
   WaterSimulation water_sim_;
   WaterPlaceholderRenderer water_;
   ToneMapper tone_mapper_;

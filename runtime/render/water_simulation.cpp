@@ -28,6 +28,20 @@ struct WaterSimulation::State {
   };
   std::vector<Domain> domains;
   std::unique_ptr<sim::ThreadPool> pool;  // made on, and used from, the caller's thread
+  std::optional<sim::PropMotion> props;
+  std::vector<sim::RippleLayer> ripples;  // per domain: the props' wakes, drawn on top
+  std::vector<float> upload;              // heights + ripples, for the texture
+  double time_s = 0.0;
+
+  // The CPU surfaces as the props see them.
+  std::vector<sim::SurfaceWater> prop_water(const std::vector<Surface>& surfaces) {
+    std::vector<sim::SurfaceWater> water;
+    for (size_t k = 0; k < domains.size(); ++k) {
+      if (domains[k].gpu) continue;
+      water.push_back({surfaces[k].id, surfaces[k].level_m, &domains[k].field, &ripples[k]});
+    }
+    return water;
+  }
 };
 
 WaterSimulation::WaterSimulation(std::vector<Surface> surfaces, std::unique_ptr<State> state)
@@ -77,7 +91,36 @@ Result<WaterSimulation> WaterSimulation::create(const Level& level,
   return WaterSimulation(std::move(surfaces), std::move(state));
 }
 
+void WaterSimulation::set_props(sim::PropMotion props) {
+  state_->ripples.resize(state_->domains.size());
+  std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_);
+  props.pin_obstacles(water);
+  for (State::Domain& d : state_->domains)
+    d.dirty = true;
+  state_->props.emplace(std::move(props));
+}
+
+const sim::PropMotion* WaterSimulation::props() const {
+  return state_->props ? &*state_->props : nullptr;
+}
+
+double WaterSimulation::time_s() const {
+  return state_->time_s;
+}
+
 void WaterSimulation::step(double dt_s) {
+  if (state_->props) {
+    // Rigid bodies step at 60 Hz at most, whatever the frame step (a headless --dt 0.1 too).
+    std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_);
+    const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s * 60.0 - 1e-9)));
+    const double h_s = dt_s / substeps;
+    for (int k = 0; k < substeps; ++k) {
+      state_->props->step(water, state_->time_s + k * h_s, static_cast<float>(h_s));
+    }
+  }
+  state_->time_s += dt_s;
+  for (sim::RippleLayer& r : state_->ripples)
+    r.expire(state_->time_s);
   for (State::Domain& d : state_->domains) {
     if (d.gpu) {
       d.gpu->step(dt_s);
@@ -133,9 +176,17 @@ GLuint WaterSimulation::height_texture(size_t index) {
   State::Domain& d = state_->domains[index];
   if (d.gpu) return d.gpu->height_texture();
   if (d.dirty) {
+    const float* heights = d.field.heights().data();
+    // Wake ripples are an analytic layer on top of the simulated heights (disturbances.h).
+    if (index < state_->ripples.size() && state_->ripples[index].size() > 0) {
+      const auto u = d.field.heights();
+      state_->upload.assign(u.begin(), u.end());
+      state_->ripples[index].accumulate(d.field, state_->upload, state_->time_s);
+      heights = state_->upload.data();
+    }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTextureSubImage2D(d.heights.get(), 0, 0, 0, d.field.width(), d.field.height(), GL_RED,
-                        GL_FLOAT, d.field.heights().data());
+                        GL_FLOAT, heights);
     d.dirty = false;
   }
   return d.heights.get();

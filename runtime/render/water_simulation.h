@@ -16,6 +16,7 @@
 #include "level/level.h"
 #include "render/gpu_wave_sim.h"
 #include "sim/height_field.h"
+#include "sim/prop_motion.h"
 #include "sim/thread_pool.h"
 
 namespace tarn::render {
@@ -68,8 +69,15 @@ class WaterSimulation {
 
   const std::vector<Surface>& surfaces() const { return surfaces_; }
 
-  // Advances every surface by dt_s (sub-stepped as each one's stability needs).
+  // Advances every surface by dt_s (sub-stepped as each one's stability needs), the props
+  // first, so their footprints and wakes move this step's water.
   void step(double dt_s);
+  // Props that float, follow paths, push water and pin it (obstacles are pinned here, once).
+  // They act on CPU surfaces only: a GPU surface's heights live on the GPU.
+  void set_props(sim::PropMotion props);
+  const sim::PropMotion* props() const;
+  // Simulated seconds: the sum of the steps so far (wake ripples are timed by it).
+  double time_s() const;
   // Drops a ripple on the surface that has a free cell at point_m (world x, z); false when
   // none does.
   bool drop(glm::vec2 point_m, float radius_m, float amplitude_m);

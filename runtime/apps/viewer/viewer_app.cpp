@@ -86,6 +86,7 @@ class Viewer {
     render::SceneOptions scene;
     scene.water.backend =
         options_.gpu_water ? render::WaterBackend::kGpu : render::WaterBackend::kCpu;
+    scene.level_folder = loaded_.folder;  // the props' assets are relative to it
     return scene;
   }
   float far_m() const { return far_plane_for(level().terrain); }

@@ -53,7 +53,7 @@ target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE tarn_warnings nlohm
 # tarn-viewer's command line, parsed without GL so the unit tests can cover it.
 add_library(tarn_viewer_options STATIC apps/viewer/viewer_options.cpp)
 target_include_directories(tarn_viewer_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(tarn_viewer_options PUBLIC tarn_core PRIVATE tarn_warnings)
+target_link_libraries(tarn_viewer_options PUBLIC tarn_level PRIVATE tarn_warnings)
 
 # tarn-sim's command line, likewise.
 add_library(tarn_simtool_options STATIC apps/simtool/sim_options.cpp)

@@ -1,7 +1,7 @@
 #version 450 core
 // One surface's simulation grid, a vertex per cell (from gl_VertexID, no vertex buffer),
-// raised by the cell's simulated height and lit with the normal of 2007 eq. 9:
-// N = (h[x-1] - h[x+1], 2 cell, h[z-1] - h[z+1]). Stands in for the water renderer.
+// raised by the cell's simulated height, with the normal of 2007 eq. 9:
+// N = (h[x-1] - h[x+1], 2 cell, h[z-1] - h[z+1]).
 uniform mat4 u_view_proj;
 uniform float u_level_m;
 uniform sampler2D u_heights;  // R32F, metres above u_level_m, texel (i, j) = cell (i, j)
@@ -9,10 +9,12 @@ uniform ivec2 u_grid_size;    // cells along x and z
 uniform vec2 u_origin_m;      // world x, z of cell (0, 0)
 uniform float u_cell_m;
 uniform vec4 u_outer_m;       // x0, z0, x1, z1 of the outer ring (pinned, always still)
-out vec3 v_world_pos;
+uniform bool u_displacement;  // off: a flat plane with an upright normal
+out vec3 v_world_pos;         // displaced
 out vec3 v_normal;
 
 float height_at(ivec2 cell) {
+  if (!u_displacement) return 0.0;
   return texelFetch(u_heights, clamp(cell, ivec2(0), u_grid_size - 1), 0).r;
 }
 

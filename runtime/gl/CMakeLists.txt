@@ -1,5 +1,8 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
+  common/water_mask.glsl
+  marker.frag
+  marker.vert
   prop.frag
   prop.vert
   sky.frag
@@ -7,8 +10,9 @@ set(TARN_SHADER_FILES
   terrain.frag
   tone_map.frag
   terrain.vert
-  water_placeholder.frag
-  water_placeholder.vert
+  water.frag
+  water.vert
+  water_cutoff.frag
   wave_drop.comp
   wave_step.comp)
 set(TARN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)

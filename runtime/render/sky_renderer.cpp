@@ -10,10 +10,10 @@ Result<SkyRenderer> SkyRenderer::create() {
   return SkyRenderer(std::move(*program));
 }
 
-void SkyRenderer::draw(const CameraState& camera, const SceneLighting& lighting) const {
+void SkyRenderer::draw(const RenderView& view, const SceneLighting& lighting) const {
   program_.use();
-  program_.set("u_inverse_view_proj", glm::inverse(camera.view_projection()));
-  set_lighting_uniforms(program_, camera, lighting);
+  program_.set("u_inverse_view_proj", view.sky_inverse_view_projection);
+  set_lighting_uniforms(program_, view.eye_m, lighting);
   glDepthMask(GL_FALSE);
   glDisable(GL_DEPTH_TEST);
   glBindVertexArray(vao_.get());

@@ -4,6 +4,7 @@
 #include "core/camera.h"
 #include "gl/gl_objects.h"
 #include "gl/shader_program.h"
+#include "render/render_view.h"
 #include "render/scene_lighting.h"
 
 namespace tarn::render {
@@ -12,7 +13,7 @@ class SkyRenderer {
  public:
   static Result<SkyRenderer> create();
   // Draws with depth writes off; call first, before opaque geometry.
-  void draw(const CameraState& camera, const SceneLighting& lighting) const;
+  void draw(const RenderView& view, const SceneLighting& lighting) const;
 
  private:
   explicit SkyRenderer(gl::ShaderProgram program) : program_(std::move(program)) {}

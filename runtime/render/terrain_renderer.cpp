@@ -44,10 +44,10 @@ TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side) {
   return mesh;
 }
 
-void set_lighting_uniforms(const gl::ShaderProgram& program, const CameraState& camera,
+void set_lighting_uniforms(const gl::ShaderProgram& program, glm::vec3 eye_m,
                            const SceneLighting& lighting) {
   program.set("u_sun_dir", lighting.sun_direction);
-  program.set("u_camera_pos", camera.position_m);
+  program.set("u_camera_pos", eye_m);
   program.set("u_haze_per_m", lighting.haze_per_m);
 }
 
@@ -79,11 +79,11 @@ Result<TerrainRenderer> TerrainRenderer::create(const Terrain& terrain) {
   return renderer;
 }
 
-void TerrainRenderer::draw(const CameraState& camera, const SceneLighting& lighting) const {
+void TerrainRenderer::draw(const RenderView& view, const SceneLighting& lighting) const {
   program_.use();
-  program_.set("u_view_proj", camera.view_projection());
+  program_.set("u_view_proj", view.view_projection);
   program_.set("u_height_range_m", height_range_m_);
-  set_lighting_uniforms(program_, camera, lighting);
+  set_lighting_uniforms(program_, view.eye_m, lighting);
   glBindVertexArray(vao_.get());
   glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
 }

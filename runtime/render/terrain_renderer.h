@@ -7,6 +7,7 @@
 #include "gl/gl_objects.h"
 #include "gl/shader_program.h"
 #include "level/level.h"
+#include "render/render_view.h"
 #include "render/scene_lighting.h"
 
 namespace tarn::render {
@@ -25,7 +26,7 @@ TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side = 1025);
 class TerrainRenderer {
  public:
   static Result<TerrainRenderer> create(const Terrain& terrain);
-  void draw(const CameraState& camera, const SceneLighting& lighting) const;
+  void draw(const RenderView& view, const SceneLighting& lighting) const;
 
  private:
   TerrainRenderer(gl::ShaderProgram program, glm::vec2 height_range_m)
@@ -39,7 +40,7 @@ class TerrainRenderer {
 };
 
 // Sets the uniforms of shaders/common/lighting.glsl on a program.
-void set_lighting_uniforms(const gl::ShaderProgram& program, const CameraState& camera,
+void set_lighting_uniforms(const gl::ShaderProgram& program, glm::vec3 eye_m,
                            const SceneLighting& lighting);
 
 }  // namespace tarn::render

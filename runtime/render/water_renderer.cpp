@@ -1,17 +1,34 @@
-#include "render/water_placeholder_renderer.h"
+#include "render/water_renderer.h"
 
 #include <algorithm>
-#include <map>
 
+#include "level/water_bounds.h"
+#include "render/detail_normal_map.h"
 #include "render/terrain_renderer.h"
 
 namespace tarn::render {
 
-Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& level,
-                                                                  const WaterSimulation& water) {
-  auto program = gl::ShaderProgram::build("water_placeholder.vert", "water_placeholder.frag");
-  if (!program) return program.error();
-  WaterPlaceholderRenderer renderer(std::move(*program));
+namespace {
+// Texture units of the water pass.
+enum Unit : GLuint {
+  kMaskUnit = 0,
+  kHeightsUnit,
+  kSceneColorUnit,
+  kSceneDepthUnit,
+  kCutoffUnit,
+  kDetailUnit,
+  kReflectionAUnit,
+  kReflectionBUnit
+};
+}  // namespace
+
+Result<WaterRenderer> WaterRenderer::create(const Level& level, const WaterSimulation& water) {
+  auto shade = gl::ShaderProgram::build("water.vert", "water.frag");
+  if (!shade) return shade.error();
+  auto cutoff = gl::ShaderProgram::build("water.vert", "water_cutoff.frag");
+  if (!cutoff) return cutoff.error();
+  WaterRenderer renderer(std::move(*shade), std::move(*cutoff));
+  renderer.settings_ = level.render;
   const WaterMask& mask = level.water.mask;
   const Terrain& terrain = level.terrain;
   renderer.terrain_size_m_ = glm::vec2(terrain.size_m);
@@ -23,6 +40,7 @@ Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& l
                       GL_UNSIGNED_SHORT, mask.ids.data());
   glTextureParameteri(renderer.mask_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(renderer.mask_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  renderer.detail_slopes_ = make_detail_slope_texture();
 
   // A grid per surface, one vertex per simulation cell. Its outer ring (pinned, so always at
   // the still level) is pulled out to at least one mask sample past the painted bounds, so
@@ -49,7 +67,9 @@ Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& l
         indices.insert(indices.end(), {v, below, v + 1, v + 1, below, below + 1});
       }
     }
-    Grid grid{outer, gl::make_buffer(), static_cast<GLsizei>(indices.size())};
+    const WaterSurface* surface = level.water.find(s.id);
+    Grid grid{outer, surface ? static_cast<float>(surface->fog.density) : 0.0f, gl::make_buffer(),
+              static_cast<GLsizei>(indices.size())};
     glNamedBufferStorage(grid.indices.get(),
                          static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
                          0);
@@ -59,37 +79,92 @@ Result<WaterPlaceholderRenderer> WaterPlaceholderRenderer::create(const Level& l
   return renderer;
 }
 
-void WaterPlaceholderRenderer::draw(const CameraState& camera, const SceneLighting& lighting,
-                                    WaterSimulation& water) const {
-  if (grids_.empty()) return;
-  program_.use();
-  program_.set("u_view_proj", camera.view_projection());
-  program_.set("u_terrain_size_m", terrain_size_m_);
-  program_.set("u_mask", 0);
-  program_.set("u_heights", 1);
-  set_lighting_uniforms(program_, camera, lighting);
-  glBindTextureUnit(0, mask_.get());
+void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
+                                      const WaterSimulation::Surface& s, const Grid& grid) const {
+  glProgramUniform1ui(program.name(), glGetUniformLocation(program.name(), "u_surface_id"),
+                      static_cast<GLuint>(s.id));
+  program.set("u_level_m", s.level_m);
+  program.set("u_grid_size", glm::ivec2(s.width, s.height));
+  program.set("u_origin_m", s.origin_m);
+  program.set("u_cell_m", s.cell_m);
+  program.set("u_outer_m", grid.outer_m);
+}
+
+void WaterRenderer::draw_grids(const gl::ShaderProgram& program, WaterSimulation& water,
+                               std::span<const SurfaceReflection> reflections) const {
+  program.set("u_terrain_size_m", terrain_size_m_);
+  program.set("u_mask", static_cast<int>(kMaskUnit));
+  program.set("u_heights", static_cast<int>(kHeightsUnit));
+  program.set("u_displacement", settings_.effects.displacement ? 1 : 0);
+  glBindTextureUnit(kMaskUnit, mask_.get());
   glBindVertexArray(vao_.get());
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glDepthMask(GL_FALSE);
-  const GLint surface_id = glGetUniformLocation(program_.name(), "u_surface_id");
   for (size_t k = 0; k < grids_.size(); ++k) {
     const WaterSimulation::Surface& s = water.surfaces()[k];
     const Grid& grid = grids_[k];
-    glBindTextureUnit(1, water.height_texture(k));
-    glProgramUniform1ui(program_.name(), surface_id, static_cast<GLuint>(s.id));
-    program_.set("u_level_m", s.level_m);
-    program_.set("u_fog_color", s.fog_color);
-    program_.set("u_grid_size", glm::ivec2(s.width, s.height));
-    program_.set("u_origin_m", s.origin_m);
-    program_.set("u_cell_m", s.cell_m);
-    program_.set("u_outer_m", grid.outer_m);
+    glBindTextureUnit(kHeightsUnit, water.height_texture(k));
+    set_grid_uniforms(program, s, grid);
+    if (k < reflections.size()) {
+      const SurfaceReflection& r = reflections[k];
+      program.set("u_fog_color", s.fog_color);
+      program.set("u_fog_density", grid.fog_density);
+      program.set("u_has_a", r.texture_a != 0 ? 1 : 0);
+      program.set("u_has_b", r.texture_b != 0 ? 1 : 0);
+      program.set("u_reflection_vp_a", r.view_projection_a);
+      program.set("u_reflection_vp_b", r.view_projection_b);
+      program.set("u_blend_w", r.w);
+      glBindTextureUnit(kReflectionAUnit, r.texture_a);
+      glBindTextureUnit(kReflectionBUnit, r.texture_b);
+    }
     glVertexArrayElementBuffer(vao_.get(), grid.indices.get());
     glDrawElements(GL_TRIANGLES, grid.index_count, GL_UNSIGNED_INT, nullptr);
   }
+}
+
+void WaterRenderer::draw_cutoff(const RenderView& view, WaterSimulation& water) const {
+  if (grids_.empty()) return;
+  cutoff_.use();
+  cutoff_.set("u_view_proj", view.view_projection);
+  glDepthMask(GL_FALSE);
+  draw_grids(cutoff_, water, {});
   glDepthMask(GL_TRUE);
-  glDisable(GL_BLEND);
+}
+
+void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
+                         WaterSimulation& water, const WaterPassInputs& inputs,
+                         std::span<const SurfaceReflection> reflections) const {
+  if (grids_.empty()) return;
+  const gl::ShaderProgram& p = shade_;
+  p.use();
+  p.set("u_view_proj", view.view_projection);
+  p.set("u_view", inputs.view);
+  p.set("u_inverse_projection", inputs.inverse_projection);
+  p.set("u_viewport_size", inputs.viewport_size);
+  p.set("u_time_s", static_cast<float>(inputs.time_s));
+  p.set("u_scene_color", static_cast<int>(kSceneColorUnit));
+  p.set("u_scene_depth", static_cast<int>(kSceneDepthUnit));
+  p.set("u_cutoff", static_cast<int>(kCutoffUnit));
+  p.set("u_detail_slopes", static_cast<int>(kDetailUnit));
+  p.set("u_reflection_a", static_cast<int>(kReflectionAUnit));
+  p.set("u_reflection_b", static_cast<int>(kReflectionBUnit));
+  const WaterEffects& e = settings_.effects;
+  p.set("u_reflection", e.reflection ? 1 : 0);
+  p.set("u_refraction", e.refraction ? 1 : 0);
+  p.set("u_fresnel", e.fresnel ? 1 : 0);
+  p.set("u_fog", e.fog ? 1 : 0);
+  p.set("u_specular", e.specular ? 1 : 0);
+  p.set("u_detail_normals", e.detail_normals ? 1 : 0);
+  p.set("u_fresnel_exponent", static_cast<float>(settings_.fresnel_exponent));
+  p.set("u_distortion", static_cast<float>(settings_.distortion));
+  set_lighting_uniforms(p, view.eye_m, lighting);
+  glBindTextureUnit(kSceneColorUnit, inputs.scene_color);
+  glBindTextureUnit(kSceneDepthUnit, inputs.scene_depth);
+  glBindTextureUnit(kCutoffUnit, inputs.cutoff);
+  glBindTextureUnit(kDetailUnit, detail_slopes_.get());
+  // Depth writes on: the scene's depth was copied already, and where surfaces overlap on
+  // screen the nearer one must win.
+  draw_grids(p, water, reflections);
+  for (GLuint unit = kSceneColorUnit; unit <= kReflectionBUnit; ++unit)
+    glBindTextureUnit(unit, 0);
 }
 
 }  // namespace tarn::render

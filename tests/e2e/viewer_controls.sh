@@ -40,8 +40,9 @@ pixels_changed() {  # pixels_changed A B: how many pixels differ by more than 2 
   compare -metric AE -fuzz 2% "$scratch/$1.png" "$scratch/$2.png" null: 2>&1 || true
 }
 
-# F1 hides the HUD (its fps counter changes every frame). Then, with still water and a
-# still camera, the picture stops changing: wait until two frames apart are the same.
+# F1 hides the HUD (its fps counter changes every frame). Then, with a still camera, only
+# the water's small animated ripples change: less than 0.5 % of the picture between two
+# frames (a camera that drifts changes most of it).
 xdotool key --window "$window" F1
 still=-1
 for _ in $(seq 20); do
@@ -49,9 +50,9 @@ for _ in $(seq 20); do
   frame_wait
   shot start
   still=$(pixels_changed calm start)
-  [[ $still -eq 0 ]] && break
+  ((still < 960 * 540 / 200)) && break
 done
-[[ $still -eq 0 ]] || { echo "the view keeps changing with no input ($still pixels)" >&2; exit 1; }
+((still < 960 * 540 / 200)) || { echo "the view keeps changing with no input ($still pixels)" >&2; exit 1; }
 
 # Clicks over a grid of points: those on land do nothing, those on water drop ripples.
 for y in 140 270 400; do
@@ -66,7 +67,7 @@ changed=$(pixels_changed start clicked)
 # From the overview a ripple is a pixel or two, so the viewer's log line says where it went:
 # the lower lake lies under the grid point (480, 400).
 grep -q '^ripple at (.*) m on Lower lake$' "$scratch/stdout" ||
-  { echo "clicking the lower lake dropped no ripple:" >&2; cat "$scratch/stdout" >&2; exit 1; }
+  { echo "clicking the lower lake dropped no ripple:" >&2; cat "$scratch/stdout" "$scratch/stderr" >&2; exit 1; }
 # ...and only ripples: clicks must not move the camera.
 ((changed < 960 * 540 / 50)) || { echo "clicks changed $changed pixels: the view moved" >&2; exit 1; }
 frame_wait

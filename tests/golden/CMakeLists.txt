@@ -43,3 +43,9 @@ endforeach()
 add_test(NAME viewer.exposure_scales_the_hdr_scene
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exposure.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})
+
+# tarn-viewer --trace: the same JSON lines as tarn-schedule for the same camera path.
+add_test(NAME viewer.trace_matches_tarn_schedule
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_trace.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.trace_matches_tarn_schedule PROPERTIES TIMEOUT 300)

@@ -85,5 +85,43 @@ TEST(ViewerOptions, RefusesBadValues) {
   expect_refused({"a", "--drop", "1,nan"}, "--drop", "X,Z");
 }
 
+TEST(ViewerOptions, ScheduleOverridesTraceAndEffects) {
+  auto options =
+      parse({"lvl", "--policy", "round-robin", "--captures", "3", "--budget-ms", "2.5",
+             "--no-interp", "--trace", "out.jsonl", "--effects", "reflection,fog", "--overlay"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_EQ(options->policy, SchedulePolicy::kRoundRobin);
+  EXPECT_EQ(options->captures_per_frame, 3);
+  EXPECT_EQ(options->budget_ms, 2.5);
+  EXPECT_TRUE(options->no_interp);
+  EXPECT_EQ(options->trace_jsonl, "out.jsonl");
+  ASSERT_TRUE(options->effects);
+  EXPECT_TRUE(options->effects->reflection);
+  EXPECT_TRUE(options->effects->fog);
+  EXPECT_FALSE(options->effects->refraction);
+  EXPECT_FALSE(options->effects->displacement);
+  EXPECT_TRUE(options->overlay);
+  auto plain = parse({"lvl"});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->policy);
+  EXPECT_FALSE(plain->effects);
+}
+
+TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
+  EXPECT_EQ(parse_effects("all"), WaterEffects{});
+  const auto none = parse_effects("none");
+  ASSERT_TRUE(none);
+  EXPECT_FALSE(none->reflection || none->refraction || none->fresnel || none->fog ||
+               none->specular || none->detail_normals || none->displacement);
+  EXPECT_FALSE(parse_effects("reflection,bloom"));
+  EXPECT_FALSE(parse_effects(""));
+  EXPECT_FALSE(parse_effects("fog,"));
+  expect_refused({"a", "--effects", "glow"}, "--effects", "comma list");
+  expect_refused({"a", "--policy", "random"}, "--policy", "graded, every-frame");
+  expect_refused({"a", "--captures", "65"}, "--captures", "[0, 64]");
+  expect_refused({"a", "--budget-ms", "-1"}, "--budget-ms", "at least 0");
+  expect_refused({"a", "--trace"}, "--trace", "FILE.jsonl");
+}
+
 }  // namespace
 }  // namespace tarn::viewer

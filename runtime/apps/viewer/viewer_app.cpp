@@ -11,13 +11,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cfloat>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
+#include "level/atomic_file.h"
 #include "level/framing.h"
 #include "level/level_io.h"
+#include "reflect/trace.h"
 #include "render/fixed_step.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
@@ -38,6 +44,50 @@ constexpr float kDropAmplitudeM = 0.8f;
 // A left press and release that moved at most this far is a click, not a drag.
 constexpr double kClickSlopPx = 3.0;
 
+// Writes a whole trace at once, atomically (a crash never leaves half a trace).
+Status write_trace(const std::string& path, const std::string& text) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    return Error{path, "--trace", "the folder does not exist"};
+  }
+  FileTransaction transaction(folder, FileTransaction::Backups::kNone);
+  if (Status s = transaction.stage_bytes(target.filename().string(), text); !s) return s;
+  return transaction.commit();
+}
+
+// The water effects in the order of the keys that toggle them (1-7).
+struct EffectKey {
+  const char* name;
+  bool WaterEffects::*flag;
+};
+constexpr std::array<EffectKey, 7> kEffectKeys = {
+    {{"reflection", &WaterEffects::reflection},
+     {"refraction", &WaterEffects::refraction},
+     {"fresnel", &WaterEffects::fresnel},
+     {"fog", &WaterEffects::fog},
+     {"specular", &WaterEffects::specular},
+     {"detail normals", &WaterEffects::detail_normals},
+     {"displacement", &WaterEffects::displacement}}};
+
+// The overlay's memory of recent frames, for its plots and capture flashes.
+struct OverlayHistory {
+  static constexpr int kFrames = 240;
+  std::array<float, kFrames> captures{};
+  std::array<float, kFrames> frame_ms{};
+  int next = 0;
+  std::map<int, double> last_capture_s;  // group id → when it was last captured
+
+  void record(const reflect::CapturePlan& plan, double frame_ms_now, double now_s) {
+    captures[static_cast<size_t>(next)] = static_cast<float>(plan.captured_groups.size());
+    frame_ms[static_cast<size_t>(next)] = static_cast<float>(frame_ms_now);
+    next = (next + 1) % kFrames;
+    for (int group : plan.captured_groups)
+      last_capture_s[group] = now_s;
+  }
+};
+
 // Where the camera comes from each frame.
 enum class CameraMode { kOrbit, kFly, kPath };
 
@@ -49,12 +99,16 @@ struct ViewState {
   double path_start_s = 0.0;
   float fly_speed_m_s = 20.0f;
   bool hud = true;
-  double scroll = 0.0;  // wheel steps since last frame (from the GLFW callback)
+  bool overlay = false;  // the reflection scheduler's overlay (O)
+  double scroll = 0.0;   // wheel steps since last frame (from the GLFW callback)
   glm::dvec2 last_cursor_px{0.0};
   bool left_was_down = false;
-  glm::dvec2 press_px{0.0};            // where the left button went down
-  double press_travel_px = 0.0;        // furthest the cursor got from there while down
-  std::optional<glm::dvec2> click_px;  // a click to handle this frame (window pixels)
+  // Clicks come from the button callback, in event order and at the cursor position of the
+  // release, so several clicks within one slow frame each land where they were made.
+  std::optional<glm::dvec2> press_px;  // where the left button went down (callback)
+  bool left_down = false;              // the left button's state after the last event
+  int left_presses = 0;                // presses since the last frame read them
+  std::vector<glm::dvec2> clicks_px;   // clicks to handle this frame (window pixels)
   std::array<bool, GLFW_KEY_LAST + 1> key_was_down{};  // for edge-triggered shortcuts
 };
 
@@ -91,6 +145,21 @@ class Viewer {
   }
   float far_m() const { return far_plane_for(level().terrain); }
 
+  // The command line's overrides of the level's schedule, effects and exposure.
+  void configure(render::SceneRenderer& scene) const {
+    scene.set_exposure(options_.exposure);
+    reflect::ScheduleOptions schedule = scene.schedule();
+    if (options_.policy) schedule.policy = *options_.policy;
+    if (options_.captures_per_frame)
+      schedule.budget.captures_per_frame = *options_.captures_per_frame;
+    if (options_.budget_ms) schedule.budget.budget_ms = *options_.budget_ms;
+    if (options_.no_interp) schedule.interpolate = false;
+    scene.set_schedule(schedule);
+    RenderSettings settings = scene.render_settings();
+    if (options_.effects) settings.effects = *options_.effects;
+    scene.set_render_settings(settings);
+  }
+
   CameraState camera_at(const ViewState& view, double t_s, float aspect) const {
     switch (view.mode) {
       case CameraMode::kPath:
@@ -124,7 +193,10 @@ class Viewer {
     return render::write_png_rgb8(path, target.width(), target.height(), target.read_rgb8());
   }
   void handle_input(GLFWwindow* window, ViewState& view, double dt_s);
-  void draw_hud(const ViewState& view, double frame_ms, double fps) const;
+  void draw_hud(const ViewState& view, double frame_ms, double fps,
+                const RenderSettings& settings) const;
+  void draw_overlay(const render::SceneRenderer& scene, const OverlayHistory& history,
+                    double now_s) const;
 
   const ViewerOptions& options_;
   LoadedLevel loaded_;
@@ -135,7 +207,7 @@ int Viewer::run_headless() {
   if (!context) return report(context.error());
   auto scene = render::SceneRenderer::create(level(), scene_options());
   if (!scene) return report(scene.error());
-  scene->set_exposure(options_.exposure);
+  configure(*scene);
   gl::RenderTarget target(options_.width, options_.height);
   const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
   const ViewState view = initial_view(aspect);
@@ -144,12 +216,19 @@ int Viewer::run_headless() {
 
   const auto start = std::chrono::steady_clock::now();
   drop_initial_ripples(*scene);
+  std::ostringstream trace;
   for (int frame = 0; frame < frames; ++frame) {
     const double t_s = frame * dt_s;         // fixed steps: the same command gives the same image
     if (frame > 0) scene->step_water(dt_s);  // frame k shows the water after k steps
     scene->render({camera_at(view, t_s, aspect), t_s}, target);
+    if (options_.trace_jsonl) trace << reflect::trace_line(frame, t_s, scene->last_plan()) << "\n";
   }
   glFinish();
+  if (options_.trace_jsonl) {
+    if (Status written = write_trace(*options_.trace_jsonl, trace.str()); !written) {
+      return report(written.error());
+    }
+  }
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   std::printf("%s: %d frame(s) at %dx%d, %.1f ms per frame (%s)\n", level().name.c_str(), frames,
@@ -172,21 +251,13 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s) {
   const auto dy = static_cast<float>(cursor_px.y - view.last_cursor_px.y);
   view.last_cursor_px = cursor_px;
   const bool mouse_free = !io.WantCaptureMouse;
-  const bool left = mouse_free && glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-  // A click is a press and release that barely moved; dragging rotates the camera instead,
-  // by the cursor's motion while the button stays down (not the motion before the press:
-  // with sticky buttons a whole click can fall between two frames).
-  const bool left_held = left && view.left_was_down;
-  view.click_px.reset();
-  if (left && !view.left_was_down) {
-    view.press_px = cursor_px;
-    view.press_travel_px = 0.0;
-  } else if (left) {
-    view.press_travel_px = std::max(view.press_travel_px, glm::length(cursor_px - view.press_px));
-  } else if (view.left_was_down && view.press_travel_px <= kClickSlopPx) {
-    view.click_px = cursor_px;
-  }
-  view.left_was_down = left;
+  // Dragging rotates the camera by the cursor's motion while the button stays down: down at
+  // the last frame, down now, and not pressed again in between (two quick clicks within a
+  // slow frame are not a drag from one to the other).
+  const bool left_held =
+      mouse_free && view.left_was_down && view.left_down && view.left_presses == 0;
+  view.left_was_down = mouse_free && view.left_down;
+  view.left_presses = 0;
   const bool pan =
       mouse_free && (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
                      glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS);
@@ -215,7 +286,8 @@ void Viewer::handle_input(GLFWwindow* window, ViewState& view, double dt_s) {
   }
 }
 
-void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps) const {
+void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps,
+                      const RenderSettings& settings) const {
   if (!view.hud) return;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.55f);
@@ -233,7 +305,12 @@ void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps) const 
   } else {
     ImGui::Text("camera: %s", mode);
   }
-  ImGui::TextDisabled("Tab orbit/fly  C camera paths  R reset  F1 HUD  F12 screenshot  Esc quit");
+  ImGui::TextDisabled("Tab orbit/fly  C camera paths  R reset  F1 HUD  O reflections overlay");
+  std::string effects;
+  for (size_t k = 0; k < kEffectKeys.size(); ++k) {
+    effects += std::to_string(k + 1) + (settings.effects.*kEffectKeys[k].flag ? "+" : "-") + " ";
+  }
+  ImGui::TextDisabled("effects %s  F12 screenshot  Esc quit", effects.c_str());
   ImGui::End();
 }
 
@@ -244,7 +321,7 @@ int Viewer::run_window() {
   GLFWwindow* handle = (*window)->handle();
   auto scene = render::SceneRenderer::create(level(), scene_options());
   if (!scene) return report(scene.error());
-  scene->set_exposure(options_.exposure);
+  configure(*scene);
 
   int fb_width = 0, fb_height = 0;
   (*window)->framebuffer_size(fb_width, fb_height);
@@ -261,6 +338,25 @@ int Viewer::run_window() {
   glfwSetWindowUserPointer(handle, &view);
   glfwSetScrollCallback(handle, [](GLFWwindow* w, double, double y) {
     static_cast<ViewState*>(glfwGetWindowUserPointer(w))->scroll += y;
+  });
+  // A click is a press and release that barely moved and that ImGui did not take.
+  glfwSetMouseButtonCallback(handle, [](GLFWwindow* w, int button, int action, int) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+
+    auto& state = *static_cast<ViewState*>(glfwGetWindowUserPointer(w));
+    glm::dvec2 cursor_px{0.0};
+    glfwGetCursorPos(w, &cursor_px.x, &cursor_px.y);
+    state.left_down = action == GLFW_PRESS;
+    if (action == GLFW_PRESS) ++state.left_presses;
+    if (action == GLFW_PRESS) {
+      state.press_px =
+          ImGui::GetIO().WantCaptureMouse ? std::nullopt : std::optional<glm::dvec2>(cursor_px);
+    } else if (action == GLFW_RELEASE && state.press_px) {
+      if (glm::length(cursor_px - *state.press_px) <= kClickSlopPx) {
+        state.clicks_px.push_back(cursor_px);
+      }
+      state.press_px.reset();
+    }
   });
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -279,6 +375,9 @@ int Viewer::run_window() {
   // takes fixed 1/60 s steps for the time that passed.
   render::FixedStep water_clock;
   drop_initial_ripples(*scene);
+  std::ostringstream trace;
+  OverlayHistory history;
+  view.overlay = options_.overlay;
 
   const auto start = std::chrono::steady_clock::now();
   double last_s = 0.0, sim_time_s = 0.0, frame_ms = 0.0, fps = 0.0;
@@ -305,6 +404,16 @@ int Viewer::run_window() {
 
     if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(handle, GLFW_TRUE);
     if (pressed(GLFW_KEY_F1)) view.hud = !view.hud;
+    if (pressed(GLFW_KEY_O)) view.overlay = !view.overlay;
+    for (size_t k = 0; k < kEffectKeys.size(); ++k) {
+      if (!pressed(GLFW_KEY_1 + static_cast<int>(k))) continue;
+      RenderSettings settings = scene->render_settings();
+      bool& flag = settings.effects.*kEffectKeys[k].flag;
+      flag = !flag;
+      scene->set_render_settings(settings);
+      std::printf("%s %s\n", kEffectKeys[k].name, flag ? "on" : "off");
+      std::fflush(stdout);
+    }
     if (pressed(GLFW_KEY_R)) {
       view.orbit = frame_whole_terrain(level().terrain, kDefaultFovYDeg, aspect);
       view.mode = CameraMode::kOrbit;
@@ -335,12 +444,12 @@ int Viewer::run_window() {
     handle_input(handle, view, dt_s);
 
     const CameraState camera = camera_at(view, sim_time_s, aspect);
-    if (view.click_px) {
+    for (const glm::dvec2 click_px : view.clicks_px) {
       // Window pixels (top-left origin) to normalised device coordinates.
       int window_w = 0, window_h = 0;
       glfwGetWindowSize(handle, &window_w, &window_h);
-      const glm::vec2 ndc(static_cast<float>(2.0 * view.click_px->x / std::max(window_w, 1) - 1.0),
-                          static_cast<float>(1.0 - 2.0 * view.click_px->y / std::max(window_h, 1)));
+      const glm::vec2 ndc(static_cast<float>(2.0 * click_px.x / std::max(window_w, 1) - 1.0),
+                          static_cast<float>(1.0 - 2.0 * click_px.y / std::max(window_h, 1)));
       if (auto hit = scene->water().pick(render::camera_ray(camera, ndc))) {
         scene->drop(glm::vec2(hit->point_m.x, hit->point_m.z), kDropRadiusM, kDropAmplitudeM);
         const int id = scene->water().surfaces()[static_cast<size_t>(hit->surface_index)].id;
@@ -351,6 +460,7 @@ int Viewer::run_window() {
         std::fflush(stdout);
       }
     }
+    view.clicks_px.clear();
     if (options_.dt_s) {
       if (frame > 0) scene->step_water(*options_.dt_s);
     } else {
@@ -359,6 +469,10 @@ int Viewer::run_window() {
     }
 
     scene->render({camera, sim_time_s}, *target);
+    history.record(scene->last_plan(), frame_ms, sim_time_s);
+    if (options_.trace_jsonl) {
+      trace << reflect::trace_line(frame, sim_time_s, scene->last_plan()) << "\n";
+    }
     const bool last_frame = options_.frames && frame + 1 == *options_.frames;
     if (options_.screenshot_png && last_frame) {
       if (Status saved = save_screenshot(*target, *options_.screenshot_png); !saved) {
@@ -380,7 +494,8 @@ int Viewer::run_window() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    draw_hud(view, frame_ms, fps);
+    draw_hud(view, frame_ms, fps, scene->render_settings());
+    if (view.overlay) draw_overlay(*scene, history, sim_time_s);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     (*window)->swap_buffers();
@@ -389,7 +504,63 @@ int Viewer::run_window() {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  if (options_.trace_jsonl) {
+    if (Status written = write_trace(*options_.trace_jsonl, trace.str()); !written) {
+      return report(written.error());
+    }
+  }
   return 0;
+}
+
+void Viewer::draw_overlay(const render::SceneRenderer& scene, const OverlayHistory& history,
+                          double now_s) const {
+  const reflect::CapturePlan& plan = scene.last_plan();
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, 10.0f), ImGuiCond_Always,
+                          ImVec2(1.0f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("Reflections", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav);
+  const reflect::ScheduleOptions& schedule = scene.schedule();
+  ImGui::Text("policy %s, %d captures/frame%s", to_string(schedule.policy),
+              schedule.budget.captures_per_frame, schedule.interpolate ? "" : ", no interp");
+  ImGui::Text("captured now: %zu   predicted %.2f ms   GPU %.2f ms", plan.captured_groups.size(),
+              plan.predicted_ms, scene.last_capture_gpu_ms());
+  // Bars are priorities relative to the largest this frame; a captured group flashes and
+  // fades over 0.4 s, so the order in which groups refresh can be watched.
+  double top = 1e-9;
+  for (const reflect::GroupPlan& g : plan.groups)
+    top = std::max(top, g.priority + g.grade);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  for (const reflect::GroupPlan& g : plan.groups) {
+    const WaterSurface* surface = level().water.find(g.id);
+    const auto captured = history.last_capture_s.find(g.id);
+    const double since_s =
+        captured == history.last_capture_s.end() ? 1e9 : now_s - captured->second;
+    const float flash = static_cast<float>(std::clamp(1.0 - since_s / 0.4, 0.0, 1.0));
+    const ImVec2 at = ImGui::GetCursorScreenPos();
+    const float width = 160.0f, height = ImGui::GetTextLineHeight();
+    const auto fill = static_cast<float>((g.captured ? 1.0 : g.priority / top) * width);
+    const ImU32 color =
+        !g.visible
+            ? IM_COL32(90, 90, 90, 255)
+            : ImGui::GetColorU32(ImVec4(0.25f + 0.75f * flash, 0.55f + 0.45f * flash, 0.9f, 1.0f));
+    draw->AddRectFilled(at, ImVec2(at.x + width, at.y + height), IM_COL32(30, 30, 30, 200));
+    draw->AddRectFilled(at, ImVec2(at.x + std::max(fill, 1.0f), at.y + height), color);
+    ImGui::Dummy(ImVec2(width, height));
+    ImGui::SameLine();
+    ImGui::Text("%-12s w %.2f  grade %.3f", surface ? surface->name.c_str() : "?", g.blend.w,
+                g.grade);
+  }
+  // The ring buffers start at `next`; ImGui's plots take an offset for exactly that.
+  ImGui::PlotHistogram(
+      "captures", history.captures.data(), OverlayHistory::kFrames, history.next, nullptr, 0.0f,
+      static_cast<float>(std::max(1, static_cast<int>(plan.groups.size()))), ImVec2(240, 40));
+  ImGui::PlotLines("frame ms", history.frame_ms.data(), OverlayHistory::kFrames, history.next,
+                   nullptr, 0.0f, FLT_MAX, ImVec2(240, 40));
+  ImGui::End();
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "viewer/viewer_options.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/parse_number.h"
@@ -20,8 +21,48 @@ std::string viewer_usage() {
   --exposure E          scales the HDR scene before tone mapping (default 1)
   --check-asset FILE    load one .gltf/.glb, print a summary line (triangles, bounds,
                         materials) and exit; no LEVEL needed
+  --policy P            reflection schedule: graded, every-frame, round-robin or nearest
+                        (default: the level's)
+  --captures K          reflection captures per frame, 0..64 (default: the level's)
+  --budget-ms X         capture milliseconds per frame, 0 = none (default: the level's)
+  --no-interp           show each surface's newest capture only, no blending
+  --trace FILE.jsonl    write the reflection plan of every frame, as tarn-schedule does
+  --effects LIST        water effects that are on: all, none, or a comma list of reflection,
+                        refraction, fresnel, fog, specular, detail_normals, displacement
+                        (default: the level's; keys 1-7 toggle them)
+  --overlay             start with the reflection overlay shown (key O)
   --help                this text
 )";
+}
+
+std::optional<WaterEffects> parse_effects(const std::string& list) {
+  WaterEffects all;
+  if (list == "all") return all;
+  WaterEffects effects{false, false, false, false, false, false, false};
+  if (list == "none") return effects;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = std::min(list.find(',', start), list.size());
+    const std::string name = list.substr(start, comma - start);
+    if (name == "reflection")
+      effects.reflection = true;
+    else if (name == "refraction")
+      effects.refraction = true;
+    else if (name == "fresnel")
+      effects.fresnel = true;
+    else if (name == "fog")
+      effects.fog = true;
+    else if (name == "specular")
+      effects.specular = true;
+    else if (name == "detail_normals")
+      effects.detail_normals = true;
+    else if (name == "displacement")
+      effects.displacement = true;
+    else
+      return std::nullopt;
+    start = comma + 1;
+  }
+  return effects;
 }
 
 Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args) {
@@ -92,6 +133,41 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       auto v = value();
       if (!v || v->empty()) return fail(arg, "needs a .gltf or .glb FILE");
       options.check_asset_path = *v;
+    } else if (arg == "--policy") {
+      auto v = value();
+      for (SchedulePolicy p : {SchedulePolicy::kGraded, SchedulePolicy::kEveryFrame,
+                               SchedulePolicy::kRoundRobin, SchedulePolicy::kNearest}) {
+        if (v && *v == to_string(p)) options.policy = p;
+      }
+      if (!options.policy) return fail(arg, "must be graded, every-frame, round-robin or nearest");
+    } else if (arg == "--captures") {
+      auto v = value();
+      auto n = v ? parse_number<int>(*v) : std::nullopt;
+      if (!n || *n < 0 || *n > 64) return fail(arg, "needs a capture count in [0, 64]");
+      options.captures_per_frame = *n;
+    } else if (arg == "--budget-ms") {
+      auto v = value();
+      auto ms = v ? parse_number<double>(*v) : std::nullopt;
+      if (!ms || !std::isfinite(*ms) || *ms < 0.0)
+        return fail(arg, "needs milliseconds of at least 0");
+      options.budget_ms = *ms;
+    } else if (arg == "--no-interp") {
+      options.no_interp = true;
+    } else if (arg == "--trace") {
+      auto v = value();
+      if (!v || v->empty()) return fail(arg, "needs a FILE.jsonl path");
+      options.trace_jsonl = *v;
+    } else if (arg == "--effects") {
+      auto v = value();
+      auto effects = v ? parse_effects(*v) : std::nullopt;
+      if (!effects) {
+        return fail(arg,
+                    "needs all, none, or a comma list of reflection, refraction, fresnel, "
+                    "fog, specular, detail_normals, displacement");
+      }
+      options.effects = *effects;
+    } else if (arg == "--overlay") {
+      options.overlay = true;
     } else if (arg.starts_with("-")) {
       return fail(arg, "unknown option (see --help)");
     } else if (options.level_path.empty()) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "level/level.h"
 
 namespace tarn::viewer {
 
@@ -30,8 +31,21 @@ struct ViewerOptions {
   float exposure = 1.0f;         // multiplies the HDR scene before tone mapping
   // --check-asset FILE: load one glTF/GLB, print its summary and exit (no LEVEL needed).
   std::optional<std::string> check_asset_path;
+  // Overrides of the level's reflection schedule (as tarn-schedule takes them).
+  std::optional<SchedulePolicy> policy;
+  std::optional<int> captures_per_frame;
+  std::optional<double> budget_ms;
+  bool no_interp = false;
+  std::optional<std::string> trace_jsonl;  // --trace: one JSON line per rendered frame
+  // --effects: which water effects are on, replacing the level's; absent = the level's.
+  std::optional<WaterEffects> effects;
+  bool overlay = false;  // start with the reflection overlay shown (key O toggles it)
   bool show_help = false;
 };
+
+// "all", "none", or a comma-separated list of reflection, refraction, fresnel, fog, specular,
+// detail_normals, displacement: the effects that are on.
+std::optional<WaterEffects> parse_effects(const std::string& list);
 
 inline constexpr double kDefaultHeadlessDtS = 1.0 / 60.0;
 

@@ -3,8 +3,9 @@
 # Generates the sample levels under levels/ (their committed images are its output).
 add_executable(tarn-levelgen
   levelgen/sample_levels.cpp
+  levelgen/sample_props.cpp
   levelgen/tarn_levelgen_main.cpp)
-target_link_libraries(tarn-levelgen PRIVATE tarn_level tarn_warnings)
+target_link_libraries(tarn-levelgen PRIVATE tarn_level tarn_warnings TinyGLTF::TinyGLTF)
 
 add_executable(tarn-viewer
   viewer/tarn_viewer_main.cpp

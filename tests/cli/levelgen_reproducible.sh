@@ -7,12 +7,12 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 "$bin/tarn-levelgen" "$scratch" >/dev/null
 for level in twin-lakes terraces; do
-  for file in "$scratch/$level"/*; do
-    name=$(basename "$file")
-    cmp "$file" "$src/levels/$level/$name" || {
+  # Every file, props/ assets included.
+  while IFS= read -r name; do
+    cmp "$scratch/$level/$name" "$src/levels/$level/$name" || {
       echo "levels/$level/$name differs from the generator's output: run 'make levels'" >&2
       exit 1
     }
-  done
+  done < <(cd "$scratch/$level" && find . -type f | sort)
 done
 echo "levels/ matches tarn-levelgen's output"

@@ -1,5 +1,7 @@
 #include "apps/levelgen/sample_levels.h"
 
+#include "apps/levelgen/sample_props.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -563,6 +565,29 @@ void add_twin_lakes_cameras(Level& level, const std::vector<WaterFeature>& lakes
               {16.0, {40.0, 150.0}, 30.0, upper},
               {20.0, {70.0, 420.0}, 40.0, between_twins}},
              10.0);
+  // Low over the middle of the lower lake, looking south-east across the boat's loop to the
+  // rocks off the east shore and the jetty on the south shore.
+  const glm::dvec2 harbour_eye(lower.x + 2.0, lower.z - 8.0);
+  const double harbour_clearance_m =
+      lower.y + 6.0 - level.terrain.height_at_m(harbour_eye.x, harbour_eye.y);
+  add_camera(level, "harbour",
+             {{0.0, harbour_eye, harbour_clearance_m, {lower.x + 28.0, lower.y, lower.z + 24.0}},
+              {30.0,
+               harbour_eye + glm::dvec2(-4.0, 0.0),
+               harbour_clearance_m,
+               {lower.x + 24.0, lower.y, lower.z + 28.0}}},
+             1.0);
+  // Just above the lower lake, looking south at the jetty and its reflection.
+  const glm::dvec2 jetty_eye(lower.x - 16.0, lower.z + 36.0);
+  const double jetty_clearance_m =
+      lower.y + 1.5 - level.terrain.height_at_m(jetty_eye.x, jetty_eye.y);
+  add_camera(level, "jetty",
+             {{0.0, jetty_eye, jetty_clearance_m, {lower.x - 6.0, lower.y + 0.2, lower.z + 52.0}},
+              {30.0,
+               jetty_eye + glm::dvec2(4.0, 0.0),
+               jetty_clearance_m,
+               {lower.x - 6.0, lower.y + 0.2, lower.z + 52.0}}},
+             1.0);
   // A slow drift high over the south edge, the whole map in view.
   const glm::dvec3 map_centre = point_above_ground(level.terrain, 256.0, 250.0, 1.0);
   add_camera(level, "overview",
@@ -754,6 +779,7 @@ Level make_twin_lakes() {
   level.terrain = make_terrain(grid, kTwinLakesHeight_m);
   level.water = make_water(level.terrain, grid, lakes);
   add_twin_lakes_cameras(level, lakes);
+  add_twin_lakes_props(level);
   return level;
 }
 

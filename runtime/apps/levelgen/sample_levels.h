@@ -17,7 +17,8 @@ inline constexpr int kMinFootprintSamples = 20;
 
 // 512 x 512 m of rolling hills (0..80 m, 513 x 513 uint16 samples) with three lakes at
 // different altitudes: "Upper lake" (id 1), "Lower lake" (id 2) and a small high "Tarn"
-// (id 3). Cameras: "flyby" (about 20 s around the lakes) and "overview".
+// (id 3). Cameras: "flyby" (about 20 s around the lakes), "overview" and "harbour". Props in
+// the lower lake (sample_props.h): a jetty, rocks, a floating crate and a boat on a path.
 Level make_twin_lakes();
 
 // 256 x 256 m golf-course slope (0..60 m, 257 x 257 uint16 samples) descending along +z in

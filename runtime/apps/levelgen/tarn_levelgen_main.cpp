@@ -9,6 +9,8 @@
 #include <string_view>
 
 #include "apps/levelgen/sample_levels.h"
+#include "apps/levelgen/sample_props.h"
+#include "level/atomic_file.h"
 #include "level/level_io.h"
 
 namespace {
@@ -62,6 +64,28 @@ int main(int argc, char** argv) {
     }
     if (tarn::Status saved = tarn::save_level(level, folder); !saved) {
       return fail(saved.error().message());
+    }
+    if (!level.props.empty()) {
+      // The props' assets, in props/ beside level.json (the level refers to them by path).
+      std::vector<tarn::levelgen::GeneratedAsset> assets;
+      try {
+        assets = tarn::levelgen::make_sample_prop_assets();
+      } catch (const std::exception& e) {
+        return fail(std::string(sample.folder) + ": " + e.what());
+      }
+      std::error_code ec;
+      std::filesystem::create_directories(folder / "props", ec);
+      if (ec) return fail((folder / "props").string() + ": " + ec.message());
+      tarn::FileTransaction transaction(folder / "props", tarn::FileTransaction::Backups::kNone);
+      for (const tarn::levelgen::GeneratedAsset& asset : assets) {
+        const std::string name = std::filesystem::path(asset.path).filename().string();
+        if (tarn::Status staged = transaction.stage_bytes(name, asset.bytes); !staged) {
+          return fail(staged.error().message());
+        }
+      }
+      if (tarn::Status committed = transaction.commit(); !committed) {
+        return fail(committed.error().message());
+      }
     }
     std::cout << "wrote " << folder.string() << " (" << level.water.surfaces.size()
               << " surfaces)\n";

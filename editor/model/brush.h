@@ -39,7 +39,9 @@ bool dab_covers(glm::dvec2 center_m, double radius_m, glm::dvec2 sample_m);
 
 // Dab centres along the segment from `from_m` (already dabbed, not included) to `to_m`
 // (included): ceil(length / max_spacing_m) evenly spaced points, so neighbouring dabs are at most
-// max_spacing_m apart. A zero-length segment gives none (the brush has not moved).
+// max_spacing_m apart (at most 65536 points: a pointer jump of kilometres with a tiny brush then
+// gets wider gaps rather than unbounded work). A zero-length segment gives none (the brush has
+// not moved).
 std::vector<glm::dvec2> dab_points_between(glm::dvec2 from_m, glm::dvec2 to_m,
                                            double max_spacing_m);
 

@@ -30,6 +30,15 @@ fs::path normal_absolute(const fs::path& path) {
   return absolute;
 }
 
+// The folder's path with symbolic links resolved (as far as it exists), so a level opened
+// through a link and through its real path shares one recovery folder.
+fs::path canonical_folder(const fs::path& path) {
+  const fs::path absolute = normal_absolute(path);
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(absolute, ec);
+  return ec ? absolute : canonical;
+}
+
 uint64_t fnv1a_64(const std::string& text) {
   uint64_t hash = 14695981039346656037ull;
   for (unsigned char c : text) {
@@ -138,7 +147,7 @@ Result<Level> new_level_from_heightmap(const fs::path& image, const NewLevelOpti
 fs::path recovery_folder_for(const SessionConfig& config, const fs::path& level_folder) {
   if (config.recovery_root.empty()) return {};
   if (level_folder.empty()) return config.recovery_root / config.untitled_recovery_name;
-  const fs::path absolute = normal_absolute(level_folder);
+  const fs::path absolute = canonical_folder(level_folder);
   return config.recovery_root /
          (absolute.filename().string() + "-" + hex16(fnv1a_64(absolute.string())));
 }

@@ -18,6 +18,7 @@ enum CoalesceKind : int {
   kSimEdit,
   kReflectionEdit,
   kScheduleEdit,
+  kRenderEdit,
 };
 
 bool finite_in(double v, double lo, double hi) {
@@ -280,6 +281,7 @@ void LevelEditor::record(EditStep step, bool coalesce, int coalesce_surface, int
     step.surfaces_before = top.surfaces_before;
     step.schedule_before = top.schedule_before;
     step.name_before = top.name_before;
+    step.render_before = top.render_before;
     history_.replace_top(std::move(step));
   } else {
     history_.push(std::move(step));
@@ -342,9 +344,14 @@ bool LevelEditor::delete_surface(int id) {
     uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
     for (int i = 0; i < mask.width; ++i) {
       if (row[i] != target) continue;
-      snapshot.touch(mask, SampleRect{i, j, i, j});
-      row[i] = 0;
+      int end = i;  // one touch per run of the surface's samples
+      while (end + 1 < mask.width && row[end + 1] == target)
+        ++end;
+      snapshot.touch(mask, SampleRect{i, j, end, j});
+      std::fill(row + i, row + end + 1, uint16_t{0});
       cleared.add(i, j);
+      cleared.add(end, j);
+      i = end;
     }
   }
   EditStep step;
@@ -426,6 +433,22 @@ bool LevelEditor::set_schedule(const ScheduleSettings& schedule, bool coalesce) 
   return true;
 }
 
+bool LevelEditor::set_render(const RenderSettings& render, bool coalesce) {
+  if (stroke_) end_stroke();
+  if (render == level_.render || !finite_in(render.fresnel_exponent, 0.5, 16.0) ||
+      !finite_in(render.distortion, 0.0, 0.25)) {
+    return false;
+  }
+  EditStep step;
+  step.label = "Edit water rendering";
+  step.render_before = level_.render;
+  step.render_after = render;
+  record(std::move(step), coalesce, 0, kRenderEdit);
+  level_.render = render;
+  ++change_count_;
+  return true;
+}
+
 bool LevelEditor::set_level_name(const std::string& name) {
   if (stroke_) end_stroke();
   if (name == level_.name) return false;
@@ -467,6 +490,8 @@ void LevelEditor::apply(const EditStep& step, bool forward) {
   if (schedule) level_.schedule = *schedule;
   const auto& name = forward ? step.name_after : step.name_before;
   if (name) level_.name = *name;
+  const auto& render = forward ? step.render_after : step.render_before;
+  if (render) level_.render = *render;
   fix_selection();
   ++change_count_;
 }

@@ -99,6 +99,8 @@ class LevelEditor {
   bool set_sim(int id, const SimSettings& sim, bool coalesce = false);
   bool set_reflection(int id, const ReflectionSettings& reflection, bool coalesce = false);
   bool set_schedule(const ScheduleSettings& schedule, bool coalesce = false);
+  // The water shader's switches and constants (level.render).
+  bool set_render(const RenderSettings& render, bool coalesce = false);
   bool set_level_name(const std::string& name);
 
   // --- Undo / redo ---

@@ -434,6 +434,25 @@ TEST(EditorSurfaces, ValuesTheLevelFormatRefusesAreRefused) {
   EXPECT_FALSE(editor.can_undo());
 }
 
+TEST(EditorSurfaces, ScheduleAndRenderSettingsAreUndoable) {
+  LevelEditor editor(grid_level(16, 16, 1.0));
+  ScheduleSettings schedule;
+  schedule.policy = SchedulePolicy::kNearest;
+  schedule.budget_ms = 1.5;
+  EXPECT_TRUE(editor.set_schedule(schedule));
+  RenderSettings render;
+  render.effects.fog = false;
+  render.distortion = 0.1;
+  EXPECT_TRUE(editor.set_render(render));
+  render.distortion = 0.5;  // beyond the format's [0, 0.25]
+  EXPECT_FALSE(editor.set_render(render));
+  EXPECT_EQ(editor.level().schedule, schedule);
+  EXPECT_FALSE(editor.level().render.effects.fog);
+  ASSERT_TRUE(editor.undo());
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level(), grid_level(16, 16, 1.0));
+}
+
 TEST(EditorSurfaces, CoalescedSliderEditsAreOneStep) {
   LevelEditor editor(grid_level(16, 16, 1.0));
   const Level original = editor.level();
@@ -783,6 +802,15 @@ TEST_F(EditorDocumentTest, UntitledRecoveriesAreListedAndDiscardRefusesOtherFold
   EXPECT_TRUE(untitled_it->newer_than_level);
   EXPECT_FALSE(discard_recovery(RecoveryInfo{level_folder, {}, false}).ok());
   EXPECT_TRUE(fs::exists(level_folder / "level.json"));
+}
+
+TEST_F(EditorDocumentTest, ALevelOpenedThroughALinkSharesItsRecoveryFolder) {
+  fs::create_directory_symlink(level_folder, dir / "link");
+  EXPECT_EQ(recovery_folder_for(config, dir / "link"), recovery_folder_for(config, level_folder));
+  EXPECT_EQ(recovery_folder_for(config, level_folder.string() + "/"),
+            recovery_folder_for(config, level_folder));
+  EXPECT_NE(recovery_folder_for(config, dir / "elsewhere" / "pond"),
+            recovery_folder_for(config, level_folder));
 }
 
 TEST(EditorDocument, RecoveryRootFollowsXdgStateHomeThenHome) {

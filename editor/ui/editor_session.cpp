@@ -130,6 +130,7 @@ int EditorSession::run() {
       if (drag_ == Drag::kStroke) frame_ms_painting_.push_back(frame_ms);
     }
 
+    hold_short_key_taps();
     if (glfwWindowShouldClose(handle_)) {
       glfwSetWindowShouldClose(handle_, GLFW_FALSE);
       request(Pending::kQuit);
@@ -194,6 +195,28 @@ int EditorSession::run() {
   std::printf("frames: %s; while painting: %s\n", summary(frame_ms_all_).c_str(),
               summary(frame_ms_painting_).c_str());
   return 0;
+}
+
+void EditorSession::hold_short_key_taps() {
+  // ImGui 1.86 reads key state, not key events: a tap whose press and release both arrive in
+  // one poll (quick fingers, slow llvmpipe frames, xdotool) would never reach a text field as
+  // Enter, Backspace or Ctrl+A. Such keys stay down for ImGui for one frame.
+  ImGuiIO& io = ImGui::GetIO();
+  constexpr int kKeys = static_cast<int>(sizeof io.KeysDown / sizeof io.KeysDown[0]);
+  for (int key : held_keys_) {
+    if (glfwGetKey(handle_, key) == GLFW_RELEASE) io.KeysDown[key] = false;
+  }
+  held_keys_.clear();
+  for (const InputEvent& event : events_) {
+    if (event.kind != InputEvent::Kind::kKey || event.action != GLFW_PRESS) continue;
+    if (event.code < 0 || event.code >= kKeys || io.KeysDown[event.code]) continue;
+    io.KeysDown[event.code] = true;
+    held_keys_.push_back(event.code);
+  }
+  io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
+  io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
+  io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
+  io.KeySuper = io.KeysDown[GLFW_KEY_LEFT_SUPER] || io.KeysDown[GLFW_KEY_RIGHT_SUPER];
 }
 
 PixelRect EditorSession::layout_viewport() const {

@@ -74,6 +74,7 @@ class EditorSession {
 
   // --- Frame loop pieces (editor_session.cpp) ---
   void install_callbacks();
+  void hold_short_key_taps();
   void handle_events(const std::vector<InputEvent>& events);
   void handle_key(const InputEvent& event);
   void handle_viewport_button(const InputEvent& event);
@@ -142,6 +143,7 @@ class EditorSession {
 
   // Input.
   std::vector<InputEvent> events_;
+  std::vector<int> held_keys_;   // keys held down for ImGui past a release (one frame)
   bool escape_pressed_ = false;  // this frame's events held an Esc press
   bool enter_pressed_ = false;
   glm::dvec2 cursor_px_{0.0};

@@ -42,8 +42,11 @@ bool on_terrain(const Terrain& terrain, glm::dvec2 point_m) {
 glm::ivec2 nearest_sample(const Terrain& terrain, glm::dvec2 point_m) {
   const glm::dvec2 spacing = sample_spacing_m(terrain);
   const Heightmap& map = terrain.heightmap;
-  const double i = std::clamp(std::round(point_m.x / spacing.x), 0.0, double(map.width - 1));
-  const double j = std::clamp(std::round(point_m.y / spacing.y), 0.0, double(map.height - 1));
+  auto index = [](double v, int n) {
+    return std::isfinite(v) ? std::clamp(std::round(v), 0.0, double(n - 1)) : 0.0;  // NaN: 0
+  };
+  const double i = index(point_m.x / spacing.x, map.width);
+  const double j = index(point_m.y / spacing.y, map.height);
   return {static_cast<int>(i), static_cast<int>(j)};
 }
 
@@ -56,12 +59,13 @@ SampleRect dab_bounds(const Terrain& terrain, glm::dvec2 center_m, double radius
   const double max_i = std::ceil((center_m.x + radius_m) / spacing.x) + 1.0;
   const double min_j = std::floor((center_m.y - radius_m) / spacing.y) - 1.0;
   const double max_j = std::ceil((center_m.y + radius_m) / spacing.y) + 1.0;
-  SampleRect rect;
-  rect.min_i = static_cast<int>(std::max(min_i, 0.0));
-  rect.min_j = static_cast<int>(std::max(min_j, 0.0));
-  rect.max_i = static_cast<int>(std::min(max_i, double(map.width - 1)));
-  rect.max_j = static_cast<int>(std::min(max_j, double(map.height - 1)));
   if (max_i < 0.0 || max_j < 0.0 || min_i > map.width - 1 || min_j > map.height - 1) return {};
+  // Clamped to the grid before the casts, so a far-off centre or a huge radius stays in range.
+  SampleRect rect;
+  rect.min_i = static_cast<int>(std::clamp(min_i, 0.0, double(map.width - 1)));
+  rect.min_j = static_cast<int>(std::clamp(min_j, 0.0, double(map.height - 1)));
+  rect.max_i = static_cast<int>(std::clamp(max_i, 0.0, double(map.width - 1)));
+  rect.max_j = static_cast<int>(std::clamp(max_j, 0.0, double(map.height - 1)));
   return rect;
 }
 

@@ -29,7 +29,7 @@ glm::dvec2 sample_spacing_m(const Terrain& terrain);
 glm::dvec2 sample_position_m(const Terrain& terrain, int i, int j);
 // Whether (x, z) lies on the terrain extent [0, size_x] x [0, size_z].
 bool on_terrain(const Terrain& terrain, glm::dvec2 point_m);
-// The sample nearest to (x, z), clamped to the grid.
+// The sample nearest to (x, z), clamped to the grid (a non-finite coordinate gives 0).
 glm::ivec2 nearest_sample(const Terrain& terrain, glm::dvec2 point_m);
 
 // The samples a dab may cover (the brush's bounding box clipped to the grid); empty when the

@@ -75,7 +75,7 @@ std::optional<RecoveryInfo> read_recovery(const fs::path& folder) {
   auto text = read_file(folder / kRecoveryFile);
   if (!text) return std::nullopt;
   const nlohmann::json root = nlohmann::json::parse(*text, nullptr, false);
-  if (!root.is_object() || root.value("format", "") != kRecoveryFormat ||
+  if (!root.is_object() || !root.contains("format") || root["format"] != kRecoveryFormat ||
       !root.contains("level_folder") || !root["level_folder"].is_string()) {
     return std::nullopt;
   }

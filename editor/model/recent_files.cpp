@@ -47,7 +47,7 @@ Status RecentFiles::load() {
   const std::string shown = file_.string();
   nlohmann::json root = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
   if (root.is_discarded()) return Error{shown, "JSON", "invalid JSON"};
-  if (!root.is_object() || root.value("format", "") != kFormatName)
+  if (!root.is_object() || !root.contains("format") || root["format"] != kFormatName)
     return Error{shown, "format", "is not \"" + std::string(kFormatName) + "\""};
   if (!root.contains("version") || !root["version"].is_number_integer() ||
       root["version"].get<int>() != kFormatVersion) {

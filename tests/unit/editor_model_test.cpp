@@ -153,6 +153,19 @@ TEST(EditorBrush, FastDragLeavesNoGaps) {
   }
 }
 
+TEST(EditorBrush, WildPointsAndRadiiPaintNothingOrClipSafely) {
+  const Level original = grid_level(32, 32, 0.5);
+  LevelEditor editor(original);
+  editor.begin_stroke(BrushMode::kPaint, 2.0);
+  editor.stroke_to({1e300, -1e300});
+  editor.stroke_to({std::nan(""), 3.0});
+  EXPECT_FALSE(editor.end_stroke());
+  EXPECT_EQ(editor.level(), original);
+  EXPECT_TRUE(dab_bounds(original.terrain, {1e300, 5.0}, 1.0).empty());
+  EXPECT_EQ(dab_bounds(original.terrain, {5.0, 5.0}, 1e300), (SampleRect{0, 0, 31, 31}));
+  EXPECT_EQ(nearest_sample(original.terrain, {std::nan(""), 1e300}), glm::ivec2(0, 31));
+}
+
 TEST(EditorBrush, DabPointsAreAtMostTheSpacingApart) {
   const std::vector<glm::dvec2> points = dab_points_between({0.0, 0.0}, {10.0, 0.0}, 1.5);
   ASSERT_EQ(points.size(), 7u);  // ceil(10 / 1.5)
@@ -801,6 +814,10 @@ TEST_F(EditorDocumentTest, UntitledRecoveriesAreListedAndDiscardRefusesOtherFold
   EXPECT_TRUE(untitled_it->level_folder.empty());
   EXPECT_TRUE(untitled_it->newer_than_level);
   EXPECT_FALSE(discard_recovery(RecoveryInfo{level_folder, {}, false}).ok());
+  // A folder whose recovery.json is not one is not listed.
+  write_text(config.recovery_root / "odd" / "recovery.json", "{ \"format\": 3 }");
+  write_text(config.recovery_root / "odd" / "level.json", "{}");
+  EXPECT_EQ(list_recoveries(config).size(), 2u);
   EXPECT_TRUE(fs::exists(level_folder / "level.json"));
 }
 
@@ -898,6 +915,10 @@ TEST(EditorRecentFiles, MalformedFileIsAnErrorAndAnEmptyList) {
   EXPECT_TRUE(recent.levels().empty());
   write_text(dir / "recent.json",
              "{ \"format\": \"tarn-recent-files\", \"version\": 1, \"levels\": [3] }");
+  EXPECT_FALSE(recent.load().ok());
+  write_text(dir / "recent.json", "{ \"format\": 3, \"version\": 1, \"levels\": [] }");
+  EXPECT_FALSE(recent.load().ok());
+  write_text(dir / "recent.json", "[1, 2]");
   EXPECT_FALSE(recent.load().ok());
 }
 

@@ -488,7 +488,10 @@ void EditorSession::sync_scene(double now_s) {
       ImGui::IsAnyItemActive() && now_s - last_scene_build_s_ < kSliderRebuildIntervalS;
   if (changed && !editor.stroke_active() && !throttled) {
     const auto start = std::chrono::steady_clock::now();
-    auto scene = render::SceneRenderer::create(editor.level());
+    render::SceneOptions scene_options;
+    // Props' asset paths are relative to the level folder (an untitled level has none yet).
+    if (document_->has_folder()) scene_options.level_folder = document_->folder();
+    auto scene = render::SceneRenderer::create(editor.level(), scene_options);
     if (!scene) {
       set_status("error: " + scene.error().message());
     } else {

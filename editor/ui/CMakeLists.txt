@@ -26,3 +26,9 @@ if(TARGET tarn_editor_model)
   target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_model tarn_render
     tarn_reflect imgui_backends tarn_warnings)
 endif()
+
+if(TARGET tarn-editor)
+  add_test(NAME editor.cli_interface
+    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/editor_cli.sh $<TARGET_FILE_DIR:tarn-editor>
+            ${PROJECT_SOURCE_DIR})
+endif()

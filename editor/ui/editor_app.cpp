@@ -1,6 +1,7 @@
 #include "ui/editor_app.h"
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "gl/gl_context.h"
 #include "level/level_io.h"
@@ -17,6 +18,14 @@ int run_editor(const EditorOptions& options) {
       std::fprintf(stderr, "error: %s\n", loaded.error().message().c_str());
       return 1;
     }
+  }
+  // The editor is a window or nothing; say so in its own words (the GL layer's message
+  // suggests the viewer's --headless).
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    std::fprintf(stderr,
+                 "error: display: no display (DISPLAY is not set); the editor needs a window "
+                 "(tarn-viewer LEVEL --headless renders without one)\n");
+    return 1;
   }
   auto window = gl::Window::create(options.width, options.height, "tarn-editor");
   if (!window) {

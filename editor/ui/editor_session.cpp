@@ -126,6 +126,12 @@ int EditorSession::run() {
     if (animating || !events_.empty()) {
       frame_ms_smoothed_ =
           frame_ms_smoothed_ == 0.0 ? frame_ms : frame_ms_smoothed_ * 0.9 + frame_ms * 0.1;
+      // The summary covers the most recent frames only, so a long session stays small.
+      constexpr size_t kMaxFrameSamples = 100000;
+      for (std::vector<double>* samples : {&frame_ms_all_, &frame_ms_painting_}) {
+        if (samples->size() >= kMaxFrameSamples)
+          samples->erase(samples->begin(), samples->begin() + kMaxFrameSamples / 2);
+      }
       frame_ms_all_.push_back(frame_ms);
       if (drag_ == Drag::kStroke) frame_ms_painting_.push_back(frame_ms);
     }

@@ -43,7 +43,7 @@ struct SurfaceWater {
 struct WakeStyle {
   float min_speed_m_s = 0.4f;  // slower props leave no wake
   float spacing_m = 0.8f;      // between the ripples dropped along the track
-  Ripple ripple{{0.0f, 0.0f}, 0.0, 0.03f, 1.5f, 2.5f, 1.2f};  // amplitude per m/s of speed
+  Ripple ripple{{0.0f, 0.0f}, 0.0, 0.04f, 1.2f, 3.0f, 1.5f};  // amplitude per m/s of speed
 };
 
 class PropMotion {

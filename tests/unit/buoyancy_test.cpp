@@ -253,6 +253,36 @@ TEST(PropMotion, ObstaclesThroughTheSurfacePinCellsAndSunkenOnesDoNot) {
   EXPECT_FALSE(pond.field.is_pinned(40, 40));
 }
 
+TEST(PropMotion, WavesBounceOffAnObstacle) {
+  // A ring dropped 12 m in front of a pinned rock, with and without the rock: the rock sends
+  // a wave back towards the drop and shadows the water behind it.
+  auto run = [](bool with_rock) {
+    Pond pond(96);
+    Prop rock;
+    rock.asset = "rock.glb";
+    rock.obstacle = true;
+    rock.position_m = {60.0, 0.0, 48.0};
+    pond.level.props.push_back(rock);
+    PropMotion props(pond.level, {PropShape{{-3.0f, -2.0f, -6.0f}, {3.0f, 1.0f, 6.0f}}});
+    std::vector<SurfaceWater> surfaces{pond.water};
+    if (with_rock) {
+      EXPECT_GT(props.pin_obstacles(surfaces), 50);
+    }
+    pond.field.add_drop({45.0f, 48.0f}, 3.0f, 0.5f);
+    // c = 5 m/s: the front reaches the rock's face (12 m) after 2.4 s and is back at the
+    // drop after 4.8 s; measured at 4.5 s, 3 m in front of the drop point on the way back.
+    for (int k = 0; k < static_cast<int>(4.5f / kDtS); ++k)
+      pond.field.step(kDtS);
+    return std::pair(pond.field.height_at({48.0f, 48.0f}), pond.field.height_at({72.0f, 48.0f}));
+  };
+  const auto [front_open, behind_open] = run(false);
+  const auto [front_rock, behind_rock] = run(true);
+  std::printf("in front: %+.4f m open, %+.4f m with the rock; behind: %+.4f / %+.4f m\n",
+              front_open, front_rock, behind_open, behind_rock);
+  EXPECT_GT(std::abs(front_rock - front_open), 2e-3f);             // the reflected wave
+  EXPECT_LT(std::abs(behind_rock), 0.5f * std::abs(behind_open));  // the rock's shadow
+}
+
 TEST(PropMotion, MissingAssetLeavesThePropOut) {
   Pond pond;
   pond.level.props.push_back(path_prop({10, 0, 10}, {50, 0, 10}, 2.0));

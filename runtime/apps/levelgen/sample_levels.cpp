@@ -565,17 +565,28 @@ void add_twin_lakes_cameras(Level& level, const std::vector<WaterFeature>& lakes
               {16.0, {40.0, 150.0}, 30.0, upper},
               {20.0, {70.0, 420.0}, 40.0, between_twins}},
              10.0);
-  // Low over the middle of the lower lake, looking south-east across the boat's loop to the
-  // rocks off the east shore and the jetty on the south shore.
-  const glm::dvec2 harbour_eye(lower.x + 2.0, lower.z - 8.0);
+  // 16 m over the lower lake's north-west water, looking south-east across the boat's loop:
+  // the rocks, the crate and the jetty all in view.
+  const glm::dvec2 harbour_eye(lower.x - 6.0, lower.z - 20.0);
   const double harbour_clearance_m =
-      lower.y + 6.0 - level.terrain.height_at_m(harbour_eye.x, harbour_eye.y);
+      lower.y + 16.0 - level.terrain.height_at_m(harbour_eye.x, harbour_eye.y);
   add_camera(level, "harbour",
-             {{0.0, harbour_eye, harbour_clearance_m, {lower.x + 28.0, lower.y, lower.z + 24.0}},
+             {{0.0, harbour_eye, harbour_clearance_m, {lower.x + 14.0, lower.y, lower.z + 14.0}},
               {30.0,
-               harbour_eye + glm::dvec2(-4.0, 0.0),
+               harbour_eye + glm::dvec2(2.0, 0.0),
                harbour_clearance_m,
-               {lower.x + 24.0, lower.y, lower.z + 28.0}}},
+               {lower.x + 14.0, lower.y, lower.z + 14.0}}},
+             1.0);
+  // 10 m over the lake beside the rocks, looking down at them.
+  const glm::dvec2 rocks_eye(lower.x + 22.0, lower.z - 14.0);
+  const double rocks_clearance_m =
+      lower.y + 10.0 - level.terrain.height_at_m(rocks_eye.x, rocks_eye.y);
+  add_camera(level, "rocks",
+             {{0.0, rocks_eye, rocks_clearance_m, {lower.x + 36.0, lower.y, lower.z + 3.0}},
+              {30.0,
+               rocks_eye + glm::dvec2(0.0, 2.0),
+               rocks_clearance_m,
+               {lower.x + 36.0, lower.y, lower.z + 4.0}}},
              1.0);
   // Just above the lower lake, looking south at the jetty and its reflection.
   const glm::dvec2 jetty_eye(lower.x - 16.0, lower.z + 36.0);

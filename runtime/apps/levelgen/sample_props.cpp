@@ -294,13 +294,15 @@ void add_twin_lakes_props(Level& level) {
   jetty.obstacle = true;
   level.props.push_back(jetty);
 
-  // Rocks off the east shore: waves from the boat reflect off them.
+  // Rocks in the east of the lake, 6-12 m outside the boat's loop: its bow waves reflect off
+  // them (x, z from the centre, yaw, scale).
   const double east_m = shore_distance_m(level, centre, {1.0, 0.0}, kLowerLake);
-  const std::array<glm::dvec4, 3> rocks = {glm::dvec4(-9.0, -6.0, 20.0, 1.0),
-                                           glm::dvec4(-6.0, 4.0, 140.0, 0.8),
-                                           glm::dvec4(-13.0, 11.0, 250.0, 1.3)};
+  if (east_m < 42.0) throw std::logic_error("the lower lake is too narrow for the rocks");
+  const std::array<glm::dvec4, 3> rocks = {glm::dvec4(35.0, -6.0, 20.0, 1.0),
+                                           glm::dvec4(38.0, 4.0, 140.0, 0.8),
+                                           glm::dvec4(33.0, 11.0, 250.0, 1.3)};
   for (const glm::dvec4& r : rocks) {
-    Prop rock = prop_at("props/rock.glb", {centre.x + east_m + r.x, y, centre.y + r.y}, r.z, r.w);
+    Prop rock = prop_at("props/rock.glb", {centre.x + r.x, y, centre.y + r.y}, r.z, r.w);
     rock.obstacle = true;
     level.props.push_back(rock);
   }

@@ -89,7 +89,10 @@ class LevelEditor {
   bool delete_surface(int id);
   bool set_surface_level(int id, double level_m, bool coalesce = false);
   // Replaces every property of surface `id` except its id (name, level, fog, sim,
-  // reflection) with `settings`'; the id in `settings` is ignored.
+  // reflection) with `settings`'; the id in `settings` is ignored. These setters return false
+  // (and change nothing) when a value lies outside what load_level accepts (NaN, fog colour
+  // outside [0, 1], damping outside (0, 1], ...), so an edit can never make a level that
+  // will not save; the UI clamps its sliders to those ranges.
   //
   // `coalesce`: while a slider is being dragged, pass true on every change after the first:
   // consecutive coalescing edits of the same surface merge into one undo step (until another
@@ -128,6 +131,9 @@ class LevelEditor {
 
   // Bytes the whole undo history holds (tile bytes plus surface lists), for the status bar.
   size_t undo_memory_bytes() const { return history_.memory_bytes(); }
+  // Oldest steps are dropped while the history holds more than this (default 1 GiB; the
+  // newest step always stays).
+  void set_undo_memory_limit_bytes(size_t limit) { history_.set_memory_limit_bytes(limit); }
 
  private:
   struct Stroke {

@@ -321,6 +321,22 @@ TEST(EditorUndo, MemoryPerStrokeIsTheChangedTilesBeforeAndAfter) {
   EXPECT_LE(editor.undo_memory_bytes(), expected_bytes + 4096);
 }
 
+TEST(EditorUndo, OldestStepsGoWhenTheMemoryLimitIsPassed) {
+  LevelEditor editor(grid_level(256, 256, 1.0));
+  editor.set_undo_memory_limit_bytes(3 * 16384 + 4096);  // three one-tile steps
+  for (int k = 0; k < 4; ++k) {
+    editor.begin_stroke(BrushMode::kPaint, 2.0);
+    editor.stroke_to({32.0 + 64.0 * k, 32.0});  // one tile each
+    ASSERT_TRUE(editor.end_stroke());
+  }
+  EXPECT_EQ(editor.history().size(), 3u);
+  EXPECT_LE(editor.undo_memory_bytes(), 3u * 16384u + 4096u);
+  while (editor.undo()) {
+  }
+  EXPECT_EQ(id_at(editor, 32, 32), 1);  // the first stroke can no longer be undone
+  EXPECT_EQ(id_at(editor, 96, 32), 0);
+}
+
 TEST(EditorUndo, StrokeThatChangesNothingRecordsNothing) {
   LevelEditor editor(grid_level(64, 64, 0.5));
   editor.begin_stroke(BrushMode::kPaint, 2.0);

@@ -588,6 +588,15 @@ void add_twin_lakes_cameras(Level& level, const std::vector<WaterFeature>& lakes
                rocks_clearance_m,
                {lower.x + 36.0, lower.y, lower.z + 4.0}}},
              1.0);
+  // 3 m over the lower lake, close to the floating crate: the boat passes behind it at ~22 s.
+  const glm::dvec2 crate_eye(lower.x - 18.0, lower.z + 2.0);
+  const double crate_clearance_m =
+      lower.y + 3.0 - level.terrain.height_at_m(crate_eye.x, crate_eye.y);
+  add_camera(level, "crate",
+             {{0.0, crate_eye, crate_clearance_m, {lower.x - 10.0, lower.y, lower.z + 12.0}},
+              {30.0, crate_eye + glm::dvec2(1.0, 0.0), crate_clearance_m,
+               {lower.x - 10.0, lower.y, lower.z + 12.0}}},
+             1.0);
   // Just above the lower lake, looking south at the jetty and its reflection.
   const glm::dvec2 jetty_eye(lower.x - 16.0, lower.z + 36.0);
   const double jetty_clearance_m =

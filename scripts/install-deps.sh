@@ -10,6 +10,7 @@ packages=(
   libepoxy-dev libegl-dev libopengl0 libgl1 libgl1-mesa-dri libegl-mesa0 libgbm1
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   xvfb xauth xdotool x11-utils imagemagick
+  gnuplot-nox
 )
 
 missing=()

@@ -122,6 +122,21 @@ std::vector<SurfaceReflection> SceneRenderer::surface_reflections() const {
   return out;
 }
 
+std::vector<uint8_t> SceneRenderer::read_water_mask() const {
+  if (!hdr_) return {};
+  const int w = hdr_->width(), h = hdr_->height();
+  std::vector<uint8_t> bottom_up(static_cast<size_t>(w) * h);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureImage(cutoff_.get(), 0, GL_RED, GL_UNSIGNED_BYTE,
+                    static_cast<GLsizei>(bottom_up.size()), bottom_up.data());
+  std::vector<uint8_t> mask(bottom_up.size());
+  for (int y = 0; y < h; ++y) {
+    std::copy_n(&bottom_up[static_cast<size_t>(h - 1 - y) * w], w,
+                &mask[static_cast<size_t>(y) * w]);
+  }
+  return mask;
+}
+
 void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& target) {
   resize(target.width(), target.height());
   const glm::ivec2 size_px(target.width(), target.height());

@@ -71,6 +71,9 @@ class SceneRenderer {
   void set_render_settings(const RenderSettings& settings) { water_.set_settings(settings); }
   void set_markers(std::vector<Marker> markers) { markers_ = std::move(markers); }
   const reflect::ReflectionViewOptions& reflection_view_options() const { return mirror_; }
+  // The last render()'s water mask, one byte per pixel (non-zero where water is the nearest
+  // thing), top row first like RenderTarget::read_rgb8. Benchmarks score water pixels with it.
+  std::vector<uint8_t> read_water_mask() const;
 
  private:
   SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, MarkerRenderer markers,

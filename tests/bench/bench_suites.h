@@ -20,5 +20,8 @@ struct BenchSuite {
 
 // bench_paint.cpp: the editor's brush on a big mask, stroke commits and undo memory.
 int run_paint_suite(std::span<const std::string> args);
+// bench_reflections.cpp: every reflection policy at one capture budget along a camera path:
+// frame time, captures, PSNR and popping of the water against the every-frame rendering.
+int run_reflections_suite(std::span<const std::string> args);
 
 }  // namespace tarn::bench

@@ -1,0 +1,361 @@
+// tarn-bench reflections: every reflection policy at the same capture budget, side by side in
+// one run, along a level's camera path, headless at a fixed size. Each policy has its own
+// SceneRenderer (and its own, identical, deterministic water), all render the same frame in
+// turn; the every-frame policy without interpolation is the reference the others are scored
+// against on the water pixels: PSNR, and popping (pop_p99: the 99th percentile over frames of
+// how much more the water changed from the previous frame than the reference's water did).
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <span>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_suites.h"
+#include "bench_timing.h"
+#include "core/parse_number.h"
+#include "gl/gl_context.h"
+#include "gl/render_target.h"
+#include "level/framing.h"
+#include "level/level_io.h"
+#include "render/scene_renderer.h"
+
+namespace tarn::bench {
+namespace {
+
+struct ReflectionsOptions {
+  std::string level_path = "levels/terraces";
+  std::optional<std::string> camera;  // default: "walk" when the level has it, else the first
+  int width = 640, height = 360;
+  int frames = 300;
+  int warmup_frames = 30;  // left out of the statistics: every policy starts with no captures
+  double dt_s = 1.0 / 30.0;
+  int captures = 2;
+  std::optional<std::string> json_file, markdown_file, plot_file;
+};
+
+struct Run {
+  std::string label;
+  SchedulePolicy policy = SchedulePolicy::kGraded;
+  bool interpolate = true;
+  std::unique_ptr<render::SceneRenderer> scene;
+  std::vector<double> frame_ms;
+  std::vector<double> captures;
+  std::vector<double> psnr_db;     // per frame (stat frames only)
+  std::vector<double> pop;         // per frame: change beyond the reference's change
+  double squared_error_sum = 0.0;  // over all water pixels and channels of stat frames
+  double water_samples = 0.0;
+  std::vector<uint8_t> previous;  // last frame's pixels
+};
+
+void print_usage() {
+  std::printf(
+      "usage: tarn-bench reflections [options]\n"
+      "  --level L         level folder (default levels/terraces)\n"
+      "  --camera NAME     camera path to follow (default walk, else the level's first)\n"
+      "  --size WxH        frame size (default 640x360)\n"
+      "  --frames N        frames to render (default 300), --warmup N left out (default 30)\n"
+      "  --dt S            seconds per frame (default 1/30)\n"
+      "  --captures K      capture budget per frame for every policy (default 2)\n"
+      "  --quick           160x90, 16 frames, warm-up 4 (a smoke run; numbers mean little)\n"
+      "  --json FILE       write {\"rows\": [...]} as JSON\n"
+      "  --markdown FILE   write the table as Markdown (it is printed to stdout as well)\n"
+      "  --plot FILE.png   plot per-frame PSNR and frame times (needs gnuplot)\n");
+}
+
+int fail(const std::string& reason) {
+  std::fprintf(stderr, "error: tarn-bench reflections: %s\n", reason.c_str());
+  return 1;
+}
+
+// Mean absolute difference per channel over the water pixels.
+double mean_abs_change(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
+                       const std::vector<uint8_t>& water) {
+  double sum = 0.0, n = 0.0;
+  for (size_t p = 0; p < water.size(); ++p) {
+    if (!water[p]) continue;
+    for (size_t c = 0; c < 3; ++c)
+      sum += std::abs(int(a[p * 3 + c]) - int(b[p * 3 + c]));
+    n += 3.0;
+  }
+  return n > 0.0 ? sum / n : 0.0;
+}
+
+double psnr_from_mse(double mse) {
+  return mse <= 0.0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 / mse);  // 99 = identical
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+  return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
+}
+
+}  // namespace
+
+int run_reflections_suite(std::span<const std::string> args) {
+  ReflectionsOptions o;
+  bool quick = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    auto value = [&]() -> std::optional<std::string> {
+      if (i + 1 >= args.size()) return std::nullopt;
+      return args[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      print_usage();
+      return 0;
+    } else if (arg == "--quick") {
+      quick = true;
+    } else if (arg == "--level") {
+      auto v = value();
+      if (!v || v->empty()) return fail("--level: needs a level folder");
+      o.level_path = *v;
+    } else if (arg == "--camera") {
+      auto v = value();
+      if (!v || v->empty()) return fail("--camera: needs a camera path name");
+      o.camera = *v;
+    } else if (arg == "--size") {
+      auto v = value();
+      auto size = v ? parse_pixel_size(*v) : std::nullopt;
+      if (!size) return fail("--size: expected WxH like 640x360, each side in [16, 8192]");
+      o.width = size->width;
+      o.height = size->height;
+    } else if (arg == "--frames" || arg == "--warmup" || arg == "--captures") {
+      auto v = value();
+      auto n = v ? parse_number<int>(*v) : std::nullopt;
+      const int lo = arg == "--frames" ? 2 : 0;
+      if (!n || *n < lo || *n > 100000) return fail(arg + ": needs a whole number");
+      (arg == "--frames" ? o.frames : arg == "--warmup" ? o.warmup_frames : o.captures) = *n;
+    } else if (arg == "--dt") {
+      auto v = value();
+      auto dt = v ? parse_number<double>(*v) : std::nullopt;
+      if (!dt || !std::isfinite(*dt) || *dt <= 0.0 || *dt > 1.0) return fail("--dt: in (0, 1]");
+      o.dt_s = *dt;
+    } else if (arg == "--json" || arg == "--markdown" || arg == "--plot") {
+      auto v = value();
+      if (!v || v->empty()) return fail(arg + ": needs a file name");
+      (arg == "--json" ? o.json_file : arg == "--markdown" ? o.markdown_file : o.plot_file) = *v;
+    } else {
+      return fail("unknown option \"" + arg + "\" (see --help)");
+    }
+  }
+  if (quick) {
+    o.width = 160;
+    o.height = 90;
+    o.frames = 16;
+    o.warmup_frames = 4;
+  }
+  if (o.warmup_frames >= o.frames) return fail("--warmup must be smaller than --frames");
+
+  auto loaded = load_level(o.level_path);
+  if (!loaded) {
+    std::fprintf(stderr, "error: %s\n", loaded.error().message().c_str());
+    return 1;
+  }
+  const Level& level = loaded->level;
+  if (level.cameras.empty()) return fail(o.level_path + ": the level has no camera path");
+  const std::string camera_name =
+      o.camera ? *o.camera : (level.cameras.count("walk") ? "walk" : level.cameras.begin()->first);
+  const auto path = level.cameras.find(camera_name);
+  if (path == level.cameras.end()) return fail("--camera " + camera_name + ": no such path");
+
+  auto context = gl::HeadlessContext::create();
+  if (!context) {
+    std::fprintf(stderr, "error: %s\n", context.error().message().c_str());
+    return 1;
+  }
+  // The reference first: the others are scored against it frame by frame.
+  std::vector<Run> runs(5);
+  const std::tuple<const char*, SchedulePolicy, bool> kRuns[] = {
+      {"every-frame", SchedulePolicy::kEveryFrame, false},
+      {"graded", SchedulePolicy::kGraded, true},
+      {"graded", SchedulePolicy::kGraded, false},
+      {"round-robin", SchedulePolicy::kRoundRobin, true},
+      {"nearest", SchedulePolicy::kNearest, true}};
+  for (size_t r = 0; r < runs.size(); ++r) {
+    Run& run = runs[r];
+    std::tie(run.label, run.policy, run.interpolate) = kRuns[r];
+    render::SceneOptions scene_options;
+    scene_options.level_folder = loaded->folder;
+    auto scene = render::SceneRenderer::create(level, scene_options);
+    if (!scene) {
+      std::fprintf(stderr, "error: %s\n", scene.error().message().c_str());
+      return 1;
+    }
+    run.scene = std::make_unique<render::SceneRenderer>(std::move(*scene));
+    reflect::ScheduleOptions schedule = run.scene->schedule();
+    schedule.policy = run.policy;
+    schedule.interpolate = run.interpolate;
+    schedule.budget.captures_per_frame =
+        run.policy == SchedulePolicy::kEveryFrame ? 64 : o.captures;
+    schedule.budget.budget_ms = 0.0;
+    run.scene->set_schedule(schedule);
+  }
+
+  gl::RenderTarget target(o.width, o.height);
+  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+  const float far_m = far_plane_for(level.terrain);
+  std::vector<double> reference_change;
+  std::vector<uint8_t> reference_previous;
+  for (int frame = 0; frame < o.frames; ++frame) {
+    const double t_s = frame * o.dt_s;
+    const CameraState camera = camera_on_path(path->second, t_s, aspect, far_m);
+    const bool counted = frame >= o.warmup_frames;
+    std::vector<uint8_t> reference, water;
+    double reference_delta = 0.0;
+    for (size_t r = 0; r < runs.size(); ++r) {
+      Run& run = runs[r];
+      if (frame > 0) run.scene->step_water(o.dt_s);
+      const double ms = time_ms([&] {
+        run.scene->render({camera, t_s}, target);
+        glFinish();
+      });
+      std::vector<uint8_t> pixels = target.read_rgb8();
+      if (r == 0) {
+        reference = pixels;
+        water = run.scene->read_water_mask();
+        if (!run.previous.empty()) reference_delta = mean_abs_change(pixels, run.previous, water);
+      }
+      if (counted) {
+        run.frame_ms.push_back(ms);
+        run.captures.push_back(static_cast<double>(run.scene->last_plan().captured_groups.size()));
+        double squared = 0.0, n = 0.0;
+        for (size_t p = 0; p < water.size(); ++p) {
+          if (!water[p]) continue;
+          for (size_t c = 0; c < 3; ++c) {
+            const double d = double(pixels[p * 3 + c]) - double(reference[p * 3 + c]);
+            squared += d * d;
+          }
+          n += 3.0;
+        }
+        run.squared_error_sum += squared;
+        run.water_samples += n;
+        run.psnr_db.push_back(psnr_from_mse(n > 0.0 ? squared / n : 0.0));
+        if (!run.previous.empty()) {
+          run.pop.push_back(
+              std::max(0.0, mean_abs_change(pixels, run.previous, water) - reference_delta));
+        }
+      }
+      run.previous = std::move(pixels);
+    }
+    if (frame % 25 == 0) {
+      std::fprintf(stderr, "frame %d/%d\n", frame, o.frames);
+    }
+  }
+
+  // The table.
+  const double reference_ms = timing_stats(runs[0].frame_ms).median_ms;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::ostringstream md;
+  md << "| policy | interpolate | captures/frame | frame ms (median) | × every-frame | PSNR dB | "
+        "pop_p99 |\n|---|---|---|---|---|---|---|\n";
+  char line[256];
+  for (const Run& run : runs) {
+    const double ms = timing_stats(run.frame_ms).median_ms;
+    double captures = 0.0;
+    for (double c : run.captures)
+      captures += c;
+    captures /= static_cast<double>(std::max<size_t>(run.captures.size(), 1));
+    const bool is_reference = &run == &runs[0];
+    const double psnr =
+        psnr_from_mse(run.water_samples > 0.0 ? run.squared_error_sum / run.water_samples : 0.0);
+    const double pop = percentile(run.pop, 0.99);
+    nlohmann::ordered_json row = {{"policy", run.label},
+                                  {"interpolate", run.interpolate},
+                                  {"captures_per_frame", captures},
+                                  {"frame_ms", ms}};
+    row["psnr_db"] = is_reference ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(psnr);
+    row["pop_p99"] = pop;
+    rows.push_back(row);
+    char psnr_text[32];
+    std::snprintf(psnr_text, sizeof psnr_text, "%.1f", psnr);
+    std::snprintf(line, sizeof line, "| %s%s | %s | %.2f | %.1f | %.2f | %s | %.3f |\n",
+                  run.label.c_str(), is_reference ? " (reference)" : "",
+                  run.interpolate ? "yes" : "no", captures, ms, ms / reference_ms,
+                  is_reference ? "—" : psnr_text, pop);
+    md << line;
+  }
+  std::snprintf(line, sizeof line,
+                "\n%s, camera '%s', %dx%d, %d frames at dt %.4f s (first %d left out), "
+                "%d captures per frame, %s\n",
+                level.name.c_str(), camera_name.c_str(), o.width, o.height, o.frames, o.dt_s,
+                o.warmup_frames, o.captures, gl::describe_current_context().c_str());
+  md << line;
+  std::printf("%s", md.str().c_str());
+
+  if (o.markdown_file) {
+    std::ofstream out(*o.markdown_file);
+    out << md.str();
+    if (!out) return fail(*o.markdown_file + ": could not be written");
+  }
+  if (o.json_file) {
+    nlohmann::ordered_json doc = {{"suite", "reflections"},
+                                  {"level", level.name},
+                                  {"camera", camera_name},
+                                  {"size", {o.width, o.height}},
+                                  {"frames", o.frames},
+                                  {"warmup_frames", o.warmup_frames},
+                                  {"dt_s", o.dt_s},
+                                  {"captures", o.captures},
+                                  {"renderer", gl::describe_current_context()},
+                                  {"rows", rows}};
+    std::ofstream out(*o.json_file);
+    out << doc.dump(2) << "\n";
+    if (!out) return fail(*o.json_file + ": could not be written");
+  }
+  if (o.plot_file) {
+    // Per-frame PSNR of each scored policy, and per-frame times, through gnuplot.
+    const std::filesystem::path data =
+        std::filesystem::path(*o.plot_file).replace_extension(".dat");
+    {
+      std::ofstream out(data);
+      for (size_t f = 0; f < runs[0].frame_ms.size(); ++f) {
+        out << f + static_cast<size_t>(o.warmup_frames);
+        for (const Run& run : runs)
+          out << " " << run.psnr_db[f] << " " << run.frame_ms[f];
+        out << "\n";
+      }
+    }
+    std::ostringstream script;
+    script << "set terminal pngcairo size 1100,700 font 'sans,11'\nset output '" << *o.plot_file
+           << "'\nset multiplot layout 2,1 title 'tarn-bench reflections: " << level.name << ", "
+           << o.captures << " captures per frame'\nset key outside right\nset grid\n"
+           << "set ylabel 'water PSNR vs every-frame (dB)'\nset yrange [20:60]\nplot ";
+    for (size_t r = 1; r < runs.size(); ++r) {
+      script << (r > 1 ? ", " : "") << "'" << data.string() << "' using 1:" << 2 + 2 * r
+             << " with lines lw 2 lt " << r + 1 << " title '" << runs[r].label
+             << (runs[r].interpolate ? " (interp)" : " (no interp)") << "'";
+    }
+    script << "\nset ylabel 'frame ms'\nset xlabel 'frame'\nset yrange [0:*]\nplot ";
+    for (size_t r = 0; r < runs.size(); ++r) {
+      script << (r > 0 ? ", " : "") << "'" << data.string() << "' using 1:" << 3 + 2 * r
+             << " with lines lt " << r + 1 << " title '" << runs[r].label
+             << (runs[r].interpolate ? " (interp)" : " (no interp)") << "'";
+    }
+    script << "\nunset multiplot\n";
+    FILE* gnuplot = popen("gnuplot 2>&1", "w");
+    if (!gnuplot) return fail("gnuplot could not be started (scripts/install-deps.sh installs it)");
+    std::fputs(script.str().c_str(), gnuplot);
+    if (pclose(gnuplot) != 0) {
+      return fail("gnuplot failed to write " + *o.plot_file +
+                  " (is gnuplot installed? scripts/install-deps.sh installs it)");
+    }
+    std::filesystem::remove(data);
+  }
+  return 0;
+}
+
+}  // namespace tarn::bench

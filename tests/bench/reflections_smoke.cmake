@@ -1,0 +1,36 @@
+# Runs `tarn-bench reflections --quick --json FILE` and checks the JSON holds a row per policy
+# with the fields docs/benchmarks.md reports (timings are not checked, only their presence).
+# Usage: cmake -DTARN_BENCH=... -DSOURCE_DIR=... -DOUT_DIR=... -P reflections_smoke.cmake
+set(json_file "${OUT_DIR}/reflections-quick.json")
+file(REMOVE "${json_file}")
+execute_process(COMMAND "${TARN_BENCH}" reflections --quick --level "${SOURCE_DIR}/levels/terraces"
+                        --json "${json_file}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE errors)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tarn-bench reflections --quick failed (${rc}): ${errors}")
+endif()
+if(NOT table MATCHES "\\| graded \\| yes \\|")
+  message(FATAL_ERROR "no Markdown row for graded with interpolation:\n${table}")
+endif()
+file(READ "${json_file}" json)
+string(JSON count ERROR_VARIABLE json_error LENGTH "${json}" rows)
+if(json_error OR NOT count EQUAL 5)
+  message(FATAL_ERROR "expected 5 rows in ${json_file}: ${json_error}")
+endif()
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  foreach(field policy interpolate captures_per_frame frame_ms psnr_db pop_p99)
+    string(JSON value ERROR_VARIABLE json_error GET "${json}" rows ${i} ${field})
+    if(json_error)
+      message(FATAL_ERROR "row ${i} has no ${field}: ${json_error}")
+    endif()
+  endforeach()
+endforeach()
+# The budget holds: every scored policy captured at most 2 groups per frame.
+foreach(i RANGE 1 ${last})
+  string(JSON captures GET "${json}" rows ${i} captures_per_frame)
+  if(captures GREATER 2)
+    message(FATAL_ERROR "row ${i} captured ${captures} per frame, over the budget of 2")
+  endif()
+endforeach()
+message(STATUS "tarn-bench reflections --quick wrote ${count} rows")

@@ -64,6 +64,31 @@ if [[ $? -ne 1 ]]; then
   echo "FAIL --check-asset without FILE is not refused"; failures=$((failures + 1))
 fi
 
+# A level whose props' assets are broken or missing still renders, each such prop left out
+# with a warning; a good asset beside them is drawn.
+level=$scratch/level
+cp -r "$2/tests/cli/fixture" "$level"
+mkdir -p "$level/props"
+cp "$data/gltf/box01.glb" "$level/props/box.glb"
+head -c 100 "$data/gltf/box01.glb" >"$level/props/broken.glb"
+python3 - "$level/level.json" <<'PY'
+import json, sys
+level = json.load(open(sys.argv[1]))
+level['props'] = [{'asset': a, 'position': [8, 2, 8], 'floating': f}
+                  for a, f in (('props/box.glb', True), ('props/broken.glb', False),
+                               ('props/missing.glb', False))]
+json.dump(level, open(sys.argv[1], 'w'))
+PY
+timeout 120 "$bin" "$level" --headless --size 64x36 --frames 3 --screenshot "$scratch/props.png" \
+  >/dev/null 2>"$scratch/err"
+rc=$?
+if [[ $rc -ne 0 ]] || ! grep -q "broken.glb: truncated GLB.*left out" "$scratch/err" ||
+  ! grep -q "missing.glb.*left out" "$scratch/err" || [[ ! -s $scratch/props.png ]]; then
+  echo "FAIL level with broken props: rc $rc, stderr:"; cat "$scratch/err"; failures=$((failures + 1))
+else
+  echo "ok   level with a broken and a missing prop asset renders, warnings:"; cat "$scratch/err"
+fi
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures check(s) failed"
   exit 1

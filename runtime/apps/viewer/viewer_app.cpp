@@ -557,7 +557,7 @@ void Viewer::draw_overlay(const render::SceneRenderer& scene, const OverlayHisto
   // The ring buffers start at `next`; ImGui's plots take an offset for exactly that.
   ImGui::PlotHistogram(
       "captures", history.captures.data(), OverlayHistory::kFrames, history.next, nullptr, 0.0f,
-      static_cast<float>(std::max(1, static_cast<int>(plan.groups.size()))), ImVec2(240, 40));
+      1.25f * static_cast<float>(std::max(1, schedule.budget.captures_per_frame)), ImVec2(240, 40));
   ImGui::PlotLines("frame ms", history.frame_ms.data(), OverlayHistory::kFrames, history.next,
                    nullptr, 0.0f, FLT_MAX, ImVec2(240, 40));
   ImGui::End();

@@ -114,26 +114,52 @@ SampleRect LevelEditor::dab(const glm::dvec2& center_m) {
   const SampleRect box = dab_bounds(level_.terrain, center_m, stroke.radius_m);
   if (box.empty()) return changed;
   WaterMask& mask = level_.water.mask;
-  stroke.snapshot.touch(mask, box);
   const glm::dvec2 spacing = sample_spacing_m(level_.terrain);
   const double r2 = stroke.radius_m * stroke.radius_m;
-  const uint16_t from = stroke.mode == BrushMode::kPaint ? 0 : stroke.id;
-  const uint16_t to = stroke.mode == BrushMode::kPaint ? stroke.id : 0;
+  const bool paint = stroke.mode == BrushMode::kPaint;
+  const uint16_t own = stroke.id;
+  const uint16_t to = paint ? own : 0;
   for (int j = box.min_j; j <= box.max_j; ++j) {
     // Same arithmetic as sample_position_m and dab_covers, so the covered set is exactly theirs.
     const double dz = j * spacing.y - center_m.y;
     const double dz2 = dz * dz;
     if (dz2 > r2) continue;
-    uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
-    for (int i = box.min_i; i <= box.max_i; ++i) {
+    auto covers = [&](int i) {
       const double dx = i * spacing.x - center_m.x;
-      if (dx * dx + dz2 > r2) continue;
-      uint16_t& id = row[i];
+      return dx * dx + dz2 <= r2;
+    };
+    // The covered samples of a row are one run (the distance grows monotonically away from the
+    // centre, rounding included): estimate its ends with a square root, then settle them with
+    // the exact test, so the inner loop needs no distance test.
+    const double half_m = std::sqrt(r2 - dz2);
+    int lo = static_cast<int>(std::clamp(std::ceil((center_m.x - half_m) / spacing.x),
+                                         double(box.min_i), double(box.max_i)));
+    int hi = static_cast<int>(std::clamp(std::floor((center_m.x + half_m) / spacing.x),
+                                         double(box.min_i), double(box.max_i)));
+    while (lo > box.min_i && covers(lo - 1))
+      --lo;
+    while (lo <= hi && !covers(lo))
+      ++lo;
+    while (hi < box.max_i && covers(hi + 1))
+      ++hi;
+    while (hi >= lo && !covers(hi))
+      --hi;
+    if (hi < lo) continue;
+    stroke.snapshot.touch(mask, SampleRect{lo, j, hi, j});
+    uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
+    int first = -1;
+    int last = -1;
+    for (int i = lo; i <= hi; ++i) {
       // Paint overwrites anything but its own id; erase clears only its own id.
-      const bool change = stroke.mode == BrushMode::kPaint ? id != to : id == from;
+      const bool change = paint ? row[i] != own : row[i] == own;
       if (!change) continue;
-      id = to;
-      changed.add(i, j);
+      row[i] = to;
+      if (first < 0) first = i;
+      last = i;
+    }
+    if (first >= 0) {
+      changed.add(first, j);
+      changed.add(last, j);
     }
   }
   return changed;

@@ -91,6 +91,34 @@ TEST(EditorBrush, OneDabPaintsExactlyTheSamplesInsideTheCircle) {
   EXPECT_GT(painted, 100);
 }
 
+TEST(EditorBrush, RandomDabsCoverExactlyWhatTheCoverageRuleSays) {
+  // An awkward spacing (0.37 m) and random centres and radii, each dab against the per-sample
+  // rule of brush.h, so the row-run shortcut of the brush can never drop or add a sample.
+  Level level = grid_level(97, 83, 1.0);
+  level.terrain.size_m = {96 * 0.37, 82 * 0.37};
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> x(-2.0, 38.0);
+  std::uniform_real_distribution<double> z(-2.0, 32.0);
+  std::uniform_real_distribution<double> radius(0.05, 9.0);
+  for (int k = 0; k < 200; ++k) {
+    LevelEditor editor(level);
+    const glm::dvec2 center{x(random), z(random)};
+    const double r = radius(random);
+    editor.begin_stroke(BrushMode::kPaint, r);
+    editor.stroke_to(center);
+    editor.end_stroke();
+    for (int j = 0; j < 83; ++j) {
+      for (int i = 0; i < 97; ++i) {
+        const glm::dvec2 sample{i * (96 * 0.37 / 96), j * (82 * 0.37 / 82)};
+        const double dx = sample.x - center.x;
+        const double dz = sample.y - center.y;
+        ASSERT_EQ(id_at(editor, i, j), dx * dx + dz * dz <= r * r ? 1 : 0)
+            << "dab " << k << " sample " << i << ", " << j;
+      }
+    }
+  }
+}
+
 TEST(EditorBrush, DabOverTheEdgeIsClippedToTheTerrain) {
   LevelEditor editor(grid_level(32, 32, 0.5));
   editor.begin_stroke(BrushMode::kPaint, 2.0);

@@ -37,8 +37,11 @@ struct WaterSimulation::State {
   std::vector<sim::SurfaceWater> prop_water(const std::vector<Surface>& surfaces) {
     std::vector<sim::SurfaceWater> water;
     for (size_t k = 0; k < domains.size(); ++k) {
-      if (domains[k].gpu) continue;
-      water.push_back({surfaces[k].id, surfaces[k].level_m, &domains[k].field, &ripples[k]});
+      // A GPU surface's CPU field holds its geometry and still heights: props float on it
+      // without disturbing it.
+      const bool on_cpu = !domains[k].gpu;
+      water.push_back({surfaces[k].id, surfaces[k].level_m, &domains[k].field,
+                       on_cpu ? &ripples[k] : nullptr, on_cpu});
     }
     return water;
   }

@@ -73,7 +73,8 @@ class WaterSimulation {
   // first, so their footprints and wakes move this step's water.
   void step(double dt_s);
   // Props that float, follow paths, push water and pin it (obstacles are pinned here, once).
-  // They act on CPU surfaces only: a GPU surface's heights live on the GPU.
+  // They disturb CPU surfaces only (a GPU surface's heights live on the GPU); on a GPU
+  // surface they float on still water.
   void set_props(sim::PropMotion props);
   const sim::PropMotion* props() const;
   // Simulated seconds: the sum of the steps so far (wake ripples are timed by it).

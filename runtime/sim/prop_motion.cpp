@@ -125,7 +125,10 @@ int PropMotion::pin_obstacles(std::span<SurfaceWater> surfaces) const {
     const glm::vec3 x_axis = p.body.orientation * glm::vec3(1, 0, 0);
     const float yaw_xz = std::atan2(x_axis.z, x_axis.x);
     for (SurfaceWater& s : surfaces) {
-      if (s.field == nullptr || extent.x > s.level_m || extent.y < s.level_m) continue;
+      if (s.field == nullptr || !s.accepts_disturbances || extent.x > s.level_m ||
+          extent.y < s.level_m) {
+        continue;
+      }
       pinned += pin_obstacle(*s.field, glm::vec2(p.body.position_m.x, p.body.position_m.z),
                              glm::vec2(p.half_extents_m.x, p.half_extents_m.z), yaw_xz);
     }
@@ -236,7 +239,9 @@ void PropMotion::step(std::span<SurfaceWater> surfaces, double now_s, float dt_s
     }
     if (p.on_path) follow_path(p, next_s, dt_s);
     if (p.floating) rest_on_terrain(p);
-    if (water != nullptr) disturb(p, *water, previous_xz, now_s, dt_s);
+    if (water != nullptr && water->accepts_disturbances) {
+      disturb(p, *water, previous_xz, now_s, dt_s);
+    }
   }
 }
 

@@ -38,6 +38,9 @@ struct SurfaceWater {
   float level_m = 0.0f;  // world height of the still surface
   HeightField* field = nullptr;
   RippleLayer* ripples = nullptr;
+  // False where the field only gives the geometry (a surface simulated on the GPU): props
+  // float on it but write no footprints and pin nothing there.
+  bool accepts_disturbances = true;
 };
 
 struct WakeStyle {

@@ -49,15 +49,15 @@ for length in 0 7 12 19 20 100 $((size / 2)) $((size - 1)); do
   head -c "$length" "$data/gltf/box01.glb" >"$scratch/cut-$length.glb"
   bad "$scratch/cut-$length.glb"
 done
-python3 - "$data/gltf-extra/zero-sized-bin-chunk-issue-440.glb" "$scratch/zero-bin.glb" <<'PY'
-import struct, sys
-data = bytearray(open(sys.argv[1], 'rb').read())
-bin_header = 20 + struct.unpack_from('<I', data, 12)[0]
-struct.pack_into('<I', data, bin_header, 0)
-del data[bin_header + 8:]
-struct.pack_into('<I', data, 8, len(data))
-open(sys.argv[2], 'wb').write(data)
-PY
+# The issue-440 GLB with its BIN chunk emptied: the chunk header says 0 bytes, the data is cut
+# and the file length fixed (plain coreutils, no scripting language needed).
+le32() { printf "$(printf '\\x%02x\\x%02x\\x%02x\\x%02x' $(($1 & 255)) $(($1 >> 8 & 255)) \
+  $(($1 >> 16 & 255)) $(($1 >> 24 & 255)))"; }
+src_glb=$data/gltf-extra/zero-sized-bin-chunk-issue-440.glb
+json_length=$(od -An -t u4 -j 12 -N 4 "$src_glb" | tr -d ' ')
+bin_header=$((20 + json_length))
+{ head -c "$bin_header" "$src_glb"; le32 0; printf 'BIN\0'; } >"$scratch/zero-bin.glb"
+le32 $((bin_header + 8)) | dd of="$scratch/zero-bin.glb" bs=1 seek=8 conv=notrunc status=none
 bad "$scratch/zero-bin.glb"
 "$bin" --check-asset >/dev/null 2>&1
 if [[ $? -ne 1 ]]; then
@@ -71,14 +71,9 @@ cp -r "$2/tests/cli/fixture" "$level"
 mkdir -p "$level/props"
 cp "$data/gltf/box01.glb" "$level/props/box.glb"
 head -c 100 "$data/gltf/box01.glb" >"$level/props/broken.glb"
-python3 - "$level/level.json" <<'PY'
-import json, sys
-level = json.load(open(sys.argv[1]))
-level['props'] = [{'asset': a, 'position': [8, 2, 8], 'floating': f}
-                  for a, f in (('props/box.glb', True), ('props/broken.glb', False),
-                               ('props/missing.glb', False))]
-json.dump(level, open(sys.argv[1], 'w'))
-PY
+props='"props": [{"asset": "props/box.glb", "position": [8, 2, 8], "floating": true},
+  {"asset": "props/broken.glb", "position": [8, 2, 8]}, {"asset": "props/missing.glb", "position": [8, 2, 8]}],'
+sed -i "0,/{/s|{|{$(tr -d '\n' <<<"$props")|" "$level/level.json"
 timeout 120 "$bin" "$level" --headless --size 64x36 --frames 3 --screenshot "$scratch/props.png" \
   >/dev/null 2>"$scratch/err"
 rc=$?

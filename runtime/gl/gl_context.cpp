@@ -4,12 +4,29 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 
+#include <malloc.h>
+
 #include <cstdlib>
 #include <vector>
 
 namespace tarn::gl {
 
 namespace {
+
+// Mesa's software rasteriser allocates and frees its per-frame scene and tile memory every
+// frame; with glibc's defaults the large blocks go back to the kernel (munmap, heap trim) and
+// come back as fresh zeroed pages, and the page faults cost more than the drawing: 97 ms
+// against 30 ms per 640x360 frame of terraces measured. Keeping freed memory for reuse
+// fixes that; it only changes when glibc returns memory, never what the program computes.
+void keep_freed_memory_for_reuse() {
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum: blocks below it come from the heap
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    mallopt(M_TOP_PAD, 64 << 20);
+    return true;
+  }();
+  (void)once;
+}
 
 std::string glfw_error_text() {
   const char* description = nullptr;
@@ -61,6 +78,7 @@ EGLContext create_context_on(EGLDisplay display) {
 }  // namespace
 
 Result<std::unique_ptr<Window>> Window::create(int width, int height, const std::string& title) {
+  keep_freed_memory_for_reuse();
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {
@@ -103,6 +121,7 @@ void Window::framebuffer_size(int& width, int& height) const {
 }
 
 Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
+  keep_freed_memory_for_reuse();
   // epoxy's own eglGetPlatformDisplay needs a display to exist first; the EXT entry point
   // fetched by name works from nothing.
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(

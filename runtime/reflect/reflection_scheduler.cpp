@@ -55,6 +55,8 @@ struct FrameGroup {
   std::vector<size_t> members;  // indices into the input surfaces, ascending surface id
   bool visible = false;
   double distance_m = 0.0;  // to the nearest visible surface
+  double area = 0.0;        // screen fraction of its visible surfaces' bounds, at most 1
+  double terms = 0.0;       // importance times the weighted distance, angle, staleness, motion
   double grade = 0.0;
   double predicted_ms = 0.0;
   bool captured = false;
@@ -235,10 +237,26 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
       motion = clamp01(moved_m / tuning.motion_scale_m + turned_rad / tuning.motion_scale_rad);
     }
     const double distance = 1.0 / (1.0 + nearest_m / tuning.distance_scale_m);
-    const double sum = weights.distance * distance + weights.angle * best_angle +
-                       weights.area * std::min(1.0, area) + weights.staleness * staleness +
-                       weights.motion * motion;
-    g.grade = importance * sum;
+    g.area = std::min(1.0, area);
+    g.terms = importance * (weights.distance * distance + weights.angle * best_angle +
+                            weights.staleness * staleness + weights.motion * motion);
+  }
+  // Area scales the other terms, relative to the largest visible group, to the power
+  // 0.75 * w_area: with priorities growing by the grade, a group is captured about as often as
+  // its grade. An error that grows with age over N pixels is best traded at capture rates in
+  // proportion to sqrt(N) (the square-root rule, power 0.5); near water also changes faster
+  // as the camera moves, and on terraces 0.75 measured best (tarn-bench reflections: 1.2 dB
+  // over the additive area term of before, popping still a third of no-interp's).
+  // The floor keeps tiny far water from waiting for ever. w_area = 0 leaves area out.
+  double largest_area = 0.0;
+  for (const FrameGroup& g : groups) {
+    if (g.visible) largest_area = std::max(largest_area, g.area);
+  }
+  for (FrameGroup& g : groups) {
+    if (!g.visible) continue;
+    const double relative_area = largest_area > 0.0 ? g.area / largest_area : 1.0;
+    g.grade =
+        g.terms * std::max(std::pow(relative_area, 0.75 * weights.area), tuning.min_area_factor);
     g.state->priority += std::max(g.grade, tuning.min_grade);
   }
 

@@ -20,12 +20,17 @@
 //                 centre: grazing views get more (Fresnel makes water mostly reflection there,
 //                 mostly refraction at steep views); linear rather than Schlick's fifth power so
 //                 steep views keep a useful share
-//     area      = screen fraction of the bounds' projected rectangle, summed, at most 1
+//     area      = screen fraction of the bounds' projected rectangle, summed, at most 1,
+//                 relative to the largest visible group's
 //     staleness = min(1, (now - t_last_capture) / staleness_scale_s); 1 before any capture
 //     motion    = min(1, moved_m / motion_scale_m + turned_rad / motion_scale_rad), the camera's
 //                 change since the group's last capture; 1 before any capture
-//   grade = importance * (w_distance*distance + w_angle*angle + w_area*area
-//                         + w_staleness*staleness + w_motion*motion)
+//   grade = importance * (w_distance*distance + w_angle*angle + w_staleness*staleness
+//                         + w_motion*motion) * max(area^(0.75 * w_area), min_area_factor)
+//   Area scales the rest rather than adding to it: a group is captured about as often as its
+//   grade, and capture rates close to the square-root rule in screen area minimise the error
+//   over the water's pixels (0.75 measured best on terraces, see the .cpp). The floor keeps
+//   tiny far water refreshing within a bounded number of frames.
 //   distance and angle take the best visible surface, importance the largest one.
 // - Priority. Each frame a visible group's priority grows by max(grade, min_grade) (the floor
 //   keeps every visible group from starving whatever the weights); the groups chosen for capture
@@ -108,6 +113,7 @@ struct SchedulerTuning {
   double motion_scale_m = 5.0;     // moving this far since the last capture saturates motion
   double motion_scale_rad = 0.5;   // ... as does turning this far
   double min_grade = 1e-3;         // least priority growth per visible frame
+  double min_area_factor = 0.1;    // floor of the area factor: tiny far water is not starved
   double unmeasured_capture_ms = 1.0;
   double cost_smoothing = 0.25;         // weight of a new measurement in the moving average
   double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made

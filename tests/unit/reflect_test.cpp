@@ -440,8 +440,12 @@ TEST(ReflectGraded, AVisibleGroupWaitsABoundedNumberOfFrames) {
   FrameLoop run(surfaces, options(SchedulePolicy::kGraded, 1));
   const std::map<int, int> waits = longest_waits(run, 600);
   ASSERT_EQ(waits.size(), 5u);
+  // The far ponds' area factor sits at its floor (min_area_factor = 0.1), so each grows
+  // about a tenth as fast as the near pond and waits about 10 near-pond captures plus the
+  // other far ponds' turns: bounded, near 30 frames (0.5 s at 60 fps), never starved.
   for (const auto& [id, wait] : waits)
-    EXPECT_LE(wait, 20) << "group " << id;
+    EXPECT_LE(wait, 40) << "group " << id;
+  EXPECT_LE(waits.at(1), 3) << "the big near pond is captured most frames";
 }
 
 TEST(ReflectGraded, NoVisibleGroupStarvesEvenWithZeroWeights) {
@@ -486,12 +490,18 @@ TEST(ReflectGrade, CloserScoresHigherOnDistance) {
   EXPECT_LE(grade_with(w, surfaces, 1), 1.0);
 }
 
-TEST(ReflectGrade, LargerOnScreenScoresHigherOnArea) {
+TEST(ReflectGrade, AreaScalesTheGradeRelativeToTheLargestVisibleGroup) {
   const std::vector<ReflectiveSurface> surfaces = {pond(1, 0.5f, -20, -60, 15.0f),
                                                    pond(2, 1.0f, 20, -60, 3.0f)};
-  const GradeWeights w{0.0, 0.0, 1.0, 0.0, 0.0};
-  EXPECT_GT(grade_with(w, surfaces, 1), grade_with(w, surfaces, 2));
-  EXPECT_GT(grade_with(w, surfaces, 2), 0.0);
+  // Staleness alone is the same for both (never captured); area then makes the difference.
+  const GradeWeights with_area{0.0, 0.0, 1.0, 1.0, 0.0};
+  const GradeWeights without_area{0.0, 0.0, 0.0, 1.0, 0.0};
+  EXPECT_DOUBLE_EQ(grade_with(with_area, surfaces, 1), 1.0);  // the largest: factor 1
+  EXPECT_GT(grade_with(with_area, surfaces, 1), grade_with(with_area, surfaces, 2));
+  EXPECT_GE(grade_with(with_area, surfaces, 2), SchedulerTuning{}.min_area_factor);
+  EXPECT_DOUBLE_EQ(grade_with(without_area, surfaces, 1), grade_with(without_area, surfaces, 2));
+  // Area only scales: with nothing else weighted there is no grade.
+  EXPECT_EQ(grade_with({0.0, 0.0, 1.0, 0.0, 0.0}, surfaces, 1), 0.0);
 }
 
 TEST(ReflectGrade, GrazingViewScoresHigherOnAngle) {

@@ -392,7 +392,8 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
     if (id == 0) {
       show_error("every surface id (1..65535) is in use");
     } else {
-      tool_ = Tool::kPaint;
+      // Ready to give it water: Fill stays Fill, anything else becomes Paint.
+      if (tool_ != Tool::kFill) tool_ = Tool::kPaint;
       set_status("added surface " + std::to_string(id) + ": paint or fill it now");
     }
     return;

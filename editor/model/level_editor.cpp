@@ -19,7 +19,15 @@ enum CoalesceKind : int {
   kReflectionEdit,
   kScheduleEdit,
   kRenderEdit,
+  kPropEdit,
 };
+
+bool prop_is_valid(const Prop& p) {
+  const bool finite = std::isfinite(p.position_m.x) && std::isfinite(p.position_m.y) &&
+                      std::isfinite(p.position_m.z) && std::isfinite(p.yaw_deg) &&
+                      std::isfinite(p.scale);
+  return finite && p.scale > 0.0 && !p.asset.empty() && p.asset.front() != '/';
+}
 
 bool finite_in(double v, double lo, double hi) {
   return std::isfinite(v) && v >= lo && v <= hi;
@@ -308,6 +316,7 @@ void LevelEditor::record(EditStep step, bool coalesce, int coalesce_surface, int
     step.schedule_before = top.schedule_before;
     step.name_before = top.name_before;
     step.render_before = top.render_before;
+    step.props_before = top.props_before;
     history_.replace_top(std::move(step));
   } else {
     history_.push(std::move(step));
@@ -475,6 +484,53 @@ bool LevelEditor::set_render(const RenderSettings& render, bool coalesce) {
   return true;
 }
 
+int LevelEditor::add_prop(const Prop& prop) {
+  if (stroke_) end_stroke();
+  if (!prop_is_valid(prop)) return -1;
+  std::vector<Prop> after = level_.props;
+  after.push_back(prop);
+  EditStep step;
+  step.label = "Place prop";
+  step.props_before = level_.props;
+  step.props_after = after;
+  record(std::move(step), false, 0, kNoCoalescing);
+  level_.props = std::move(after);
+  ++change_count_;
+  return static_cast<int>(level_.props.size()) - 1;
+}
+
+bool LevelEditor::set_prop(size_t index, const Prop& prop, bool coalesce) {
+  if (stroke_) end_stroke();
+  if (index >= level_.props.size() || !prop_is_valid(prop) || level_.props[index] == prop) {
+    return false;
+  }
+  std::vector<Prop> after = level_.props;
+  after[index] = prop;
+  EditStep step;
+  step.label = "Edit prop";
+  step.props_before = level_.props;
+  step.props_after = after;
+  record(std::move(step), coalesce, static_cast<int>(index) + 1, kPropEdit);
+  level_.props = std::move(after);
+  ++change_count_;
+  return true;
+}
+
+bool LevelEditor::delete_prop(size_t index) {
+  if (stroke_) end_stroke();
+  if (index >= level_.props.size()) return false;
+  std::vector<Prop> after = level_.props;
+  after.erase(after.begin() + static_cast<std::ptrdiff_t>(index));
+  EditStep step;
+  step.label = "Delete prop";
+  step.props_before = level_.props;
+  step.props_after = after;
+  record(std::move(step), false, 0, kNoCoalescing);
+  level_.props = std::move(after);
+  ++change_count_;
+  return true;
+}
+
 bool LevelEditor::set_level_name(const std::string& name) {
   if (stroke_) end_stroke();
   if (name == level_.name) return false;
@@ -518,6 +574,8 @@ void LevelEditor::apply(const EditStep& step, bool forward) {
   if (name) level_.name = *name;
   const auto& render = forward ? step.render_after : step.render_before;
   if (render) level_.render = *render;
+  const auto& props = forward ? step.props_after : step.props_before;
+  if (props) level_.props = *props;
   fix_selection();
   ++change_count_;
 }

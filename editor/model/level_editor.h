@@ -106,6 +106,16 @@ class LevelEditor {
   bool set_render(const RenderSettings& render, bool coalesce = false);
   bool set_level_name(const std::string& name);
 
+  // --- Props (glTF assets placed in the level) ---
+  // Adds a prop (asset path relative to the level folder) and returns its index into
+  // level().props; -1 when the prop is not valid (empty or absolute asset path, a position
+  // that is not finite, scale <= 0). One undo step.
+  int add_prop(const Prop& prop);
+  // Replaces prop `index` (move, rotate, scale, flags). `coalesce` as for the surface setters:
+  // a whole mouse drag or slider drag is one undo step. False for a bad index or prop.
+  bool set_prop(size_t index, const Prop& prop, bool coalesce = false);
+  bool delete_prop(size_t index);
+
   // --- Undo / redo ---
   bool can_undo() const;
   bool can_redo() const;

@@ -158,6 +158,9 @@ size_t EditStep::memory_bytes() const {
   bytes += surfaces_bytes(surfaces_before) + surfaces_bytes(surfaces_after);
   if (name_before) bytes += name_before->capacity();
   if (name_after) bytes += name_after->capacity();
+  for (const auto* props : {&props_before, &props_after}) {
+    if (*props) bytes += (*props)->capacity() * sizeof(Prop);
+  }
   return bytes;
 }
 

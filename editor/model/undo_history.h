@@ -71,6 +71,7 @@ struct EditStep {
   std::optional<ScheduleSettings> schedule_before, schedule_after;
   std::optional<std::string> name_before, name_after;  // the level's name
   std::optional<RenderSettings> render_before, render_after;
+  std::optional<std::vector<Prop>> props_before, props_after;
   uint64_t serial = 0;  // set by UndoHistory: unique per recorded (or merged) state
   size_t memory_bytes() const;
 };

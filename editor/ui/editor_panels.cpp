@@ -5,6 +5,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <cctype>
 #include <cstdio>
 
 #include "reflect/level_surfaces.h"
@@ -299,6 +301,8 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
   ImGui::SliderFloat("Ripple height (m)", &ripple_amplitude_m_, 0.05f, 3.0f, "%.2f");
   ImGui::TextWrapped("Select tool (S): click water to drop a ripple.");
 
+  draw_props_panel();
+
   ImGui::Separator();
   ImGui::TextUnformatted("Reflection schedule");
   if (document_) {
@@ -362,6 +366,102 @@ void EditorSession::update_scheduler(double now_s) {
       samples.pop_front();
   }
   priority_history_ = std::move(history);
+}
+
+void EditorSession::scan_assets() {
+  assets_scanned_ = true;
+  asset_files_.clear();
+  if (!document_ || !document_->has_folder()) return;
+  const std::filesystem::path folder = document_->folder();
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(
+           folder, std::filesystem::directory_options::skip_permission_denied, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    std::string ext = it->path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".gltf" && ext != ".glb") continue;
+    asset_files_.push_back(std::filesystem::relative(it->path(), folder, ec).generic_string());
+  }
+  std::sort(asset_files_.begin(), asset_files_.end());
+  if (selected_asset_ >= static_cast<int>(asset_files_.size())) selected_asset_ = -1;
+}
+
+void EditorSession::draw_props_panel() {
+  if (!document_) return;
+  ImGui::Separator();
+  if (!ImGui::CollapsingHeader("Props")) return;
+  LevelEditor& editor = document_->editor();
+  if (!assets_scanned_) scan_assets();
+  if (ImGui::Button("Rescan")) scan_assets();
+  ImGui::SameLine();
+  if (document_->has_folder()) {
+    ImGui::TextDisabled("%zu .gltf/.glb in the level folder", asset_files_.size());
+  } else {
+    ImGui::TextDisabled("save the level to list its assets");
+  }
+  ImGui::BeginChild("assets", ImVec2(0, 80), true);
+  for (size_t k = 0; k < asset_files_.size(); ++k) {
+    if (ImGui::Selectable(asset_files_[k].c_str(), selected_asset_ == static_cast<int>(k)))
+      selected_asset_ = static_cast<int>(k);
+  }
+  ImGui::EndChild();
+  const bool can_place = selected_asset_ >= 0;
+  if (!can_place) ImGui::BeginDisabled();
+  if (ImGui::Button(place_prop_armed_ ? "Click terrain or water..." : "Place prop")) {
+    place_prop_armed_ = !place_prop_armed_;
+    move_prop_armed_ = false;
+    if (place_prop_armed_) set_status("click the terrain or water where the prop goes");
+  }
+  if (!can_place) ImGui::EndDisabled();
+
+  std::vector<Prop> props = editor.level().props;
+  if (selected_prop_ >= static_cast<int>(props.size())) selected_prop_ = -1;
+  ImGui::BeginChild("props", ImVec2(0, 80), true);
+  for (size_t k = 0; k < props.size(); ++k) {
+    char label[320];
+    std::snprintf(label, sizeof label, "%zu: %s  (%.0f, %.0f)", k, props[k].asset.c_str(),
+                  props[k].position_m.x, props[k].position_m.z);
+    if (ImGui::Selectable(label, selected_prop_ == static_cast<int>(k)))
+      selected_prop_ = static_cast<int>(k);
+  }
+  ImGui::EndChild();
+  if (selected_prop_ < 0) return;
+  const auto index = static_cast<size_t>(selected_prop_);
+  Prop prop = props[index];
+  bool changed = false, coalesce = false;
+  const double lo = -100000.0, hi = 100000.0;
+  if (ImGui::DragScalarN("Position (m)", ImGuiDataType_Double, &prop.position_m.x, 3, 0.1f, &lo,
+                         &hi, "%.2f")) {
+    changed = true;
+    coalesce = coalesce_with_previous_change();
+  }
+  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, -360.0, 360.0, "%.1f")) {
+    changed = true;
+    coalesce = coalesce_with_previous_change();
+  }
+  if (drag_double("Scale", prop.scale, 0.01f, 0.01, 100.0, "%.2f")) {
+    changed = true;
+    coalesce = coalesce_with_previous_change();
+  }
+  changed |= ImGui::Checkbox("Floating", &prop.floating);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("Obstacle", &prop.obstacle);
+  if (changed) editor.set_prop(index, prop, coalesce);
+  if (ImGui::Button(move_prop_armed_ ? "Drag it in the view..." : "Move with mouse")) {
+    move_prop_armed_ = !move_prop_armed_;
+    place_prop_armed_ = false;
+    if (move_prop_armed_)
+      set_status("left-drag in the view to move the prop over ground and water");
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Delete prop")) {
+    editor.delete_prop(index);
+    selected_prop_ = -1;
+    move_prop_armed_ = false;
+    set_status("deleted the prop (Ctrl+Z brings it back)");
+  }
 }
 
 void EditorSession::draw_priority_plot() {

@@ -341,6 +341,8 @@ void EditorSession::handle_key(const InputEvent& event) {
       break;
     case GLFW_KEY_ESCAPE:
       place_surface_armed_ = false;
+      place_prop_armed_ = false;
+      move_prop_armed_ = false;
       if (document_ && document_->editor().stroke_active()) {
         document_->editor().cancel_stroke();
         drag_ = Drag::kNone;
@@ -358,6 +360,10 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
     if (drag_ == Drag::kStroke && event.code == GLFW_MOUSE_BUTTON_LEFT) {
       if (document_) document_->editor().end_stroke();
       drag_ = Drag::kNone;
+    } else if (drag_ == Drag::kProp && event.code == GLFW_MOUSE_BUTTON_LEFT) {
+      drag_ = Drag::kNone;
+      move_prop_armed_ = false;
+      if (document_) document_->editor().break_coalescing();
     } else if ((drag_ == Drag::kRotate || drag_ == Drag::kPan) &&
                event.code != GLFW_MOUSE_BUTTON_LEFT) {
       drag_ = Drag::kNone;
@@ -384,6 +390,30 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
   const Ray ray = ray_through_pixel(camera, pixel, {viewport_.width, viewport_.height});
   const std::optional<TerrainHit> ground = pick_terrain(editor.level().terrain, ray);
 
+  if (place_prop_armed_ && selected_asset_ >= 0 &&
+      selected_asset_ < static_cast<int>(asset_files_.size())) {
+    // On water when the ray meets water first, else on the ground.
+    const std::optional<WaterHit> water = pick_water(editor.level(), ray);
+    std::optional<glm::dvec3> at;
+    if (water) at = water->point_m;
+    if (ground && (!water || ground->distance_m < water->distance_m)) at = ground->point_m;
+    if (!at) return;
+    place_prop_armed_ = false;
+    Prop prop;
+    prop.asset = asset_files_[static_cast<size_t>(selected_asset_)];
+    prop.position_m = *at;
+    prop.floating = water && !(ground && ground->distance_m < water->distance_m);
+    selected_prop_ = editor.add_prop(prop);
+    set_status(selected_prop_ < 0 ? "that asset path cannot be placed"
+                                  : "placed " + prop.asset + (prop.floating ? " (floating)" : ""));
+    return;
+  }
+  if (move_prop_armed_ && selected_prop_ >= 0 &&
+      selected_prop_ < static_cast<int>(editor.level().props.size())) {
+    drag_ = Drag::kProp;
+    prop_drag_started_ = false;
+    return;
+  }
   if (place_surface_armed_) {
     if (!ground) return;
     place_surface_armed_ = false;
@@ -445,6 +475,27 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
     case Drag::kPan:
       camera_.pan_px(static_cast<float>(delta.x), static_cast<float>(delta.y), viewport_.height);
       break;
+    case Drag::kProp: {
+      if (!document_ || !viewport_.contains(cursor_px)) break;
+      LevelEditor& editor = document_->editor();
+      if (selected_prop_ < 0 || selected_prop_ >= static_cast<int>(editor.level().props.size()))
+        break;
+      const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
+      const Ray ray = ray_through_pixel(camera, cursor_px - glm::dvec2(viewport_.x, viewport_.y),
+                                        {viewport_.width, viewport_.height});
+      const std::optional<TerrainHit> ground = pick_terrain(editor.level().terrain, ray);
+      const std::optional<WaterHit> water = pick_water(editor.level(), ray);
+      std::optional<glm::dvec3> at;
+      if (water) at = water->point_m;
+      if (ground && (!water || ground->distance_m < water->distance_m)) at = ground->point_m;
+      if (!at) break;
+      Prop moved = editor.level().props[static_cast<size_t>(selected_prop_)];
+      moved.position_m = *at;
+      // The whole drag is one undo step.
+      if (editor.set_prop(static_cast<size_t>(selected_prop_), moved, prop_drag_started_))
+        prop_drag_started_ = true;
+      break;
+    }
     case Drag::kStroke: {
       if (!document_ || !viewport_.contains(cursor_px)) break;
       LevelEditor& editor = document_->editor();
@@ -493,7 +544,8 @@ void EditorSession::sync_scene(double now_s) {
   const bool changed = editor.change_count() != scene_change_count_ || !scene_;
   const bool throttled =
       ImGui::IsAnyItemActive() && now_s - last_scene_build_s_ < kSliderRebuildIntervalS;
-  if (changed && !editor.stroke_active() && !throttled) {
+  // A prop being dragged shows as the cursor's marker; the scene follows on release.
+  if (changed && !editor.stroke_active() && !throttled && drag_ != Drag::kProp) {
     const auto start = std::chrono::steady_clock::now();
     render::SceneOptions scene_options;
     // Props' asset paths are relative to the level folder (an untitled level has none yet).
@@ -563,7 +615,10 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   if (brush_point_m_ && !any_popup_open()) {
     brush.visible = true;
     brush.center_m = {static_cast<float>(brush_point_m_->x), static_cast<float>(brush_point_m_->z)};
-    if (place_surface_armed_) {
+    if (place_prop_armed_ || move_prop_armed_ || drag_ == Drag::kProp) {
+      brush.radius_m = 1.5f;
+      brush.color = {1.0f, 0.4f, 1.0f};
+    } else if (place_surface_armed_) {
       brush.radius_m = 2.0f;
       brush.color = {0.3f, 0.9f, 1.0f};
     } else if (tool_ == Tool::kPaint || tool_ == Tool::kErase) {

@@ -70,7 +70,7 @@ class EditorSession {
  private:
   // What to do once the unsaved-changes question is answered (or a pending Save As succeeds).
   enum class Pending { kNone, kQuit, kOpen, kNew };
-  enum class Drag { kNone, kStroke, kRotate, kPan };
+  enum class Drag { kNone, kStroke, kRotate, kPan, kProp };
 
   // --- Frame loop pieces (editor_session.cpp) ---
   void install_callbacks();
@@ -107,6 +107,8 @@ class EditorSession {
   void draw_surface_properties(const WaterSurface& surface);
   void draw_simulation_and_schedule_panel(const PixelRect& rect);
   void draw_priority_plot();
+  void draw_props_panel();
+  void scan_assets();
   void draw_status_bar(const PixelRect& rect);
   void draw_help_window();
   void draw_modals();
@@ -155,6 +157,15 @@ class EditorSession {
   Tool tool_ = Tool::kPaint;
   double brush_radius_m_ = 6.0;
   bool place_surface_armed_ = false;  // the next viewport click adds a surface there
+  // Props: the .gltf/.glb files under the level folder (relative paths), the one chosen to
+  // place, the prop being edited, and whether the next click places / the next drag moves.
+  std::vector<std::string> asset_files_;
+  bool assets_scanned_ = false;
+  int selected_asset_ = -1;
+  int selected_prop_ = -1;
+  bool place_prop_armed_ = false;
+  bool move_prop_armed_ = false;
+  bool prop_drag_started_ = false;
   double new_surface_offset_m_ = 1.0;
   bool show_mask_ = true;
   float mask_opacity_ = 0.45f;

@@ -974,5 +974,62 @@ TEST(EditorRecentFiles, DefaultPathFollowsXdgConfigHomeThenHome) {
   EXPECT_TRUE(default_recent_files_path(nullptr, nullptr).empty());
 }
 
+// --- Props ---------------------------------------------------------------------------------
+
+TEST(EditorProps, PlaceMoveAndDeleteAreUndoableStepsAndADragIsOne) {
+  const Level original = grid_level(64, 64, 0.5);
+  LevelEditor editor(original);
+  Prop crate;
+  crate.asset = "props/crate.glb";
+  crate.position_m = {10.0, 2.0, 12.0};
+  crate.floating = true;
+  const int index = editor.add_prop(crate);
+  ASSERT_EQ(index, 0);
+  EXPECT_EQ(editor.undo_label(), "Place prop");
+  // A mouse drag: many moves, one step that goes back to where the drag started.
+  for (int k = 1; k <= 20; ++k) {
+    Prop moved = editor.level().props[0];
+    moved.position_m.x = 10.0 + k;
+    moved.yaw_deg = 3.0 * k;
+    ASSERT_TRUE(editor.set_prop(0, moved, /*coalesce=*/k > 1));
+  }
+  EXPECT_EQ(editor.history().size(), 2u);
+  EXPECT_EQ(editor.level().props[0].position_m.x, 30.0);
+  ASSERT_TRUE(editor.undo());
+  EXPECT_EQ(editor.level().props[0], crate);
+  ASSERT_TRUE(editor.redo());
+  EXPECT_EQ(editor.level().props[0].yaw_deg, 60.0);
+  ASSERT_TRUE(editor.delete_prop(0));
+  EXPECT_TRUE(editor.level().props.empty());
+  ASSERT_TRUE(editor.undo());
+  ASSERT_EQ(editor.level().props.size(), 1u);
+  EXPECT_EQ(editor.level().props[0].position_m.x, 30.0);
+  while (editor.undo()) {
+  }
+  EXPECT_EQ(editor.level(), original);
+}
+
+TEST(EditorProps, InvalidPropsAndIndicesAreRefusedAndRecordNothing) {
+  LevelEditor editor(grid_level(32, 32, 0.5));
+  Prop bad;
+  bad.asset = "";
+  EXPECT_EQ(editor.add_prop(bad), -1);
+  bad.asset = "/abs/rock.glb";
+  EXPECT_EQ(editor.add_prop(bad), -1);
+  Prop rock;
+  rock.asset = "rock.glb";
+  rock.scale = 0.0;
+  EXPECT_EQ(editor.add_prop(rock), -1);
+  rock.scale = 1.0;
+  rock.position_m.y = std::nan("");
+  EXPECT_EQ(editor.add_prop(rock), -1);
+  rock.position_m.y = 1.0;
+  ASSERT_EQ(editor.add_prop(rock), 0);
+  EXPECT_FALSE(editor.set_prop(3, rock));
+  EXPECT_FALSE(editor.set_prop(0, rock)) << "no change, no step";
+  EXPECT_FALSE(editor.delete_prop(1));
+  EXPECT_EQ(editor.history().size(), 1u);
+}
+
 }  // namespace
 }  // namespace tarn::editor

@@ -2,18 +2,14 @@
 
 #include <cmath>
 
+#include "core/integer_hash.h"
+
 namespace tarn::render {
 
 namespace {
 
 uint32_t hash(uint32_t x, uint32_t y, uint32_t seed) {
-  uint32_t h = x * 0x8da6b343u ^ y * 0xd8163841u ^ seed * 0xcb1ab31fu;
-  h ^= h >> 16;
-  h *= 0x7feb352du;
-  h ^= h >> 15;
-  h *= 0x846ca68bu;
-  h ^= h >> 16;
-  return h;
+  return mix_bits(x * 0x8da6b343u ^ y * 0xd8163841u ^ seed * 0xcb1ab31fu);
 }
 
 // One of eight unit gradients, picked by the lattice point's hash.

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/integer_hash.h"
 #include "level/camera_path.h"
 
 namespace tarn::levelgen {
@@ -20,17 +21,6 @@ namespace {
 // Integer hashing plus + - * / floor and sqrt only: IEEE 754 specifies all of them exactly, so
 // the images come out as the same bytes on every machine (a libm sin or exp may differ in its
 // last bit between platforms, and one bit can move a uint16 sample).
-
-// "lowbias32" finaliser (Wellons' hash prospector): every input bit flips about half the
-// output bits, which is what a lattice hash needs.
-uint32_t mix_bits(uint32_t h) {
-  h ^= h >> 16;
-  h *= 0x7feb352dU;
-  h ^= h >> 15;
-  h *= 0x846ca68bU;
-  h ^= h >> 16;
-  return h;
-}
 
 uint32_t hash_lattice(int i, int j, uint32_t seed) {
   uint32_t h = mix_bits(seed ^ 0x9e3779b9U);
@@ -594,7 +584,9 @@ void add_twin_lakes_cameras(Level& level, const std::vector<WaterFeature>& lakes
       lower.y + 3.0 - level.terrain.height_at_m(crate_eye.x, crate_eye.y);
   add_camera(level, "crate",
              {{0.0, crate_eye, crate_clearance_m, {lower.x - 10.0, lower.y, lower.z + 12.0}},
-              {30.0, crate_eye + glm::dvec2(1.0, 0.0), crate_clearance_m,
+              {30.0,
+               crate_eye + glm::dvec2(1.0, 0.0),
+               crate_clearance_m,
                {lower.x - 10.0, lower.y, lower.z + 12.0}}},
              1.0);
   // Just above the lower lake, looking south at the jetty and its reflection.

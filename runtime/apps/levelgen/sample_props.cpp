@@ -11,6 +11,8 @@
 // Debian's tinygltf is a shared library: no TINYGLTF_IMPLEMENTATION here.
 #include <tiny_gltf.h>
 
+#include "core/integer_hash.h"
+
 namespace tarn::levelgen {
 
 namespace {
@@ -62,12 +64,7 @@ struct MeshPart {
 };
 
 uint32_t hash(uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
+  return mix_bits(x);
 }
 
 // A lumpy, flattened sphere: latitude/longitude vertices pushed in and out by a hash.

@@ -14,8 +14,7 @@ namespace {
 constexpr tarn::bench::BenchSuite kBenchSuites[] = {
     {"paint", "the editor's brush on a 4096x4096 mask: dab, stroke commit, undo bytes",
      tarn::bench::run_paint_suite},
-    {"reflections",
-     "reflection policies side by side on a camera path: frame ms, PSNR, popping",
+    {"reflections", "reflection policies side by side on a camera path: frame ms, PSNR, popping",
      tarn::bench::run_reflections_suite},
 };
 

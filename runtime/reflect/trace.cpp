@@ -1,6 +1,10 @@
 #include "reflect/trace.h"
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
+
+#include "level/atomic_file.h"
 
 namespace tarn::reflect {
 
@@ -20,6 +24,18 @@ std::string trace_line(int frame, double t_s, const CapturePlan& plan) {
   }
   line["surfaces"] = surfaces;
   return line.dump();
+}
+
+Status write_trace_file(const std::string& path, const std::string& text) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) {
+    return Error{path, "--trace", "the folder does not exist"};
+  }
+  FileTransaction transaction(folder, FileTransaction::Backups::kNone);
+  if (Status s = transaction.stage_bytes(target.filename().string(), text); !s) return s;
+  return transaction.commit();
 }
 
 }  // namespace tarn::reflect

@@ -6,11 +6,16 @@
 
 #include <string>
 
+#include "core/error.h"
 #include "reflect/reflection_scheduler.h"
 
 namespace tarn::reflect {
 
 // The line for one frame, without the trailing newline.
 std::string trace_line(int frame, double t_s, const CapturePlan& plan);
+
+// Writes a whole trace to `path` at once, atomically (a crash never leaves half a trace); an
+// Error naming the path (place "--trace") when its folder does not exist or the write fails.
+Status write_trace_file(const std::string& path, const std::string& text);
 
 }  // namespace tarn::reflect

@@ -5,7 +5,6 @@
 #include <map>
 #include <sstream>
 
-#include "level/atomic_file.h"
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "reflect/level_surfaces.h"
@@ -68,16 +67,9 @@ int run_schedule(const ScheduleToolOptions& o) {
     }
   }
 
-  const std::filesystem::path target(o.trace_file);
-  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    return report(Error{o.trace_file, "--trace", "the folder does not exist"});
+  if (Status written = reflect::write_trace_file(o.trace_file, trace.str()); !written) {
+    return report(written.error());
   }
-  FileTransaction transaction(folder, FileTransaction::Backups::kNone);
-  if (Status s = transaction.stage_bytes(target.filename().string(), trace.str()); !s)
-    return report(s.error());
-  if (Status s = transaction.commit(); !s) return report(s.error());
   return 0;
 }
 

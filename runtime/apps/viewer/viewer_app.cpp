@@ -12,7 +12,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cfloat>
-#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,7 +19,6 @@
 
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
-#include "level/atomic_file.h"
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "reflect/trace.h"
@@ -43,19 +41,6 @@ constexpr float kDropRadiusM = 3.0f;
 constexpr float kDropAmplitudeM = 0.8f;
 // A left press and release that moved at most this far is a click, not a drag.
 constexpr double kClickSlopPx = 3.0;
-
-// Writes a whole trace at once, atomically (a crash never leaves half a trace).
-Status write_trace(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) {
-    return Error{path, "--trace", "the folder does not exist"};
-  }
-  FileTransaction transaction(folder, FileTransaction::Backups::kNone);
-  if (Status s = transaction.stage_bytes(target.filename().string(), text); !s) return s;
-  return transaction.commit();
-}
 
 // The water effects in the order of the keys that toggle them (1-7).
 struct EffectKey {
@@ -225,7 +210,7 @@ int Viewer::run_headless() {
   }
   glFinish();
   if (options_.trace_jsonl) {
-    if (Status written = write_trace(*options_.trace_jsonl, trace.str()); !written) {
+    if (Status written = reflect::write_trace_file(*options_.trace_jsonl, trace.str()); !written) {
       return report(written.error());
     }
   }
@@ -505,7 +490,7 @@ int Viewer::run_window() {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   if (options_.trace_jsonl) {
-    if (Status written = write_trace(*options_.trace_jsonl, trace.str()); !written) {
+    if (Status written = reflect::write_trace_file(*options_.trace_jsonl, trace.str()); !written) {
       return report(written.error());
     }
   }

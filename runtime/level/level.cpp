@@ -53,6 +53,13 @@ const char* to_string(SchedulePolicy policy) {
   return "?";
 }
 
+std::optional<SchedulePolicy> schedule_policy_named(std::string_view name) {
+  for (SchedulePolicy policy : kSchedulePolicies) {
+    if (name == to_string(policy)) return policy;
+  }
+  return std::nullopt;
+}
+
 const char* to_string(SampleFormat format) {
   switch (format) {
     case SampleFormat::kUint8:

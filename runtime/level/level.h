@@ -4,9 +4,12 @@
 // x in [0, size_x], z in [0, size_z]. Scalars read from JSON are doubles so that a value
 // written as 42.1 is saved as 42.1 again.
 
+#include <array>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -186,6 +189,12 @@ struct Level {
 
 const char* to_string(SimModel model);
 const char* to_string(SchedulePolicy policy);
+// Every policy, in the order names are listed in messages.
+inline constexpr std::array<SchedulePolicy, 4> kSchedulePolicies = {
+    SchedulePolicy::kGraded, SchedulePolicy::kEveryFrame, SchedulePolicy::kRoundRobin,
+    SchedulePolicy::kNearest};
+// The policy whose to_string() is `name`; none for anything else.
+std::optional<SchedulePolicy> schedule_policy_named(std::string_view name);
 const char* to_string(SampleFormat format);
 
 }  // namespace tarn

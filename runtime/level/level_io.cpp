@@ -214,9 +214,7 @@ Prop parse_prop(const json& j, const std::string& at, const std::string& file) {
 ScheduleSettings parse_schedule(const json& j, const std::string& at, const std::string& file) {
   ObjectReader r(j, at, file);
   ScheduleSettings s;
-  r.enumeration("policy", s.policy,
-                std::array{SchedulePolicy::kGraded, SchedulePolicy::kEveryFrame,
-                           SchedulePolicy::kRoundRobin, SchedulePolicy::kNearest});
+  r.enumeration("policy", s.policy, kSchedulePolicies);
   r.integer("captures_per_frame", s.captures_per_frame);
   r.number("budget_ms", s.budget_ms);
   if (r.has("weights")) {

@@ -51,16 +51,8 @@ Result<ScheduleToolOptions> parse_schedule_options(const std::vector<std::string
       if (!v || *v < 0.0) return fail(arg, "needs milliseconds of at least 0");
       o.budget_ms = *v;
     } else if (arg == "--policy") {
-      const std::string v = value();
-      bool known = false;
-      for (SchedulePolicy p : {SchedulePolicy::kGraded, SchedulePolicy::kEveryFrame,
-                               SchedulePolicy::kRoundRobin, SchedulePolicy::kNearest}) {
-        if (v == to_string(p)) {
-          o.policy = p;
-          known = true;
-        }
-      }
-      if (!known) return fail(arg, "must be graded, every-frame, round-robin or nearest");
+      o.policy = schedule_policy_named(value());
+      if (!o.policy) return fail(arg, "must be graded, every-frame, round-robin or nearest");
     } else if (arg == "--no-interp") {
       o.no_interp = true;
     } else if (arg == "--size") {

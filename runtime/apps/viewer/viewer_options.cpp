@@ -135,10 +135,7 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       options.check_asset_path = *v;
     } else if (arg == "--policy") {
       auto v = value();
-      for (SchedulePolicy p : {SchedulePolicy::kGraded, SchedulePolicy::kEveryFrame,
-                               SchedulePolicy::kRoundRobin, SchedulePolicy::kNearest}) {
-        if (v && *v == to_string(p)) options.policy = p;
-      }
+      options.policy = v ? schedule_policy_named(*v) : std::nullopt;
       if (!options.policy) return fail(arg, "must be graded, every-frame, round-robin or nearest");
     } else if (arg == "--captures") {
       auto v = value();

@@ -117,4 +117,15 @@ std::optional<WaterHit> pick_water(const Level& level, const Ray& ray) {
   return best;
 }
 
+std::optional<PlacementHit> pick_placement(const Level& level, const Ray& ray) {
+  // pick_water already refuses water behind terrain, so a water hit is the nearer one.
+  if (const std::optional<WaterHit> water = pick_water(level, ray)) {
+    return PlacementHit{water->point_m, true};
+  }
+  if (const std::optional<TerrainHit> ground = pick_terrain(level.terrain, ray)) {
+    return PlacementHit{ground->point_m, false};
+  }
+  return std::nullopt;
+}
+
 }  // namespace tarn::editor

@@ -43,4 +43,12 @@ struct WaterHit {
 // in front of it. None when the ray hits only terrain or nothing.
 std::optional<WaterHit> pick_water(const Level& level, const Ray& ray);
 
+// Where something put down along the ray lands (a prop placed or dragged): on the water the ray
+// meets first, else on the terrain; none when it meets neither.
+struct PlacementHit {
+  glm::dvec3 point_m{0.0};
+  bool on_water = false;
+};
+std::optional<PlacementHit> pick_placement(const Level& level, const Ray& ray);
+
 }  // namespace tarn::editor

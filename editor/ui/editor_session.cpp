@@ -392,17 +392,13 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
 
   if (place_prop_armed_ && selected_asset_ >= 0 &&
       selected_asset_ < static_cast<int>(asset_files_.size())) {
-    // On water when the ray meets water first, else on the ground.
-    const std::optional<WaterHit> water = pick_water(editor.level(), ray);
-    std::optional<glm::dvec3> at;
-    if (water) at = water->point_m;
-    if (ground && (!water || ground->distance_m < water->distance_m)) at = ground->point_m;
+    const std::optional<PlacementHit> at = pick_placement(editor.level(), ray);
     if (!at) return;
     place_prop_armed_ = false;
     Prop prop;
     prop.asset = asset_files_[static_cast<size_t>(selected_asset_)];
-    prop.position_m = *at;
-    prop.floating = water && !(ground && ground->distance_m < water->distance_m);
+    prop.position_m = at->point_m;
+    prop.floating = at->on_water;
     selected_prop_ = editor.add_prop(prop);
     set_status(selected_prop_ < 0 ? "that asset path cannot be placed"
                                   : "placed " + prop.asset + (prop.floating ? " (floating)" : ""));
@@ -483,14 +479,10 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
       const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
       const Ray ray = ray_through_pixel(camera, cursor_px - glm::dvec2(viewport_.x, viewport_.y),
                                         {viewport_.width, viewport_.height});
-      const std::optional<TerrainHit> ground = pick_terrain(editor.level().terrain, ray);
-      const std::optional<WaterHit> water = pick_water(editor.level(), ray);
-      std::optional<glm::dvec3> at;
-      if (water) at = water->point_m;
-      if (ground && (!water || ground->distance_m < water->distance_m)) at = ground->point_m;
+      const std::optional<PlacementHit> at = pick_placement(editor.level(), ray);
       if (!at) break;
       Prop moved = editor.level().props[static_cast<size_t>(selected_prop_)];
-      moved.position_m = *at;
+      moved.position_m = at->point_m;
       // The whole drag is one undo step.
       if (editor.set_prop(static_cast<size_t>(selected_prop_), moved, prop_drag_started_))
         prop_drag_started_ = true;

@@ -589,6 +589,22 @@ TEST(EditorPicking, WaterIsPickedWherePaintedAndHiddenBehindHigherTerrain) {
   EXPECT_FALSE(pick_water(level, down_on_a));
 }
 
+TEST(EditorPicking, PlacementLandsOnWaterFirstElseOnTheGround) {
+  Level level = grid_level(41, 41, 1.0, 0.05f);  // flat at 5 m; surface 1 at 10 m
+  for (int j = 10; j <= 20; ++j)
+    for (int i = 10; i <= 20; ++i)
+      level.water.mask.ids[static_cast<size_t>(j) * 41 + i] = 1;
+  const auto on_water = pick_placement(level, Ray{{15.0, 50.0, 15.0}, {0.0, -1.0, 0.0}});
+  ASSERT_TRUE(on_water.has_value());
+  EXPECT_TRUE(on_water->on_water);
+  EXPECT_NEAR(on_water->point_m.y, 10.0, 1e-9);
+  const auto on_ground = pick_placement(level, Ray{{30.0, 50.0, 30.0}, {0.0, -1.0, 0.0}});
+  ASSERT_TRUE(on_ground.has_value());
+  EXPECT_FALSE(on_ground->on_water);
+  EXPECT_NEAR(on_ground->point_m.y, 5.0, 1e-3);
+  EXPECT_FALSE(pick_placement(level, Ray{{30.0, 50.0, 30.0}, {0.0, 1.0, 0.0}}));
+}
+
 // --- Document: dirty state and saves ---
 
 struct EditorDocumentTest : ::testing::Test {

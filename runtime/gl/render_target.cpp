@@ -28,17 +28,22 @@ void RenderTarget::bind() const {
 }
 
 std::vector<uint8_t> RenderTarget::read_rgb8() const {
-  const size_t row = static_cast<size_t>(width_) * 3;
-  std::vector<uint8_t> pixels(row * static_cast<size_t>(height_));
+  return read_framebuffer_rgb8(framebuffer_.get(), GL_COLOR_ATTACHMENT0, width_, height_);
+}
+
+std::vector<uint8_t> read_framebuffer_rgb8(GLuint framebuffer, GLenum read_buffer, int width,
+                                           int height) {
+  const size_t row = static_cast<size_t>(width) * 3;
+  std::vector<uint8_t> pixels(row * static_cast<size_t>(height));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.get());
-  glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glReadBuffer(read_buffer);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
   // GL's first row is the bottom one.
   std::vector<uint8_t> flipped(pixels.size());
-  for (int y = 0; y < height_; ++y) {
+  for (int y = 0; y < height; ++y) {
     std::memcpy(&flipped[static_cast<size_t>(y) * row],
-                &pixels[static_cast<size_t>(height_ - 1 - y) * row], row);
+                &pixels[static_cast<size_t>(height - 1 - y) * row], row);
   }
   return flipped;
 }

@@ -34,4 +34,9 @@ class RenderTarget {
   Framebuffer framebuffer_;
 };
 
+// RGB8 pixels of a framebuffer's colour buffer (GL_BACK of framebuffer 0 reads the window as
+// drawn so far), top row first.
+std::vector<uint8_t> read_framebuffer_rgb8(GLuint framebuffer, GLenum read_buffer, int width,
+                                           int height);
+
 }  // namespace tarn::gl

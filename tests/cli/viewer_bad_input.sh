@@ -101,6 +101,9 @@ expect unknown-option "--fast: unknown option" -- "$bin" "$d" --headless --fast
 expect unknown-camera ".*/level.json: --camera nowhere: no camera path of that name" -- "$bin" "$d" --headless --camera nowhere
 expect bad-screenshot "--screenshot: needs a FILE.png path" -- "$bin" "$d" --headless --screenshot out.jpg
 expect screenshot-folder-missing ".*/no/such/folder/x.png: screenshot: the folder does not exist" -- "$bin" "$d" --headless --size 32x32 --screenshot "$scratch/no/such/folder/x.png"
+touch "$scratch/a-file"
+expect sequence-under-a-file ".*/a-file/frames: cannot create the folder" -- "$bin" "$d" --headless --size 32x32 --sequence "$scratch/a-file/frames"
+expect bad-sequence-every "--sequence-every: needs a whole number" -- "$bin" "$d" --headless --sequence-every 0
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]

@@ -111,4 +111,12 @@ rc=0
 wait "$viewer_pid" || rc=$?
 viewer_pid=
 [[ $rc -eq 0 ]] || { echo "viewer exited with $rc after Esc" >&2; cat "$scratch/stderr" >&2; exit 1; }
-echo "clicks drop ripples ($changed pixels changed); orbit drag, Tab + W fly, F12 and Esc work"
+# --sequence in a window saves what the window shows: the HUD and overlay, which --screenshot
+# (the scene alone) leaves out.
+"$bin/tarn-viewer" "$src/tests/cli/fixture" --size 320x180 --frames 4 --overlay \
+  --sequence "$scratch/seq" --screenshot "$scratch/scene.png" >/dev/null 2>"$scratch/stderr" \
+  || { echo "the viewer failed writing a window sequence" >&2; cat "$scratch/stderr" >&2; exit 1; }
+[[ $(ls "$scratch/seq" | wc -l) -eq 4 ]] || { echo "the window sequence is not 4 frames" >&2; exit 1; }
+cp "$scratch/seq/frame-00003.png" "$scratch/shown.png"
+differs scene shown || { echo "the window sequence shows no HUD or overlay" >&2; exit 1; }
+echo "clicks drop ripples ($changed pixels changed); orbit drag, Tab + W fly, F12, Esc and a window --sequence work"

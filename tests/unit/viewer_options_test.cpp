@@ -123,5 +123,18 @@ TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
   expect_refused({"a", "--trace"}, "--trace", "FILE.jsonl");
 }
 
+TEST(ViewerOptions, SequenceTakesAFolderAndAStride) {
+  auto options = parse({"lvl", "--sequence", "frames", "--sequence-every", "5"});
+  ASSERT_TRUE(options.ok()) << options.error().message();
+  EXPECT_EQ(options->sequence_dir, "frames");
+  EXPECT_EQ(options->sequence_every, 5);
+  EXPECT_EQ(parse({"lvl"})->sequence_every, 1);
+  EXPECT_FALSE(parse({"lvl"})->sequence_dir.has_value());
+  EXPECT_FALSE(parse({"lvl", "--sequence"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--sequence", ""}).ok());
+  EXPECT_FALSE(parse({"lvl", "--sequence-every", "0"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--sequence-every", "2.5"}).ok());
+}
+
 }  // namespace
 }  // namespace tarn::viewer

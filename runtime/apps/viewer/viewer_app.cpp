@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cfloat>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -177,6 +178,22 @@ class Viewer {
   Status save_screenshot(const gl::RenderTarget& target, const std::string& path) const {
     return render::write_png_rgb8(path, target.width(), target.height(), target.read_rgb8());
   }
+  // --sequence: the folder exists (made if need be) before the first frame is drawn.
+  Status prepare_sequence() const {
+    if (!options_.sequence_dir) return Ok{};
+    std::error_code error;
+    std::filesystem::create_directories(*options_.sequence_dir, error);
+    if (error)
+      return Error{*options_.sequence_dir, "", "cannot create the folder: " + error.message()};
+    return Ok{};
+  }
+  // Where frame N of the --sequence goes, or none when it is not one of them.
+  std::optional<std::string> sequence_path(int frame) const {
+    if (!options_.sequence_dir || frame % options_.sequence_every != 0) return std::nullopt;
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05d.png", frame);
+    return (std::filesystem::path(*options_.sequence_dir) / name).string();
+  }
   void handle_input(GLFWwindow* window, ViewState& view, double dt_s);
   void draw_hud(const ViewState& view, double frame_ms, double fps,
                 const RenderSettings& settings) const;
@@ -188,6 +205,7 @@ class Viewer {
 };
 
 int Viewer::run_headless() {
+  if (Status ready = prepare_sequence(); !ready) return report(ready.error());
   auto context = gl::HeadlessContext::create();
   if (!context) return report(context.error());
   auto scene = render::SceneRenderer::create(level(), scene_options());
@@ -206,6 +224,9 @@ int Viewer::run_headless() {
     const double t_s = frame * dt_s;         // fixed steps: the same command gives the same image
     if (frame > 0) scene->step_water(dt_s);  // frame k shows the water after k steps
     scene->render({camera_at(view, t_s, aspect), t_s}, target);
+    if (const auto path = sequence_path(frame)) {
+      if (Status saved = save_screenshot(target, *path); !saved) return report(saved.error());
+    }
     if (options_.trace_jsonl) trace << reflect::trace_line(frame, t_s, scene->last_plan()) << "\n";
   }
   glFinish();
@@ -300,6 +321,7 @@ void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps,
 }
 
 int Viewer::run_window() {
+  if (Status ready = prepare_sequence(); !ready) return report(ready.error());
   auto window =
       gl::Window::create(options_.width, options_.height, "tarn-viewer — " + level().name);
   if (!window) return report(window.error());
@@ -318,7 +340,8 @@ int Viewer::run_window() {
   // A tap shorter than a frame (llvmpipe frames can take 100 ms) must still count: sticky
   // keys keep a press readable until glfwGetKey has seen it.
   glfwSetInputMode(handle, GLFW_STICKY_KEYS, GLFW_TRUE);
-  glfwSetInputMode(handle, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);  // so is a quick click
+  // The same for the right and middle buttons (pan); the left one is read from its callback.
+  glfwSetInputMode(handle, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
   // Callbacks installed before ImGui's are chained by it.
   glfwSetWindowUserPointer(handle, &view);
   glfwSetScrollCallback(handle, [](GLFWwindow* w, double, double y) {
@@ -364,6 +387,7 @@ int Viewer::run_window() {
   OverlayHistory history;
   view.overlay = options_.overlay;
 
+  int exit_code = 0;
   const auto start = std::chrono::steady_clock::now();
   double last_s = 0.0, sim_time_s = 0.0, frame_ms = 0.0, fps = 0.0;
   for (int frame = 0; !(*window)->should_close(); ++frame) {
@@ -483,6 +507,15 @@ int Viewer::run_window() {
     if (view.overlay) draw_overlay(*scene, history, sim_time_s);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (const auto path = sequence_path(frame)) {
+      // What the window shows, HUD and overlay included, read before the swap.
+      const Status saved = render::write_png_rgb8(
+          *path, fb_width, fb_height, gl::read_framebuffer_rgb8(0, GL_BACK, fb_width, fb_height));
+      if (!saved) {
+        exit_code = report(saved.error());
+        break;
+      }
+    }
     (*window)->swap_buffers();
   }
 
@@ -494,7 +527,7 @@ int Viewer::run_window() {
       return report(written.error());
     }
   }
-  return 0;
+  return exit_code;
 }
 
 void Viewer::draw_overlay(const render::SceneRenderer& scene, const OverlayHistory& history,

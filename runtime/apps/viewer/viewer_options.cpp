@@ -16,6 +16,9 @@ std::string viewer_usage() {
   --frames N            render N frames and stop (headless default 1)
   --dt S                fixed time step in seconds (headless default 1/60; window: real time)
   --screenshot FILE.png write the last frame to FILE.png
+  --sequence DIR        write frames as DIR/frame-NNNNN.png (in a window: as shown, HUD and
+                        overlay included); with --frames and --dt for a repeatable sequence
+  --sequence-every K    only every K-th frame of the sequence (default 1)
   --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
   --water-sim cpu|gpu   where the wave-model water steps (default cpu: repeatable bit for bit)
   --exposure E          scales the HDR scene before tone mapping (default 1)
@@ -94,11 +97,14 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       auto v = value();
       if (!v || v->empty()) return fail(arg, "needs a camera path name");
       options.camera = *v;
-    } else if (arg == "--frames") {
+    } else if (arg == "--frames" || arg == "--sequence-every") {
       auto v = value();
       auto n = v ? parse_number<int>(*v) : std::nullopt;
       if (!n || *n < 1) return fail(arg, "needs a whole number of frames, at least 1");
-      options.frames = *n;
+      if (arg == "--frames")
+        options.frames = *n;
+      else
+        options.sequence_every = *n;
     } else if (arg == "--dt") {
       auto v = value();
       auto dt = v ? parse_number<double>(*v) : std::nullopt;
@@ -110,6 +116,10 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       auto v = value();
       if (!v || v->size() < 5 || !v->ends_with(".png")) return fail(arg, "needs a FILE.png path");
       options.screenshot_png = *v;
+    } else if (arg == "--sequence") {
+      auto v = value();
+      if (!v || v->empty()) return fail(arg, "needs a folder for the frames");
+      options.sequence_dir = *v;
     } else if (arg == "--drop") {
       auto v = value();
       const size_t comma = v ? v->find(',') : std::string::npos;

@@ -26,6 +26,10 @@ struct ViewerOptions {
   std::optional<int> frames;          // headless default 1; window default: until closed
   std::optional<double> dt_s;         // fixed time step; headless default 1/60
   std::optional<std::string> screenshot_png;
+  // --sequence DIR: every sequence_every-th frame as DIR/frame-NNNNN.png (N the frame number);
+  // in a window as the window shows it, HUD and overlay included.
+  std::optional<std::string> sequence_dir;
+  int sequence_every = 1;
   std::vector<DropPoint> drops;  // ripples dropped at frame 0 (--drop X,Z)
   bool gpu_water = false;        // --water-sim gpu: wave-model surfaces step on the GPU
   float exposure = 1.0f;         // multiplies the HDR scene before tone mapping

@@ -7,6 +7,7 @@
 
 in vec3 v_world_pos;
 in vec3 v_normal;  // from the simulated heights
+in float v_height_m;
 out vec4 o_color;
 
 uniform float u_level_m;
@@ -38,6 +39,7 @@ uniform bool u_specular;
 uniform bool u_detail_normals;
 uniform float u_fresnel_exponent;
 uniform float u_distortion;
+uniform float u_heights_view_m;  // > 0: show the simulated heights, full colour at this many m
 
 const float kR0 = 0.02;  // normal-incidence reflectance of water
 
@@ -69,6 +71,13 @@ vec3 capture_sample(sampler2D capture, mat4 view_proj, vec2 bend) {
 
 void main() {
   if (!painted_here(v_world_pos.xz)) discard;
+  if (u_heights_view_m > 0.0) {
+    // A debug view of the simulation alone: grey at the still level, red above, blue below.
+    float s = clamp(v_height_m / u_heights_view_m, -1.0, 1.0);
+    vec3 towards = s > 0.0 ? vec3(1.0, 0.04, 0.02) : vec3(0.02, 0.08, 1.0);
+    o_color = vec4(mix(vec3(0.18), towards, abs(s)), 1.0);
+    return;
+  }
 
   vec3 n = normalize(v_normal);
   if (u_detail_normals) n = detail_normal(n);

@@ -12,6 +12,7 @@ uniform vec4 u_outer_m;       // x0, z0, x1, z1 of the outer ring (pinned, alway
 uniform bool u_displacement;  // off: a flat plane with an upright normal
 out vec3 v_world_pos;         // displaced
 out vec3 v_normal;
+out float v_height_m;         // simulated, even with displacement off (the heights view)
 
 float height_at(ivec2 cell) {
   if (!u_displacement) return 0.0;
@@ -29,5 +30,6 @@ void main() {
                             2.0 * u_cell_m,
                             height_at(cell - ivec2(0, 1)) - height_at(cell + ivec2(0, 1))));
   v_world_pos = vec3(xz.x, u_level_m + height_at(cell), xz.y);
+  v_height_m = texelFetch(u_heights, cell, 0).r;
   gl_Position = u_view_proj * vec4(v_world_pos, 1.0);
 }

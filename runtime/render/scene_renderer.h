@@ -69,6 +69,9 @@ class SceneRenderer {
   void set_schedule(const reflect::ScheduleOptions& schedule) { schedule_ = schedule; }
   const RenderSettings& render_settings() const { return water_.settings(); }
   void set_render_settings(const RenderSettings& settings) { water_.set_settings(settings); }
+  // See WaterRenderer::set_heights_view (a debug view, not a level setting).
+  void set_heights_view(float saturate_m) { water_.set_heights_view(saturate_m); }
+  float heights_view() const { return water_.heights_view(); }
   void set_markers(std::vector<Marker> markers) { markers_ = std::move(markers); }
   const reflect::ReflectionViewOptions& reflection_view_options() const { return mirror_; }
   // The last render()'s water mask, one byte per pixel (non-zero where water is the nearest

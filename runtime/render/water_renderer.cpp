@@ -155,6 +155,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   p.set("u_detail_normals", e.detail_normals ? 1 : 0);
   p.set("u_fresnel_exponent", static_cast<float>(settings_.fresnel_exponent));
   p.set("u_distortion", static_cast<float>(settings_.distortion));
+  p.set("u_heights_view_m", heights_view_m_);
   set_lighting_uniforms(p, view.eye_m, lighting);
   glBindTextureUnit(kSceneColorUnit, inputs.scene_color);
   glBindTextureUnit(kSceneDepthUnit, inputs.scene_depth);

@@ -50,6 +50,10 @@ class WaterRenderer {
 
   void set_settings(const RenderSettings& settings) { settings_ = settings; }
   const RenderSettings& settings() const { return settings_; }
+  // A debug view: each surface coloured by its simulated height instead of shaded, grey at
+  // the still level, full red (above) or blue (below) at saturate_m; 0 turns it off.
+  void set_heights_view(float saturate_m) { heights_view_m_ = saturate_m; }
+  float heights_view() const { return heights_view_m_; }
 
  private:
   struct Grid {
@@ -73,6 +77,7 @@ class WaterRenderer {
   std::vector<Grid> grids_;  // one per WaterSimulation surface
   glm::vec2 terrain_size_m_{0.0f};
   RenderSettings settings_;
+  float heights_view_m_ = 0.0f;
 };
 
 }  // namespace tarn::render

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The viewer in a real window under Xvfb, driven through X input with xdotool as a person
 # would: F1 hides the HUD, nothing moves by itself, clicks on water drop ripples, a left drag orbits the
-# camera, Tab switches to the fly camera and W moves it, F12 saves a screenshot, Esc quits
-# with exit code 0.
+# camera, Tab switches to the fly camera and W moves it, F12 saves a screenshot, H switches
+# the heights view, Esc quits with exit code 0, and --sequence saves what the window shows.
 # usage: viewer_controls.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
 bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
@@ -101,6 +101,12 @@ xdotool key --window "$window" F12
 for _ in $(seq 50); do [[ -s "$scratch/tarn-screenshot-1.png" ]] && break; sleep 0.1; done
 test -s "$scratch/tarn-screenshot-1.png" || { echo "F12 wrote no screenshot" >&2; exit 1; }
 
+# H switches the heights view on and off again: two taps at once, both counted.
+xdotool key --window "$window" h h
+for _ in $(seq 50); do grep -q '^heights view off$' "$scratch/stdout" && break; sleep 0.1; done
+grep -q '^heights view on$' "$scratch/stdout" && grep -q '^heights view off$' "$scratch/stdout" ||
+  { echo "two taps of H did not switch the heights view on and off" >&2; cat "$scratch/stdout" >&2; exit 1; }
+
 xdotool key --window "$window" Escape
 for _ in $(seq 100); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
 if kill -0 "$viewer_pid" 2>/dev/null; then
@@ -119,4 +125,4 @@ viewer_pid=
 [[ $(ls "$scratch/seq" | wc -l) -eq 4 ]] || { echo "the window sequence is not 4 frames" >&2; exit 1; }
 cp "$scratch/seq/frame-00003.png" "$scratch/shown.png"
 differs scene shown || { echo "the window sequence shows no HUD or overlay" >&2; exit 1; }
-echo "clicks drop ripples ($changed pixels changed); orbit drag, Tab + W fly, F12, Esc and a window --sequence work"
+echo "clicks drop ripples ($changed pixels changed); orbit drag, Tab + W fly, F12, H, Esc and a window --sequence work"

@@ -153,5 +153,30 @@ TEST_F(WaterRender, MarkerUnderTheWaterShowsThroughRefraction) {
   EXPECT_GT(changed(render({}), render({marker})).size(), 10u);
 }
 
+TEST_F(WaterRender, HeightsViewShowsARaisedDropInRedAndStillWaterInGrey) {
+  const float level = static_cast<float>(testing::kPoolWaterLevelM);
+  const glm::vec2 drop_m(32.0f, 34.0f), still_m(20.0f, 34.0f);  // 12 m apart, both in the pool
+  ASSERT_TRUE(scene_->drop(drop_m, 2.0f, 0.5f));
+  auto rgb_at = [&](const std::vector<uint8_t>& pixels, glm::vec2 xz) {
+    const glm::ivec2 p(pixel_of({xz.x, level, xz.y}));
+    const size_t k = (static_cast<size_t>(p.y) * kWidth + static_cast<size_t>(p.x)) * 3;
+    return glm::ivec3(pixels[k], pixels[k + 1], pixels[k + 2]);
+  };
+
+  scene_->set_heights_view(0.05f);
+  const std::vector<uint8_t> heights = render({});
+  const glm::ivec3 raised = rgb_at(heights, drop_m), still = rgb_at(heights, still_m);
+  EXPECT_GT(raised.r, raised.b + 120) << "the drop's crest is not red";
+  EXPECT_GT(raised.r, raised.g + 120);
+  EXPECT_LT(std::abs(still.r - still.b), 12) << "still water is not grey";
+  EXPECT_LT(std::abs(still.r - still.g), 12);
+  EXPECT_GT(still.r, 60);
+
+  // Off again, the same water is shaded: the crest is no longer red.
+  scene_->set_heights_view(0.0f);
+  const glm::ivec3 shaded = rgb_at(render({}), drop_m);
+  EXPECT_LT(shaded.r, shaded.b + 40);
+}
+
 }  // namespace
 }  // namespace tarn::render

@@ -123,6 +123,16 @@ TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
   expect_refused({"a", "--trace"}, "--trace", "FILE.jsonl");
 }
 
+TEST(ViewerOptions, HeightsViewTakesMetresAtFullColour) {
+  EXPECT_FALSE(parse({"lvl"})->heights_view_m.has_value());
+  EXPECT_FLOAT_EQ(*parse({"lvl", "--heights-view", "0.02"})->heights_view_m, 0.02f);
+  EXPECT_FALSE(parse({"lvl", "--heights-view"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--heights-view", "0"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--heights-view", "-1"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--heights-view", "nan"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--heights-view", "11"}).ok());
+}
+
 TEST(ViewerOptions, SequenceTakesAFolderAndAStride) {
   auto options = parse({"lvl", "--sequence", "frames", "--sequence-every", "5"});
   ASSERT_TRUE(options.ok()) << options.error().message();

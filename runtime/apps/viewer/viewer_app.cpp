@@ -95,15 +95,18 @@ struct ViewState {
   bool left_down = false;              // the left button's state after the last event
   int left_presses = 0;                // presses since the last frame read them
   std::vector<glm::dvec2> clicks_px;   // clicks to handle this frame (window pixels)
-  std::array<bool, GLFW_KEY_LAST + 1> key_was_down{};  // for edge-triggered shortcuts
+  // Shortcut presses not yet handled, from the key callback: a tap shorter than a frame and
+  // two taps in successive frames both count.
+  std::array<int, GLFW_KEY_LAST + 1> key_presses{};
 };
 
-// True on the frame a key goes down, unless ImGui has the keyboard.
-bool key_pressed(GLFWwindow* window, ViewState& view, int key) {
-  const bool down = glfwGetKey(window, key) == GLFW_PRESS;
-  const bool edge = down && !view.key_was_down[static_cast<size_t>(key)];
-  view.key_was_down[static_cast<size_t>(key)] = down;
-  return edge && !ImGui::GetIO().WantCaptureKeyboard;
+// True once per press of a key, one press a frame (a second waits for the next frame), unless
+// ImGui has the keyboard.
+bool key_pressed(ViewState& view, int key) {
+  int& presses = view.key_presses[static_cast<size_t>(key)];
+  if (presses == 0) return false;
+  --presses;
+  return !ImGui::GetIO().WantCaptureKeyboard;
 }
 
 class Viewer {
@@ -144,6 +147,7 @@ class Viewer {
     RenderSettings settings = scene.render_settings();
     if (options_.effects) settings.effects = *options_.effects;
     scene.set_render_settings(settings);
+    if (options_.heights_view_m) scene.set_heights_view(*options_.heights_view_m);
   }
 
   CameraState camera_at(const ViewState& view, double t_s, float aspect) const {
@@ -316,7 +320,7 @@ void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps,
   for (size_t k = 0; k < kEffectKeys.size(); ++k) {
     effects += std::to_string(k + 1) + (settings.effects.*kEffectKeys[k].flag ? "+" : "-") + " ";
   }
-  ImGui::TextDisabled("effects %s  F12 screenshot  Esc quit", effects.c_str());
+  ImGui::TextDisabled("effects %s  H heights  F12 screenshot  Esc quit", effects.c_str());
   ImGui::End();
 }
 
@@ -337,13 +341,18 @@ int Viewer::run_window() {
       initial_view(static_cast<float>(fb_width) / static_cast<float>(std::max(fb_height, 1)));
 
   glfwGetCursorPos(handle, &view.last_cursor_px.x, &view.last_cursor_px.y);
-  // A tap shorter than a frame (llvmpipe frames can take 100 ms) must still count: sticky
-  // keys keep a press readable until glfwGetKey has seen it.
+  // A tap shorter than a frame (llvmpipe frames can take 100 ms) must still move the fly
+  // camera: sticky keys keep a press readable until glfwGetKey has seen it. Shortcuts are
+  // counted by the key callback instead.
   glfwSetInputMode(handle, GLFW_STICKY_KEYS, GLFW_TRUE);
   // The same for the right and middle buttons (pan); the left one is read from its callback.
   glfwSetInputMode(handle, GLFW_STICKY_MOUSE_BUTTONS, GLFW_TRUE);
   // Callbacks installed before ImGui's are chained by it.
   glfwSetWindowUserPointer(handle, &view);
+  glfwSetKeyCallback(handle, [](GLFWwindow* w, int key, int, int action, int) {
+    if (action != GLFW_PRESS || key < 0 || key > GLFW_KEY_LAST) return;
+    ++static_cast<ViewState*>(glfwGetWindowUserPointer(w))->key_presses[static_cast<size_t>(key)];
+  });
   glfwSetScrollCallback(handle, [](GLFWwindow* w, double, double y) {
     static_cast<ViewState*>(glfwGetWindowUserPointer(w))->scroll += y;
   });
@@ -377,7 +386,7 @@ int Viewer::run_window() {
   for (const auto& [name, path] : level().cameras)
     path_names.push_back(name);
   int screenshot_count = 0;
-  auto pressed = [&](int key) { return key_pressed(handle, view, key); };
+  auto pressed = [&](int key) { return key_pressed(view, key); };
 
   // With --dt every frame takes one step of it, as headless runs do; otherwise the water
   // takes fixed 1/60 s steps for the time that passed.
@@ -414,6 +423,12 @@ int Viewer::run_window() {
     if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(handle, GLFW_TRUE);
     if (pressed(GLFW_KEY_F1)) view.hud = !view.hud;
     if (pressed(GLFW_KEY_O)) view.overlay = !view.overlay;
+    if (pressed(GLFW_KEY_H)) {
+      const float shown_m = options_.heights_view_m.value_or(kDefaultHeightsViewM);
+      scene->set_heights_view(scene->heights_view() > 0.0f ? 0.0f : shown_m);
+      std::printf("heights view %s\n", scene->heights_view() > 0.0f ? "on" : "off");
+      std::fflush(stdout);
+    }
     for (size_t k = 0; k < kEffectKeys.size(); ++k) {
       if (!pressed(GLFW_KEY_1 + static_cast<int>(k))) continue;
       RenderSettings settings = scene->render_settings();

@@ -34,6 +34,8 @@ std::string viewer_usage() {
                         refraction, fresnel, fog, specular, detail_normals, displacement
                         (default: the level's; keys 1-7 toggle them)
   --overlay             start with the reflection overlay shown (key O)
+  --heights-view M      colour the water by its simulated height instead of shading it: grey
+                        at rest, red above, blue below, full colour at M metres (key H: 0.05)
   --help                this text
 )";
 }
@@ -175,6 +177,12 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       options.effects = *effects;
     } else if (arg == "--overlay") {
       options.overlay = true;
+    } else if (arg == "--heights-view") {
+      auto v = value();
+      auto m = v ? parse_number<float>(*v) : std::nullopt;
+      if (!m || !std::isfinite(*m) || *m <= 0.0f || *m > 10.0f)
+        return fail(arg, "needs metres at full colour, in (0, 10]");
+      options.heights_view_m = *m;
     } else if (arg.starts_with("-")) {
       return fail(arg, "unknown option (see --help)");
     } else if (options.level_path.empty()) {

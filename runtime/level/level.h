@@ -154,6 +154,21 @@ struct WaterEffects {
   bool operator==(const WaterEffects&) const = default;
 };
 
+// Each effect's name in the level format and on command lines, in the order of the viewer's
+// keys 1-7.
+struct WaterEffectFlag {
+  const char* name;
+  bool WaterEffects::*flag;
+};
+inline constexpr std::array<WaterEffectFlag, 7> kWaterEffectFlags = {
+    {{"reflection", &WaterEffects::reflection},
+     {"refraction", &WaterEffects::refraction},
+     {"fresnel", &WaterEffects::fresnel},
+     {"fog", &WaterEffects::fog},
+     {"specular", &WaterEffects::specular},
+     {"detail_normals", &WaterEffects::detail_normals},
+     {"displacement", &WaterEffects::displacement}}};
+
 struct RenderSettings {
   WaterEffects effects;
   double fresnel_exponent = 5.0;  // Schlick's power; 5 is the physical fit

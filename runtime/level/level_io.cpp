@@ -235,13 +235,8 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
   RenderSettings s;
   if (r.has("effects")) {
     ObjectReader e(r.required("effects"), r.place("effects"), file);
-    e.boolean("reflection", s.effects.reflection);
-    e.boolean("refraction", s.effects.refraction);
-    e.boolean("fresnel", s.effects.fresnel);
-    e.boolean("fog", s.effects.fog);
-    e.boolean("specular", s.effects.specular);
-    e.boolean("detail_normals", s.effects.detail_normals);
-    e.boolean("displacement", s.effects.displacement);
+    for (const WaterEffectFlag& effect : kWaterEffectFlags)
+      e.boolean(effect.name, s.effects.*effect.flag);
     e.finish();
   }
   r.number("fresnel_exponent", s.fresnel_exponent);
@@ -683,15 +678,10 @@ std::string level_to_json_text(const Level& level) {
   // Written only when it differs from the defaults, so levels that never touch it stay as
   // they were.
   if (level.render != RenderSettings{}) {
-    const WaterEffects& e = level.render.effects;
-    root["render"] = {{"effects",
-                       {{"reflection", e.reflection},
-                        {"refraction", e.refraction},
-                        {"fresnel", e.fresnel},
-                        {"fog", e.fog},
-                        {"specular", e.specular},
-                        {"detail_normals", e.detail_normals},
-                        {"displacement", e.displacement}}},
+    ordered_json effects = ordered_json::object();
+    for (const WaterEffectFlag& effect : kWaterEffectFlags)
+      effects[effect.name] = level.render.effects.*effect.flag;
+    root["render"] = {{"effects", effects},
                       {"fresnel_exponent", level.render.fresnel_exponent},
                       {"distortion", level.render.distortion}};
   }

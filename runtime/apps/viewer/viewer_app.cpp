@@ -43,20 +43,6 @@ constexpr float kDropAmplitudeM = 0.8f;
 // A left press and release that moved at most this far is a click, not a drag.
 constexpr double kClickSlopPx = 3.0;
 
-// The water effects in the order of the keys that toggle them (1-7).
-struct EffectKey {
-  const char* name;
-  bool WaterEffects::*flag;
-};
-constexpr std::array<EffectKey, 7> kEffectKeys = {
-    {{"reflection", &WaterEffects::reflection},
-     {"refraction", &WaterEffects::refraction},
-     {"fresnel", &WaterEffects::fresnel},
-     {"fog", &WaterEffects::fog},
-     {"specular", &WaterEffects::specular},
-     {"detail normals", &WaterEffects::detail_normals},
-     {"displacement", &WaterEffects::displacement}}};
-
 // The overlay's memory of recent frames, for its plots and capture flashes.
 struct OverlayHistory {
   static constexpr int kFrames = 240;
@@ -317,8 +303,9 @@ void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps,
   }
   ImGui::TextDisabled("Tab orbit/fly  C camera paths  R reset  F1 HUD  O reflections overlay");
   std::string effects;
-  for (size_t k = 0; k < kEffectKeys.size(); ++k) {
-    effects += std::to_string(k + 1) + (settings.effects.*kEffectKeys[k].flag ? "+" : "-") + " ";
+  for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
+    effects +=
+        std::to_string(k + 1) + (settings.effects.*kWaterEffectFlags[k].flag ? "+" : "-") + " ";
   }
   ImGui::TextDisabled("effects %s  H heights  F12 screenshot  Esc quit", effects.c_str());
   ImGui::End();
@@ -429,13 +416,13 @@ int Viewer::run_window() {
       std::printf("heights view %s\n", scene->heights_view() > 0.0f ? "on" : "off");
       std::fflush(stdout);
     }
-    for (size_t k = 0; k < kEffectKeys.size(); ++k) {
+    for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
       if (!pressed(GLFW_KEY_1 + static_cast<int>(k))) continue;
       RenderSettings settings = scene->render_settings();
-      bool& flag = settings.effects.*kEffectKeys[k].flag;
+      bool& flag = settings.effects.*kWaterEffectFlags[k].flag;
       flag = !flag;
       scene->set_render_settings(settings);
-      std::printf("%s %s\n", kEffectKeys[k].name, flag ? "on" : "off");
+      std::printf("%s %s\n", kWaterEffectFlags[k].name, flag ? "on" : "off");
       std::fflush(stdout);
     }
     if (pressed(GLFW_KEY_R)) {

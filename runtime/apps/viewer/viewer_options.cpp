@@ -49,22 +49,10 @@ std::optional<WaterEffects> parse_effects(const std::string& list) {
   while (start <= list.size()) {
     const size_t comma = std::min(list.find(',', start), list.size());
     const std::string name = list.substr(start, comma - start);
-    if (name == "reflection")
-      effects.reflection = true;
-    else if (name == "refraction")
-      effects.refraction = true;
-    else if (name == "fresnel")
-      effects.fresnel = true;
-    else if (name == "fog")
-      effects.fog = true;
-    else if (name == "specular")
-      effects.specular = true;
-    else if (name == "detail_normals")
-      effects.detail_normals = true;
-    else if (name == "displacement")
-      effects.displacement = true;
-    else
-      return std::nullopt;
+    const auto named = std::find_if(kWaterEffectFlags.begin(), kWaterEffectFlags.end(),
+                                    [&](const WaterEffectFlag& e) { return name == e.name; });
+    if (named == kWaterEffectFlags.end()) return std::nullopt;
+    effects.*named->flag = true;
     start = comma + 1;
   }
   return effects;

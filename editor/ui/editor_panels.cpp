@@ -342,8 +342,34 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
     if (changed) editor.set_schedule(schedule, coalesce);
     draw_priority_plot();
   }
+  draw_water_rendering_settings();
   ImGui::PopItemWidth();
   ImGui::End();
+}
+
+// The level's water shader switches (level.render): what the game shows, and what the viewer
+// starts with.
+void EditorSession::draw_water_rendering_settings() {
+  if (!document_ || !ImGui::CollapsingHeader("Water rendering")) return;
+  LevelEditor& editor = document_->editor();
+  RenderSettings render = editor.level().render;
+  bool changed = false, coalesce = false;
+  for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
+    std::string label = kWaterEffectFlags[k].name;
+    std::replace(label.begin(), label.end(), '_', ' ');
+    if (k % 2 == 1) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
+    if (ImGui::Checkbox(label.c_str(), &(render.effects.*kWaterEffectFlags[k].flag)))
+      changed = true;
+  }
+  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f, 0.5, 16.0, "%.2f")) {
+    changed = true;
+    coalesce = coalesce_with_previous_change();
+  }
+  if (drag_double("Distortion", render.distortion, 0.001f, 0.0, 0.25, "%.3f")) {
+    changed = true;
+    coalesce = coalesce_with_previous_change();
+  }
+  if (changed) editor.set_render(render, coalesce);
 }
 
 void EditorSession::update_scheduler(double now_s) {

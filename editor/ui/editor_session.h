@@ -107,6 +107,7 @@ class EditorSession {
   void draw_surface_properties(const WaterSurface& surface);
   void draw_simulation_and_schedule_panel(const PixelRect& rect);
   void draw_priority_plot();
+  void draw_water_rendering_settings();
   void draw_props_panel();
   void scan_assets();
   void draw_status_bar(const PixelRect& rect);

@@ -721,29 +721,25 @@ bool EditorSession::save() {
     modal_requests_.push_back("Save level as");
     return false;
   }
-  if (Status saved = document_->save(); !saved) {
+  return finish_save(document_->save());
+}
+
+bool EditorSession::save_as(const std::filesystem::path& folder) {
+  if (!document_) return false;
+  return finish_save(document_->save_as(folder));
+}
+
+bool EditorSession::finish_save(const Status& saved) {
+  if (!saved) {
     pending_ = Pending::kNone;  // a failed save never goes on to quit or open
     show_error("save failed, nothing on disk changed: " + saved.error().message());
     return false;
   }
   recent_.add(document_->folder());
-  if (Status saved = recent_.save(); !saved) set_status("recent files: " + saved.error().message());
-  set_status("saved " + document_->folder().string());
-  std::printf("saved %s\n", document_->folder().c_str());
-  std::fflush(stdout);
-  return true;
-}
-
-bool EditorSession::save_as(const std::filesystem::path& folder) {
-  if (!document_) return false;
-  if (Status saved = document_->save_as(folder); !saved) {
-    pending_ = Pending::kNone;
-    show_error("save failed, nothing on disk changed: " + saved.error().message());
-    return false;
-  }
-  recent_.add(document_->folder());
-  if (Status saved = recent_.save(); !saved) set_status("recent files: " + saved.error().message());
-  set_status("saved " + document_->folder().string());
+  const Status recorded = recent_.save();
+  // The save itself worked; a recent-files list that cannot be written only gets a mention.
+  set_status("saved " + document_->folder().string() +
+             (recorded ? "" : " (recent files: " + recorded.error().message() + ")"));
   std::printf("saved %s\n", document_->folder().c_str());
   std::fflush(stdout);
   return true;

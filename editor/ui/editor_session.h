@@ -93,6 +93,8 @@ class EditorSession {
   void continue_pending();
   bool save();  // true on success; shows the error otherwise
   bool save_as(const std::filesystem::path& folder);
+  // After a save or save-as: the error, or the recent files and the status line.
+  bool finish_save(const Status& saved);
   void play();
   void undo();
   void redo();

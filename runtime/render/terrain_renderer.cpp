@@ -1,6 +1,9 @@
 #include "render/terrain_renderer.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
 
 namespace tarn::render {
 
@@ -33,12 +36,30 @@ TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side) {
     }
   }
   mesh.indices.reserve(static_cast<size_t>(mesh.columns - 1) * (mesh.rows - 1) * 6);
-  for (int r = 0; r + 1 < mesh.rows; ++r) {
-    for (int c = 0; c + 1 < mesh.columns; ++c) {
-      const auto v = static_cast<uint32_t>(r * mesh.columns + c);
-      const auto below = v + static_cast<uint32_t>(mesh.columns);
-      // Counter-clockwise seen from above (+Y).
-      mesh.indices.insert(mesh.indices.end(), {v, below, v + 1, v + 1, below, below + 1});
+  for (int r0 = 0; r0 + 1 < mesh.rows; r0 += kTerrainChunkQuads) {
+    for (int c0 = 0; c0 + 1 < mesh.columns; c0 += kTerrainChunkQuads) {
+      TerrainChunk chunk;
+      chunk.first_index = static_cast<uint32_t>(mesh.indices.size());
+      chunk.bounds = {glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+      const int r1 = std::min(r0 + kTerrainChunkQuads, mesh.rows - 1);
+      const int c1 = std::min(c0 + kTerrainChunkQuads, mesh.columns - 1);
+      for (int r = r0; r < r1; ++r) {
+        for (int c = c0; c < c1; ++c) {
+          const auto v = static_cast<uint32_t>(r * mesh.columns + c);
+          const auto below = v + static_cast<uint32_t>(mesh.columns);
+          // Counter-clockwise seen from above (+Y).
+          mesh.indices.insert(mesh.indices.end(), {v, below, v + 1, v + 1, below, below + 1});
+        }
+      }
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          const float* p = &mesh.vertices[static_cast<size_t>(r * mesh.columns + c) * 6];
+          chunk.bounds.min_m = glm::min(chunk.bounds.min_m, glm::vec3(p[0], p[1], p[2]));
+          chunk.bounds.max_m = glm::max(chunk.bounds.max_m, glm::vec3(p[0], p[1], p[2]));
+        }
+      }
+      chunk.index_count = static_cast<uint32_t>(mesh.indices.size()) - chunk.first_index;
+      mesh.chunks.push_back(chunk);
     }
   }
   return mesh;
@@ -64,7 +85,7 @@ Result<TerrainRenderer> TerrainRenderer::create(const Terrain& terrain) {
   glNamedBufferStorage(renderer.indices_.get(),
                        static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(uint32_t)),
                        mesh.indices.data(), 0);
-  renderer.index_count_ = static_cast<GLsizei>(mesh.indices.size());
+  renderer.chunks_ = mesh.chunks;
 
   renderer.vao_ = gl::make_vertex_array();
   const GLuint vao = renderer.vao_.get();
@@ -85,7 +106,25 @@ void TerrainRenderer::draw(const RenderView& view, const SceneLighting& lighting
   program_.set("u_height_range_m", height_range_m_);
   set_lighting_uniforms(program_, view.eye_m, lighting);
   glBindVertexArray(vao_.get());
-  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+  const std::array<glm::vec4, 6> planes = reflect::frustum_planes(view.view_projection);
+  // Runs of visible chunks that follow each other in the index buffer go as one draw.
+  std::vector<GLsizei> counts;
+  std::vector<const void*> offsets;
+  uint32_t run_end = UINT32_MAX;
+  for (const TerrainChunk& chunk : chunks_) {
+    if (!reflect::box_intersects_frustum(planes, chunk.bounds)) continue;
+    if (chunk.first_index == run_end) {
+      counts.back() += static_cast<GLsizei>(chunk.index_count);
+    } else {
+      counts.push_back(static_cast<GLsizei>(chunk.index_count));
+      offsets.push_back(reinterpret_cast<const void*>(static_cast<uintptr_t>(chunk.first_index) *
+                                                      sizeof(uint32_t)));
+    }
+    run_end = chunk.first_index + chunk.index_count;
+  }
+  if (counts.empty()) return;
+  glMultiDrawElements(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                      static_cast<GLsizei>(counts.size()));
 }
 
 }  // namespace tarn::render

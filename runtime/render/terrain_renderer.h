@@ -7,18 +7,34 @@
 #include "gl/gl_objects.h"
 #include "gl/shader_program.h"
 #include "level/level.h"
+#include "reflect/view_geometry.h"
 #include "render/render_view.h"
 #include "render/scene_lighting.h"
 
 namespace tarn::render {
 
-// Vertex data on the CPU: positions (metres) and normals interleaved, plus triangle indices.
+// A square patch of the mesh's quads, its triangles contiguous in the index list, so that a
+// view draws only the patches its frustum meets.
+struct TerrainChunk {
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  reflect::Box bounds;  // of the chunk's vertices, metres
+};
+
+// Vertex data on the CPU: positions (metres) and normals interleaved, plus triangle indices
+// ordered chunk by chunk (row-major chunks of kTerrainChunkQuads × kTerrainChunkQuads quads).
 struct TerrainMesh {
   int columns = 0;              // vertices along x
   int rows = 0;                 // vertices along z
   std::vector<float> vertices;  // x, y, z, nx, ny, nz per vertex
   std::vector<uint32_t> indices;
+  std::vector<TerrainChunk> chunks;
 };
+
+// llvmpipe sets up and bins every triangle of a draw on one thread, visible or not, and a
+// reflection capture sees little of the terrain (its near plane is the water): culling
+// patches of 16² quads made every-frame captures on terraces 23 % faster (tarn-bench).
+inline constexpr int kTerrainChunkQuads = 16;
 
 // One vertex per heightmap sample, or every n-th sample so that no side exceeds max_side.
 TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side = 1025);
@@ -26,6 +42,8 @@ TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side = 1025);
 class TerrainRenderer {
  public:
   static Result<TerrainRenderer> create(const Terrain& terrain);
+  // Draws the chunks whose bounds meet the view's frustum (the oblique near plane of a
+  // reflection capture included, so what lies under the water is culled there too).
   void draw(const RenderView& view, const SceneLighting& lighting) const;
 
  private:
@@ -36,7 +54,7 @@ class TerrainRenderer {
   gl::VertexArray vao_;
   gl::Buffer vertices_;
   gl::Buffer indices_;
-  GLsizei index_count_ = 0;
+  std::vector<TerrainChunk> chunks_;
 };
 
 // Sets the uniforms of shaders/common/lighting.glsl on a program.

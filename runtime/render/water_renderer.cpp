@@ -1,6 +1,7 @@
 #include "render/water_renderer.h"
 
 #include <algorithm>
+#include <array>
 
 #include "level/water_bounds.h"
 #include "render/detail_normal_map.h"
@@ -9,6 +10,10 @@
 namespace tarn::render {
 
 namespace {
+// How far simulated water may stand above or below its level, for culling a surface's grid
+// against the view: the editor's largest ripple is 3 m.
+constexpr float kMaxWaveHeightM = 5.0f;
+
 // Texture units of the water pass.
 enum Unit : GLuint {
   kMaskUnit = 0,
@@ -90,7 +95,8 @@ void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
   program.set("u_outer_m", grid.outer_m);
 }
 
-void WaterRenderer::draw_grids(const gl::ShaderProgram& program, WaterSimulation& water,
+void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderView& view,
+                               WaterSimulation& water,
                                std::span<const SurfaceReflection> reflections) const {
   program.set("u_terrain_size_m", terrain_size_m_);
   program.set("u_mask", static_cast<int>(kMaskUnit));
@@ -98,9 +104,14 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, WaterSimulation
   program.set("u_displacement", settings_.effects.displacement ? 1 : 0);
   glBindTextureUnit(kMaskUnit, mask_.get());
   glBindVertexArray(vao_.get());
+  const std::array<glm::vec4, 6> planes = reflect::frustum_planes(view.view_projection);
   for (size_t k = 0; k < grids_.size(); ++k) {
     const WaterSimulation::Surface& s = water.surfaces()[k];
     const Grid& grid = grids_[k];
+    // Surfaces out of view are skipped (their heights upload when they come into view).
+    const reflect::Box bounds{{grid.outer_m.x, s.level_m - kMaxWaveHeightM, grid.outer_m.y},
+                              {grid.outer_m.z, s.level_m + kMaxWaveHeightM, grid.outer_m.w}};
+    if (!reflect::box_intersects_frustum(planes, bounds)) continue;
     glBindTextureUnit(kHeightsUnit, water.height_texture(k));
     set_grid_uniforms(program, s, grid);
     if (k < reflections.size()) {
@@ -125,7 +136,7 @@ void WaterRenderer::draw_cutoff(const RenderView& view, WaterSimulation& water) 
   cutoff_.use();
   cutoff_.set("u_view_proj", view.view_projection);
   glDepthMask(GL_FALSE);
-  draw_grids(cutoff_, water, {});
+  draw_grids(cutoff_, view, water, {});
   glDepthMask(GL_TRUE);
 }
 
@@ -163,7 +174,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   glBindTextureUnit(kDetailUnit, detail_slopes_.get());
   // Depth writes on: the scene's depth was copied already, and where surfaces overlap on
   // screen the nearer one must win.
-  draw_grids(p, water, reflections);
+  draw_grids(p, view, water, reflections);
   for (GLuint unit = kSceneColorUnit; unit <= kReflectionBUnit; ++unit)
     glBindTextureUnit(unit, 0);
 }

@@ -66,7 +66,7 @@ class WaterRenderer {
       : shade_(std::move(shade)), cutoff_(std::move(cutoff)) {}
   void set_grid_uniforms(const gl::ShaderProgram& program, const WaterSimulation::Surface& s,
                          const Grid& grid) const;
-  void draw_grids(const gl::ShaderProgram& program, WaterSimulation& water,
+  void draw_grids(const gl::ShaderProgram& program, const RenderView& view, WaterSimulation& water,
                   std::span<const SurfaceReflection> reflections) const;
 
   gl::ShaderProgram shade_;

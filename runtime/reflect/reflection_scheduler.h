@@ -104,6 +104,23 @@ struct ScheduleOptions {
 // keeps its default.
 ScheduleOptions options_from(const ScheduleSettings& settings);
 
+// What a command line may change of a level's schedule (tarn-schedule and tarn-viewer take the
+// same four options); unset fields keep the level's.
+struct ScheduleOverrides {
+  std::optional<SchedulePolicy> policy;
+  std::optional<int> captures_per_frame;
+  std::optional<double> budget_ms;
+  bool no_interp = false;
+
+  ScheduleOptions applied_to(ScheduleOptions options) const {
+    if (policy) options.policy = *policy;
+    if (captures_per_frame) options.budget.captures_per_frame = *captures_per_frame;
+    if (budget_ms) options.budget.budget_ms = *budget_ms;
+    if (no_interp) options.interpolate = false;
+    return options;
+  }
+};
+
 // Scales that bring the grade terms to [0, 1], and the other constants of the model.
 struct SchedulerTuning {
   float coplanar_angle_deg = 1.0f;

@@ -686,5 +686,32 @@ TEST(ReflectGeometry, ScreenFractionOfBoxesInFrontBesideAndBehind) {
   EXPECT_LT(small, 0.01f);
 }
 
+TEST(ScheduleOverrides, ChangeOnlyWhatWasGiven) {
+  ScheduleOptions level;
+  level.policy = SchedulePolicy::kGraded;
+  level.budget.captures_per_frame = 4;
+  level.budget.budget_ms = 3.0;
+  level.interpolate = true;
+  EXPECT_EQ(ScheduleOverrides{}.applied_to(level), level);
+
+  ScheduleOverrides some;
+  some.captures_per_frame = 2;
+  some.no_interp = true;
+  const ScheduleOptions changed = some.applied_to(level);
+  EXPECT_EQ(changed.budget.captures_per_frame, 2);
+  EXPECT_FALSE(changed.interpolate);
+  EXPECT_EQ(changed.policy, SchedulePolicy::kGraded);
+  EXPECT_EQ(changed.budget.budget_ms, 3.0);
+
+  ScheduleOverrides rest;
+  rest.policy = SchedulePolicy::kNearest;
+  rest.budget_ms = 0.0;
+  const ScheduleOptions other = rest.applied_to(level);
+  EXPECT_EQ(other.policy, SchedulePolicy::kNearest);
+  EXPECT_EQ(other.budget.budget_ms, 0.0);
+  EXPECT_EQ(other.budget.captures_per_frame, 4);
+  EXPECT_TRUE(other.interpolate);
+}
+
 }  // namespace
 }  // namespace tarn::reflect

@@ -20,10 +20,10 @@ TEST(ScheduleOptions, EveryOption) {
   EXPECT_EQ(o->camera, "walk");
   EXPECT_EQ(o->frames, 600);
   EXPECT_DOUBLE_EQ(o->dt_s, 0.02);
-  EXPECT_EQ(o->captures_per_frame, 3);
-  EXPECT_DOUBLE_EQ(*o->budget_ms, 4.5);
-  EXPECT_EQ(o->policy, SchedulePolicy::kRoundRobin);
-  EXPECT_TRUE(o->no_interp);
+  EXPECT_EQ(o->schedule.captures_per_frame, 3);
+  EXPECT_DOUBLE_EQ(*o->schedule.budget_ms, 4.5);
+  EXPECT_EQ(o->schedule.policy, SchedulePolicy::kRoundRobin);
+  EXPECT_TRUE(o->schedule.no_interp);
   EXPECT_EQ(o->width, 640);
   EXPECT_EQ(o->height, 360);
   EXPECT_EQ(o->trace_file, "t.jsonl");
@@ -32,10 +32,10 @@ TEST(ScheduleOptions, EveryOption) {
 TEST(ScheduleOptions, LevelSettingsApplyUnlessOverridden) {
   auto o = parse({"lvl", "--camera", "c", "--frames", "1", "--trace", "t.jsonl"});
   ASSERT_TRUE(o.ok());
-  EXPECT_FALSE(o->captures_per_frame.has_value());
-  EXPECT_FALSE(o->budget_ms.has_value());
-  EXPECT_FALSE(o->policy.has_value());
-  EXPECT_FALSE(o->no_interp);
+  EXPECT_FALSE(o->schedule.captures_per_frame.has_value());
+  EXPECT_FALSE(o->schedule.budget_ms.has_value());
+  EXPECT_FALSE(o->schedule.policy.has_value());
+  EXPECT_FALSE(o->schedule.no_interp);
   EXPECT_DOUBLE_EQ(o->dt_s, 1.0 / 60.0);
 }
 

@@ -90,10 +90,10 @@ TEST(ViewerOptions, ScheduleOverridesTraceAndEffects) {
       parse({"lvl", "--policy", "round-robin", "--captures", "3", "--budget-ms", "2.5",
              "--no-interp", "--trace", "out.jsonl", "--effects", "reflection,fog", "--overlay"});
   ASSERT_TRUE(options.ok()) << options.error().message();
-  EXPECT_EQ(options->policy, SchedulePolicy::kRoundRobin);
-  EXPECT_EQ(options->captures_per_frame, 3);
-  EXPECT_EQ(options->budget_ms, 2.5);
-  EXPECT_TRUE(options->no_interp);
+  EXPECT_EQ(options->schedule.policy, SchedulePolicy::kRoundRobin);
+  EXPECT_EQ(options->schedule.captures_per_frame, 3);
+  EXPECT_EQ(options->schedule.budget_ms, 2.5);
+  EXPECT_TRUE(options->schedule.no_interp);
   EXPECT_EQ(options->trace_jsonl, "out.jsonl");
   ASSERT_TRUE(options->effects);
   EXPECT_TRUE(options->effects->reflection);
@@ -103,7 +103,7 @@ TEST(ViewerOptions, ScheduleOverridesTraceAndEffects) {
   EXPECT_TRUE(options->overlay);
   auto plain = parse({"lvl"});
   ASSERT_TRUE(plain.ok());
-  EXPECT_FALSE(plain->policy);
+  EXPECT_FALSE(plain->schedule.policy);
   EXPECT_FALSE(plain->effects);
 }
 

@@ -45,16 +45,17 @@ Result<ScheduleToolOptions> parse_schedule_options(const std::vector<std::string
     } else if (arg == "--captures") {
       auto v = has_value ? parse_number<int>(value()) : std::nullopt;
       if (!v || *v < 0 || *v > 64) return fail(arg, "needs a capture count in [0, 64]");
-      o.captures_per_frame = *v;
+      o.schedule.captures_per_frame = *v;
     } else if (arg == "--budget-ms") {
       auto v = has_value ? parse_number<double>(value()) : std::nullopt;
       if (!v || *v < 0.0) return fail(arg, "needs milliseconds of at least 0");
-      o.budget_ms = *v;
+      o.schedule.budget_ms = *v;
     } else if (arg == "--policy") {
-      o.policy = schedule_policy_named(value());
-      if (!o.policy) return fail(arg, "must be graded, every-frame, round-robin or nearest");
+      o.schedule.policy = schedule_policy_named(value());
+      if (!o.schedule.policy)
+        return fail(arg, "must be graded, every-frame, round-robin or nearest");
     } else if (arg == "--no-interp") {
-      o.no_interp = true;
+      o.schedule.no_interp = true;
     } else if (arg == "--size") {
       auto size = parse_pixel_size(value());
       if (!size) return fail(arg, "expected WxH like 1280x720, each side in [16, 8192]");

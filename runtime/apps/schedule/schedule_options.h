@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "level/level.h"
+#include "reflect/reflection_scheduler.h"
 
 namespace tarn::schedule {
 
@@ -17,12 +18,8 @@ struct ScheduleToolOptions {
   std::string camera;
   int frames = 0;
   double dt_s = 1.0 / 60.0;
-  // Overrides of the level's schedule settings.
-  std::optional<int> captures_per_frame;
-  std::optional<double> budget_ms;
-  std::optional<SchedulePolicy> policy;
-  bool no_interp = false;
-  int width = 1280, height = 720;  // the view the trace is planned for (aspect, capture size)
+  reflect::ScheduleOverrides schedule;  // of the level's schedule settings
+  int width = 1280, height = 720;       // the view the trace is planned for (aspect, capture size)
   std::string trace_file;
   bool help = false;
 };

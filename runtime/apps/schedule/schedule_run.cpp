@@ -35,11 +35,8 @@ int run_schedule(const ScheduleToolOptions& o) {
                             (names.empty() ? std::string("none") : names) + ")"});
   }
 
-  reflect::ScheduleOptions options = reflect::options_from(level.schedule);
-  if (o.captures_per_frame) options.budget.captures_per_frame = *o.captures_per_frame;
-  if (o.budget_ms) options.budget.budget_ms = *o.budget_ms;
-  if (o.policy) options.policy = *o.policy;
-  if (o.no_interp) options.interpolate = false;
+  const reflect::ScheduleOptions options =
+      o.schedule.applied_to(reflect::options_from(level.schedule));
 
   const std::vector<reflect::ReflectiveSurface> surfaces = reflect::reflective_surfaces(level);
   // A group's capture is as large as the largest reflection.scale among the level's surfaces

@@ -123,13 +123,7 @@ class Viewer {
   // The command line's overrides of the level's schedule, effects and exposure.
   void configure(render::SceneRenderer& scene) const {
     scene.set_exposure(options_.exposure);
-    reflect::ScheduleOptions schedule = scene.schedule();
-    if (options_.policy) schedule.policy = *options_.policy;
-    if (options_.captures_per_frame)
-      schedule.budget.captures_per_frame = *options_.captures_per_frame;
-    if (options_.budget_ms) schedule.budget.budget_ms = *options_.budget_ms;
-    if (options_.no_interp) schedule.interpolate = false;
-    scene.set_schedule(schedule);
+    scene.set_schedule(options_.schedule.applied_to(scene.schedule()));
     RenderSettings settings = scene.render_settings();
     if (options_.effects) settings.effects = *options_.effects;
     scene.set_render_settings(settings);

@@ -135,21 +135,22 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       options.check_asset_path = *v;
     } else if (arg == "--policy") {
       auto v = value();
-      options.policy = v ? schedule_policy_named(*v) : std::nullopt;
-      if (!options.policy) return fail(arg, "must be graded, every-frame, round-robin or nearest");
+      options.schedule.policy = v ? schedule_policy_named(*v) : std::nullopt;
+      if (!options.schedule.policy)
+        return fail(arg, "must be graded, every-frame, round-robin or nearest");
     } else if (arg == "--captures") {
       auto v = value();
       auto n = v ? parse_number<int>(*v) : std::nullopt;
       if (!n || *n < 0 || *n > 64) return fail(arg, "needs a capture count in [0, 64]");
-      options.captures_per_frame = *n;
+      options.schedule.captures_per_frame = *n;
     } else if (arg == "--budget-ms") {
       auto v = value();
       auto ms = v ? parse_number<double>(*v) : std::nullopt;
       if (!ms || !std::isfinite(*ms) || *ms < 0.0)
         return fail(arg, "needs milliseconds of at least 0");
-      options.budget_ms = *ms;
+      options.schedule.budget_ms = *ms;
     } else if (arg == "--no-interp") {
-      options.no_interp = true;
+      options.schedule.no_interp = true;
     } else if (arg == "--trace") {
       auto v = value();
       if (!v || v->empty()) return fail(arg, "needs a FILE.jsonl path");

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "level/level.h"
+#include "reflect/reflection_scheduler.h"
 
 namespace tarn::viewer {
 
@@ -35,11 +36,7 @@ struct ViewerOptions {
   float exposure = 1.0f;         // multiplies the HDR scene before tone mapping
   // --check-asset FILE: load one glTF/GLB, print its summary and exit (no LEVEL needed).
   std::optional<std::string> check_asset_path;
-  // Overrides of the level's reflection schedule (as tarn-schedule takes them).
-  std::optional<SchedulePolicy> policy;
-  std::optional<int> captures_per_frame;
-  std::optional<double> budget_ms;
-  bool no_interp = false;
+  reflect::ScheduleOverrides schedule;     // of the level's, as tarn-schedule takes them
   std::optional<std::string> trace_jsonl;  // --trace: one JSON line per rendered frame
   // --effects: which water effects are on, replacing the level's; absent = the level's.
   std::optional<WaterEffects> effects;

@@ -18,10 +18,8 @@ cleanup() {
   rm -rf "$scratch"
 }
 trap cleanup EXIT
-Xvfb -displayfd 3 -screen 0 1280x720x24 -nolisten tcp 3>"$scratch/display" >/dev/null 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do [[ -s "$scratch/display" ]] && break; sleep 0.05; done
-export DISPLAY=:$(head -n 1 "$scratch/display")
+source scripts/lib/private_xvfb.sh  # the working folder is the repository root
+start_private_xvfb "$scratch" 1280x720x24
 export XDG_CONFIG_HOME=$scratch/config XDG_STATE_HOME=$scratch/state
 
 for level in "${levels[@]}"; do

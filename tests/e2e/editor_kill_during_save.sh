@@ -20,11 +20,8 @@ fail() {
   exit 1
 }
 
-Xvfb -displayfd 3 -screen 0 1024x768x24 -nolisten tcp 3>"$scratch/display" >/dev/null 2>&1 &
-xvfb_pid=$!
-for _ in $(seq 100); do [[ -s "$scratch/display" ]] && break; sleep 0.05; done
-kill -0 "$xvfb_pid" 2>/dev/null && [[ -s "$scratch/display" ]] || { echo "Xvfb did not start" >&2; exit 1; }
-export DISPLAY=:$(head -n 1 "$scratch/display")
+source "$src/scripts/lib/private_xvfb.sh"
+start_private_xvfb "$scratch" 1024x768x24
 export XDG_CONFIG_HOME=$scratch/config XDG_STATE_HOME=$scratch/state
 
 level=$scratch/level

@@ -114,6 +114,7 @@ void EditorSession::draw_menu_bar() {
     if (ImGui::MenuItem("Reset view", "R", false, has_document))
       camera_.frame(document_->level().terrain, viewport_.width / viewport_.height);
     ImGui::MenuItem("Mask tint", "M", &show_mask_);
+    if (ImGui::MenuItem("Heights view", "H", &show_heights_)) scene_needs_render_ = true;
     ImGui::Separator();
     ImGui::MenuItem("Help", "F1", &help_open_);
     ImGui::EndMenu();

@@ -16,6 +16,7 @@ std::span<const Shortcut> editor_shortcuts() {
       {"T", "Top-down view on / off"},
       {"R", "Reset the view to the whole terrain"},
       {"M", "Mask tint on / off"},
+      {"H", "Heights view on / off: the water coloured by its simulated height"},
       {"Space", "Play / pause the water simulation"},
       {"Esc", "Cancel the stroke being painted"},
       {"Ctrl+Z", "Undo"},

@@ -13,7 +13,7 @@ namespace tarn::reflect {
 
 namespace {
 
-constexpr int kIntervalHistory = 4;  // capture intervals averaged to predict the next one
+constexpr int kIntervalHistory = 4;  // recent capture intervals, the shortest predicts the next
 
 // What the scheduler remembers about a group from frame to frame.
 struct GroupState {
@@ -40,11 +40,11 @@ struct GroupState {
     priority = 0.0;
   }
 
-  double mean_interval_s() const {
-    double sum = 0.0;
-    for (int i = 0; i < interval_count; ++i)
-      sum += intervals_s[static_cast<size_t>(i)];
-    return sum / interval_count;
+  double shortest_interval_s() const {
+    double shortest = intervals_s[0];
+    for (int i = 1; i < interval_count; ++i)
+      shortest = std::min(shortest, intervals_s[static_cast<size_t>(i)]);
+    return shortest;
   }
 };
 
@@ -321,7 +321,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     BlendState& blend = blends[gi];
     blend.a = state.a;
     blend.b = state.b;
-    blend.interval_s = state.interval_count > 0 ? state.mean_interval_s() : default_interval_s;
+    blend.interval_s = state.interval_count > 0 ? state.shortest_interval_s() : default_interval_s;
     if (!state.b) {
       blend.w = 0.0;
     } else if (!options.interpolate) {

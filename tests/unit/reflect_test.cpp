@@ -610,6 +610,24 @@ TEST(ReflectBlend, WeightRisesFromZeroToOneBetweenCaptures) {
   EXPECT_EQ(w, 1.0);
 }
 
+TEST(ReflectBlend, TheBlendTimeIsTheShortestRecentInterval) {
+  // One pond, captured when the budget allows: at frames 0, 3 and 4 (intervals 3 dt and dt).
+  FrameLoop run({pond(1, 0.5f, 0.0f, -40.0f)}, options(SchedulePolicy::kGraded, 1));
+  const std::vector<bool> allowed = {true, false, false, true, true, false, false};
+  std::vector<GroupPlan> plans;
+  for (const bool allow : allowed) {
+    run.opts.budget.captures_per_frame = allow ? 1 : 0;
+    plans.push_back(group(run.step(), 1));
+    EXPECT_EQ(plans.back().captured, allow);
+  }
+  // After the dt interval, T = dt: a blend is complete by the time the next capture can come
+  // as soon as the last one did, so showing the new capture starts from what was on screen.
+  EXPECT_DOUBLE_EQ(plans[4].blend.interval_s, kDt);
+  EXPECT_DOUBLE_EQ(plans[4].blend.w, 0.0);
+  EXPECT_DOUBLE_EQ(plans[5].blend.w, 1.0);
+  EXPECT_DOUBLE_EQ(plans[3].blend.interval_s, 3 * kDt);  // only the 3 dt interval known then
+}
+
 TEST(ReflectBlend, FirstCaptureBlendsInFromTheSky) {
   FrameLoop run(five_ponds(), options(SchedulePolicy::kRoundRobin, 1));
   const CapturePlan first = run.step();

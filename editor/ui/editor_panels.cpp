@@ -356,8 +356,7 @@ void EditorSession::draw_water_rendering_settings() {
   RenderSettings render = editor.level().render;
   bool changed = false, coalesce = false;
   for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
-    std::string label = kWaterEffectFlags[k].name;
-    std::replace(label.begin(), label.end(), '_', ' ');
+    const std::string label = kWaterEffectFlags[k].label();
     if (k % 2 == 1) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
     if (ImGui::Checkbox(label.c_str(), &(render.effects.*kWaterEffectFlags[k].flag)))
       changed = true;
@@ -370,7 +369,15 @@ void EditorSession::draw_water_rendering_settings() {
     changed = true;
     coalesce = coalesce_with_previous_change();
   }
-  if (changed) editor.set_render(render, coalesce);
+  if (!changed) return;
+  // The shader's switches need no new scene: applied to the one on screen, the water keeps
+  // its ripples and no rebuild is paid (undo and redo of them still rebuild).
+  const bool scene_in_sync = scene_ && scene_change_count_ == editor.change_count();
+  if (editor.set_render(render, coalesce) && scene_in_sync) {
+    scene_->set_render_settings(editor.level().render);
+    scene_change_count_ = editor.change_count();
+    scene_needs_render_ = true;
+  }
 }
 
 void EditorSession::update_scheduler(double now_s) {

@@ -157,8 +157,15 @@ struct WaterEffects {
 // Each effect's name in the level format and on command lines, in the order of the viewer's
 // keys 1-7.
 struct WaterEffectFlag {
-  const char* name;
+  const char* name;  // "detail_normals"
   bool WaterEffects::*flag;
+  // For people: "detail normals".
+  std::string label() const {
+    std::string text = name;
+    for (char& c : text)
+      if (c == '_') c = ' ';
+    return text;
+  }
 };
 inline constexpr std::array<WaterEffectFlag, 7> kWaterEffectFlags = {
     {{"reflection", &WaterEffects::reflection},

@@ -33,7 +33,8 @@ struct TerrainMesh {
 
 // llvmpipe sets up and bins every triangle of a draw on one thread, visible or not, and a
 // reflection capture sees little of the terrain (its near plane is the water): culling
-// patches of 16² quads made every-frame captures on terraces 23 % faster (tarn-bench).
+// patches of 16² quads took a capture on terraces from about 2.8 to 1.5 ms and the
+// every-frame policy's frame from 72 to 56 ms (tarn-bench reflections).
 inline constexpr int kTerrainChunkQuads = 16;
 
 // One vertex per heightmap sample, or every n-th sample so that no side exceeds max_side.

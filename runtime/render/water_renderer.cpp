@@ -11,8 +11,10 @@ namespace tarn::render {
 
 namespace {
 // How far simulated water may stand above or below its level, for culling a surface's grid
-// against the view: the editor's largest ripple is 3 m.
-constexpr float kMaxWaveHeightM = 5.0f;
+// against the view. Nothing bounds the heights (drops add up), so this is generous: the
+// editor's largest ripple is 3 m and the sample levels' waves stay under 1 m. The box only
+// grows upwards and downwards, which costs the cull little.
+constexpr float kMaxWaveHeightM = 20.0f;
 
 // Texture units of the water pass.
 enum Unit : GLuint {

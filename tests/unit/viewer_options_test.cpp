@@ -124,8 +124,13 @@ TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
 }
 
 TEST(ViewerOptions, HeightsViewTakesMetresAtFullColour) {
-  EXPECT_FALSE(parse({"lvl"})->heights_view_m.has_value());
-  EXPECT_FLOAT_EQ(*parse({"lvl", "--heights-view", "0.02"})->heights_view_m, 0.02f);
+  const auto plain = parse({"lvl"});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_FALSE(plain->heights_view_m.has_value());
+  const auto given = parse({"lvl", "--heights-view", "0.02"});
+  ASSERT_TRUE(given.ok()) << given.error().message();
+  ASSERT_TRUE(given->heights_view_m.has_value());
+  EXPECT_FLOAT_EQ(*given->heights_view_m, 0.02f);
   EXPECT_FALSE(parse({"lvl", "--heights-view"}).ok());
   EXPECT_FALSE(parse({"lvl", "--heights-view", "0"}).ok());
   EXPECT_FALSE(parse({"lvl", "--heights-view", "-1"}).ok());
@@ -138,12 +143,17 @@ TEST(ViewerOptions, SequenceTakesAFolderAndAStride) {
   ASSERT_TRUE(options.ok()) << options.error().message();
   EXPECT_EQ(options->sequence_dir, "frames");
   EXPECT_EQ(options->sequence_every, 5);
-  EXPECT_EQ(parse({"lvl"})->sequence_every, 1);
-  EXPECT_FALSE(parse({"lvl"})->sequence_dir.has_value());
+  const auto plain = parse({"lvl"});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->sequence_every, 1);
+  EXPECT_FALSE(plain->sequence_dir.has_value());
   EXPECT_FALSE(parse({"lvl", "--sequence"}).ok());
   EXPECT_FALSE(parse({"lvl", "--sequence", ""}).ok());
   EXPECT_FALSE(parse({"lvl", "--sequence-every", "0"}).ok());
   EXPECT_FALSE(parse({"lvl", "--sequence-every", "2.5"}).ok());
+  // A stride with nowhere to write is a mistake, not a no-op.
+  expect_refused({"lvl", "--sequence-every", "3"}, "--sequence-every", "needs --sequence");
+  expect_refused({"lvl", "--sequence-every", "1"}, "--sequence-every", "needs --sequence");
 }
 
 }  // namespace

@@ -416,7 +416,7 @@ int Viewer::run_window() {
       bool& flag = settings.effects.*kWaterEffectFlags[k].flag;
       flag = !flag;
       scene->set_render_settings(settings);
-      std::printf("%s %s\n", kWaterEffectFlags[k].name, flag ? "on" : "off");
+      std::printf("%s %s\n", kWaterEffectFlags[k].label().c_str(), flag ? "on" : "off");
       std::fflush(stdout);
     }
     if (pressed(GLFW_KEY_R)) {
@@ -503,7 +503,8 @@ int Viewer::run_window() {
     if (view.overlay) draw_overlay(*scene, history, sim_time_s);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (const auto path = sequence_path(frame)) {
+    // A minimised window can have no pixels: that frame of the sequence is left out.
+    if (const auto path = sequence_path(frame); path && fb_width > 0 && fb_height > 0) {
       // What the window shows, HUD and overlay included, read before the swap.
       const Status saved = render::write_png_rgb8(
           *path, fb_width, fb_height, gl::read_framebuffer_rgb8(0, GL_BACK, fb_width, fb_height));

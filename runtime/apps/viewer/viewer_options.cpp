@@ -17,7 +17,7 @@ std::string viewer_usage() {
   --dt S                fixed time step in seconds (headless default 1/60; window: real time)
   --screenshot FILE.png write the last frame to FILE.png
   --sequence DIR        write frames as DIR/frame-NNNNN.png (in a window: as shown, HUD and
-                        overlay included); with --frames and --dt for a repeatable sequence
+                        overlay included; headless with --frames and --dt: repeatable)
   --sequence-every K    only every K-th frame of the sequence (default 1)
   --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
   --water-sim cpu|gpu   where the wave-model water steps (default cpu: repeatable bit for bit)
@@ -60,6 +60,7 @@ std::optional<WaterEffects> parse_effects(const std::string& list) {
 
 Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args) {
   ViewerOptions options;
+  bool sequence_every_given = false;
   auto fail = [](const std::string& option, const std::string& reason) {
     return Error{"", option, reason};
   };
@@ -91,10 +92,12 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
       auto v = value();
       auto n = v ? parse_number<int>(*v) : std::nullopt;
       if (!n || *n < 1) return fail(arg, "needs a whole number of frames, at least 1");
-      if (arg == "--frames")
+      if (arg == "--frames") {
         options.frames = *n;
-      else
+      } else {
         options.sequence_every = *n;
+        sequence_every_given = true;
+      }
     } else if (arg == "--dt") {
       auto v = value();
       auto dt = v ? parse_number<double>(*v) : std::nullopt;
@@ -179,6 +182,9 @@ Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args)
     } else {
       return fail(arg, "only one LEVEL may be given");
     }
+  }
+  if (sequence_every_given && !options.sequence_dir) {
+    return fail("--sequence-every", "needs --sequence DIR to say where the frames go");
   }
   if (!options.show_help && !options.check_asset_path && options.level_path.empty()) {
     return fail("LEVEL", "missing: give a level folder or its level.json (see --help)");

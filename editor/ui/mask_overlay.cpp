@@ -125,7 +125,7 @@ Result<MaskOverlay> MaskOverlay::create(const Level& level) {
   overlay.screen_vao_ = gl::make_vertex_array();
 
   // The same mesh the terrain renderer draws, so the tint lies exactly on the visible ground.
-  const render::TerrainMesh mesh = render::build_terrain_mesh(level.terrain);
+  const TerrainMesh mesh = build_terrain_mesh(level.terrain);
   overlay.vertices_ = gl::make_buffer();
   glNamedBufferStorage(overlay.vertices_.get(),
                        static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),

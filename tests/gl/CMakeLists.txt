@@ -2,7 +2,6 @@
 add_executable(tarn_gl_tests
   gpu_wave_sim_test.cpp
   pool_level.cpp
-  terrain_mesh_test.cpp
   water_render_test.cpp
   water_simulation_test.cpp)
 target_link_libraries(tarn_gl_tests PRIVATE tarn_render tarn_warnings GTest::gtest_main)

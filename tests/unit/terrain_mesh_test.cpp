@@ -1,6 +1,6 @@
 // The terrain mesh's chunks, which the renderer culls against each view: together they hold
 // every quad once, each chunk's bounds hold its vertices, and a view culls the chunks it
-// cannot see. No GL context needed (the mesh is built on the CPU).
+// cannot see.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,9 +8,9 @@
 
 #include "core/camera.h"
 #include "reflect/view_geometry.h"
-#include "render/terrain_renderer.h"
+#include "level/terrain_mesh.h"
 
-namespace tarn::render {
+namespace tarn {
 namespace {
 
 // 70 × 45 samples (not a multiple of the chunk size), 138 × 88 m, a gentle sine relief.
@@ -46,8 +46,8 @@ TEST(TerrainMesh, ChunksHoldEveryQuadOnceAndBoundTheirVertices) {
     for (uint32_t k = chunk.first_index; k < next; ++k) {
       const float* p = &mesh.vertices[static_cast<size_t>(mesh.indices[k]) * 6];
       for (int axis = 0; axis < 3; ++axis) {
-        EXPECT_GE(p[axis], chunk.bounds.min_m[axis]);
-        EXPECT_LE(p[axis], chunk.bounds.max_m[axis]);
+        EXPECT_GE(p[axis], chunk.min_m[axis]);
+        EXPECT_LE(p[axis], chunk.max_m[axis]);
       }
     }
     // Each quad is two triangles whose first vertex is the quad's corner v.
@@ -68,7 +68,7 @@ TEST(TerrainMesh, AViewCullsTheChunksOutsideItsFrustum) {
     const auto planes = reflect::frustum_planes(camera.view_projection());
     size_t n = 0;
     for (const TerrainChunk& chunk : mesh.chunks)
-      n += reflect::box_intersects_frustum(planes, chunk.bounds) ? 1 : 0;
+      n += reflect::box_intersects_frustum(planes, {chunk.min_m, chunk.max_m}) ? 1 : 0;
     return n;
   };
   // From high above the middle, looking down with a wide lens: all of it.
@@ -83,4 +83,4 @@ TEST(TerrainMesh, AViewCullsTheChunksOutsideItsFrustum) {
 }
 
 }  // namespace
-}  // namespace tarn::render
+}  // namespace tarn

@@ -29,7 +29,7 @@ void main() {
   v_normal = normalize(vec3(height_at(cell - ivec2(1, 0)) - height_at(cell + ivec2(1, 0)),
                             2.0 * u_cell_m,
                             height_at(cell - ivec2(0, 1)) - height_at(cell + ivec2(0, 1))));
-  v_world_pos = vec3(xz.x, u_level_m + height_at(cell), xz.y);
-  v_height_m = texelFetch(u_heights, cell, 0).r;
+  v_height_m = texelFetch(u_heights, cell, 0).r;  // cell is in the grid: no clamp needed
+  v_world_pos = vec3(xz.x, u_level_m + (u_displacement ? v_height_m : 0.0), xz.y);
   gl_Position = u_view_proj * vec4(v_world_pos, 1.0);
 }

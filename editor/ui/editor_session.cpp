@@ -591,7 +591,7 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   const CameraState camera = camera_.camera(aspect);
   if (!same_camera(camera, last_rendered_camera_)) scene_needs_render_ = true;
   if (scene_needs_render_) {
-    scene_->set_heights_view(show_heights_ ? kHeightsViewM : 0.0f);
+    scene_->set_heights_view(show_heights_ ? render::WaterRenderer::kDefaultHeightsViewM : 0.0f);
     scene_->render({camera, sim_time_s_}, *scene_target_);
     if (!same_camera(camera, last_rendered_camera_) || !overlay_has_positions_) {
       overlay_->render_positions(camera, width, height);

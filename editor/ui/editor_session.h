@@ -171,9 +171,7 @@ class EditorSession {
   bool prop_drag_started_ = false;
   double new_surface_offset_m_ = 1.0;
   bool show_mask_ = true;
-  // The water coloured by its simulated height (H), full colour at kHeightsViewM.
-  bool show_heights_ = false;
-  static constexpr float kHeightsViewM = 0.05f;
+  bool show_heights_ = false;  // the water coloured by its simulated height (H)
   float mask_opacity_ = 0.45f;
   bool edit_in_active_item_ = false;
 

@@ -53,6 +53,8 @@ class WaterRenderer {
   // A debug view: each surface coloured by its simulated height instead of shaded, grey at
   // the still level, full red (above) or blue (below) at saturate_m; 0 turns it off.
   void set_heights_view(float saturate_m) { heights_view_m_ = saturate_m; }
+  // The saturation the viewer's and the editor's H key use unless told otherwise.
+  static constexpr float kDefaultHeightsViewM = 0.05f;
   float heights_view() const { return heights_view_m_; }
 
  private:

@@ -405,7 +405,8 @@ int Viewer::run_window() {
     if (pressed(GLFW_KEY_F1)) view.hud = !view.hud;
     if (pressed(GLFW_KEY_O)) view.overlay = !view.overlay;
     if (pressed(GLFW_KEY_H)) {
-      const float shown_m = options_.heights_view_m.value_or(kDefaultHeightsViewM);
+      const float shown_m =
+          options_.heights_view_m.value_or(render::WaterRenderer::kDefaultHeightsViewM);
       scene->set_heights_view(scene->heights_view() > 0.0f ? 0.0f : shown_m);
       std::printf("heights view %s\n", scene->heights_view() > 0.0f ? "on" : "off");
       std::fflush(stdout);

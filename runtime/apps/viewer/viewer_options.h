@@ -42,7 +42,7 @@ struct ViewerOptions {
   std::optional<WaterEffects> effects;
   bool overlay = false;  // start with the reflection overlay shown (key O toggles it)
   // --heights-view M: the water coloured by its simulated height, full colour at M metres
-  // (key H toggles it, at M or kDefaultHeightsViewM).
+  // (key H toggles it, at M or WaterRenderer::kDefaultHeightsViewM).
   std::optional<float> heights_view_m;
   bool show_help = false;
 };
@@ -52,7 +52,6 @@ struct ViewerOptions {
 std::optional<WaterEffects> parse_effects(const std::string& list);
 
 inline constexpr double kDefaultHeadlessDtS = 1.0 / 60.0;
-inline constexpr float kDefaultHeightsViewM = 0.05f;
 
 // Parses argv[1..]; an Error names the option and the reason.
 Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args);

@@ -12,6 +12,7 @@ add_library(tarn_level STATIC
   level/level.cpp
   level/level_images.cpp
   level/level_io.cpp
+  level/terrain_grid.cpp
   level/terrain_mesh.cpp
   level/water_bounds.cpp)
 target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann_json::nlohmann_json
@@ -50,6 +51,16 @@ add_library(tarn_reflect STATIC
   reflect/trace.cpp
   reflect/view_geometry.cpp)
 target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE tarn_warnings nlohmann_json::nlohmann_json)
+
+# The world: a level's live state (water simulation, props in motion, the reflection scheduler
+# per view, picking) and the plain FrameState the renderer draws. Pure, like the libraries above.
+add_library(tarn_world STATIC
+  world/picking.cpp
+  world/prop_assets.cpp
+  world/water_simulation.cpp
+  world/world.cpp)
+target_link_libraries(tarn_world PUBLIC tarn_level tarn_sim tarn_reflect tarn_assets
+  PRIVATE tarn_warnings)
 
 # tarn-viewer's command line, parsed without GL so the unit tests can cover it.
 add_library(tarn_viewer_options STATIC apps/viewer/viewer_options.cpp)

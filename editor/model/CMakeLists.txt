@@ -1,13 +1,12 @@
-# tarn_editor_model: edit operations, brush, undo history, picking, the document with its saves
+# tarn_editor_model: edit operations, brush, undo history, the document with its saves
 # and autosave, recent files. Pure: no GL, no ImGui include path, so it builds under the
 # sanitizers with the unit tests.
 add_library(tarn_editor_model STATIC
   brush.cpp
   document.cpp
   level_editor.cpp
-  picking.cpp
   recent_files.cpp
   undo_history.cpp)
 target_include_directories(tarn_editor_model PUBLIC ${PROJECT_SOURCE_DIR}/editor)
-target_link_libraries(tarn_editor_model PUBLIC tarn_level tarn_sim tarn_reflect tarn_core
+target_link_libraries(tarn_editor_model PUBLIC tarn_level tarn_sim tarn_reflect tarn_world tarn_core
   PRIVATE tarn_warnings nlohmann_json::nlohmann_json)

@@ -11,26 +11,9 @@
 #include <glm/glm.hpp>
 
 #include "level/level.h"
+#include "level/terrain_grid.h"
 
 namespace tarn::editor {
-
-// A rectangle of mask samples, inclusive bounds; empty when max < min.
-struct SampleRect {
-  int min_i = 0, min_j = 0, max_i = -1, max_j = -1;
-  bool empty() const { return max_i < min_i || max_j < min_j; }
-  void add(int i, int j);
-  void add(const SampleRect& other);
-  bool operator==(const SampleRect&) const = default;
-};
-
-// Distance between neighbouring samples along x and z, metres.
-glm::dvec2 sample_spacing_m(const Terrain& terrain);
-// World (x, z) of sample (i, j), metres.
-glm::dvec2 sample_position_m(const Terrain& terrain, int i, int j);
-// Whether (x, z) lies on the terrain extent [0, size_x] x [0, size_z].
-bool on_terrain(const Terrain& terrain, glm::dvec2 point_m);
-// The sample nearest to (x, z), clamped to the grid (a non-finite coordinate gives 0).
-glm::ivec2 nearest_sample(const Terrain& terrain, glm::dvec2 point_m);
 
 // The samples a dab may cover (the brush's bounding box clipped to the grid); empty when the
 // dab lies wholly off the terrain.

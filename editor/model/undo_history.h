@@ -54,7 +54,6 @@ class TileSnapshot {
   MaskDelta take_delta(const WaterMask& now);
   // Writes every copied tile back into `mask`.
   void restore(WaterMask& mask) const;
-  size_t touched_tile_count() const { return touched_.size(); }
 
  private:
   int tiles_x_ = 0;

@@ -25,7 +25,6 @@ if(TARGET tarn_editor_model)
     editor_app.cpp
     editor_panels.cpp
     editor_session.cpp
-    inline_program.cpp
     mask_overlay.cpp
     tarn_editor_main.cpp
     viewer_launcher.cpp

@@ -9,7 +9,6 @@
 #include <cctype>
 #include <cstdio>
 
-#include "reflect/level_surfaces.h"
 #include "ui/editor_session.h"
 #include "ui/shortcuts.h"
 
@@ -121,7 +120,7 @@ void EditorSession::draw_menu_bar() {
   }
   if (ImGui::BeginMenu("Simulation")) {
     if (ImGui::MenuItem(sim_playing_ ? "Pause" : "Play", "Space")) sim_playing_ = !sim_playing_;
-    if (ImGui::MenuItem("Reset water", nullptr, false, has_document)) scene_.reset();
+    if (ImGui::MenuItem("Reset water", nullptr, false, has_document)) reset_water();
     ImGui::EndMenu();
   }
   if (ImGui::SmallButton(sim_playing_ ? "Pause" : "Play water")) sim_playing_ = !sim_playing_;
@@ -291,10 +290,10 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
   ImGui::Begin("Simulation and schedule", nullptr, kPanelFlags);
   if (ImGui::Button(sim_playing_ ? "Pause (Space)" : "Play (Space)")) sim_playing_ = !sim_playing_;
   ImGui::SameLine();
-  if (ImGui::Button("Reset water")) scene_.reset();
+  if (ImGui::Button("Reset water")) reset_water();
   ImGui::SameLine();
   ImGui::Text("t = %.1f s", sim_time_s_);
-  ImGui::TextDisabled("water rebuilt from the level in %.0f ms", scene_build_ms_);
+  ImGui::TextDisabled("last edit taken by the world in %.0f ms", scene_build_ms_);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("after each stroke or edit; the tint shows strokes at once meanwhile");
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
@@ -372,24 +371,18 @@ void EditorSession::draw_water_rendering_settings() {
   if (!changed) return;
   // The shader's switches need no new scene: applied to the one on screen, the water keeps
   // its ripples and no rebuild is paid (undo and redo of them still rebuild).
-  const bool scene_in_sync = scene_ && scene_change_count_ == editor.change_count();
+  const bool scene_in_sync = world_ && scene_change_count_ == editor.change_count();
   if (editor.set_render(render, coalesce) && scene_in_sync) {
-    scene_->set_render_settings(editor.level().render);
+    world_->set_render_settings(editor.level().render);
     scene_change_count_ = editor.change_count();
     scene_needs_render_ = true;
   }
 }
 
-void EditorSession::update_scheduler(double now_s) {
-  if (!document_ || viewport_.height <= 0.0f) return;
-  const LevelEditor& editor = document_->editor();
-  if (editor.change_count() != reflective_change_count_ && !editor.stroke_active()) {
-    reflective_surfaces_ = reflect::reflective_surfaces(editor.level());
-    reflective_change_count_ = editor.change_count();
-  }
-  const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
-  last_plan_ = scheduler_.plan(camera, reflective_surfaces_,
-                               reflect::options_from(editor.level().schedule), now_s);
+void EditorSession::record_drawn_plan() {
+  const reflect::CapturePlan* plan = world_ ? world_->last_plan(kViewportView) : nullptr;
+  if (!plan) return;
+  last_plan_ = *plan;
   std::map<int, std::deque<float>> history;
   for (const reflect::GroupPlan& group : last_plan_.groups) {
     std::deque<float>& samples = history[group.id];
@@ -500,7 +493,7 @@ void EditorSession::draw_props_panel() {
 
 void EditorSession::draw_priority_plot() {
   ImGui::Separator();
-  ImGui::Text("Priorities, last %zu frames (live)", kPriorityHistoryFrames);
+  ImGui::Text("Priorities, last %zu frames drawn", kPriorityHistoryFrames);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const ImVec2 size(ImGui::GetContentRegionAvail().x, 110.0f);
   ImDrawList* draw = ImGui::GetWindowDrawList();

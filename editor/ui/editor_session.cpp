@@ -15,10 +15,18 @@
 #include <numeric>
 
 #include "level/level_io.h"
-#include "model/picking.h"
-#include "reflect/level_surfaces.h"
+#include "world/picking.h"
 
 namespace tarn::editor {
+
+using world::pick_placement;
+using world::pick_terrain;
+using world::pick_water;
+using world::PlacementHit;
+using world::Ray;
+using world::ray_through_pixel;
+using world::TerrainHit;
+using world::WaterHit;
 
 namespace {
 
@@ -169,7 +177,6 @@ int EditorSession::run() {
     autosave(now_s);
     launcher_.reap();
     sync_scene(now_s);
-    update_scheduler(now_s);
     update_title();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -198,8 +205,13 @@ int EditorSession::run() {
                   mean, ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]);
     return std::string(text);
   };
-  std::printf("frames: %s; while painting: %s\n", summary(frame_ms_all_).c_str(),
-              summary(frame_ms_painting_).c_str());
+  std::printf("frames: %s; while painting: %s; %s\n", summary(frame_ms_all_).c_str(),
+              summary(frame_ms_painting_).c_str(),
+              gl::describe_gl_errors(window_->gl_errors()).c_str());
+  if (Status clean = gl::check_no_gl_errors(window_->gl_errors()); !clean) {
+    std::fprintf(stderr, "error: %s\n", clean.error().message().c_str());
+    return 1;
+  }
   return 0;
 }
 
@@ -453,7 +465,7 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
       const std::optional<WaterHit> water = pick_water(editor.level(), ray);
       if (!water) return;
       editor.select_surface(water->surface_id);
-      if (scene_ && scene_->drop(glm::vec2(water->point_m.x, water->point_m.z), ripple_radius_m_,
+      if (world_ && world_->drop(glm::vec2(water->point_m.x, water->point_m.z), ripple_radius_m_,
                                  ripple_amplitude_m_)) {
         scene_needs_render_ = true;
       }
@@ -535,41 +547,59 @@ void EditorSession::sync_scene(double now_s) {
     const SampleRect changed = editor.take_changed_mask_region();
     if (!changed.empty()) overlay_->upload_mask(editor.level().water.mask, changed);
   }
-  // The water is rebuilt from the level once a change is committed: not in the middle of a
-  // stroke (the overlay shows the stroke meanwhile), and not every frame of a slider drag.
+  // The world takes the level once a change is committed: not in the middle of a stroke (the
+  // overlay shows the stroke meanwhile), and not every frame of a slider drag.
   const bool changed = editor.change_count() != scene_change_count_ || !scene_;
   const bool throttled =
       ImGui::IsAnyItemActive() && now_s - last_scene_build_s_ < kSliderRebuildIntervalS;
   // A prop being dragged shows as the cursor's marker; the scene follows on release.
   if (changed && !editor.stroke_active() && !throttled && drag_ != Drag::kProp) {
     const auto start = std::chrono::steady_clock::now();
-    render::SceneOptions scene_options;
     // Props' asset paths are relative to the level folder (an untitled level has none yet).
-    if (document_->has_folder()) scene_options.level_folder = document_->folder();
-    auto scene = render::SceneRenderer::create(editor.level(), scene_options);
-    if (!scene) {
-      set_status("error: " + scene.error().message());
+    const std::filesystem::path folder = document_->has_folder() ? document_->folder() : ".";
+    Status synced = Ok{};
+    if (world_ && scene_) {
+      synced = world_->update_level(editor.level(), folder, prop_assets_);
+      if (synced) scene_->sync_props(editor.level(), prop_assets_, folder);
     } else {
-      scene_.emplace(std::move(*scene));
+      world::WorldOptions options;
+      options.level_folder = folder;
+      auto world = world::World::create(editor.level(), prop_assets_, options);
+      auto scene = world ? render::SceneRenderer::create(editor.level(), prop_assets_, folder)
+                         : Result<render::SceneRenderer>(world.error());
+      if (!scene) {
+        synced = scene.error();
+      } else {
+        world_.emplace(std::move(*world));
+        scene_.emplace(std::move(*scene));
+      }
     }
+    if (!synced) set_status("error: " + synced.error().message());
     scene_change_count_ = editor.change_count();
     last_scene_build_s_ = now_s;
     scene_needs_render_ = true;
     scene_build_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  if (sim_playing_ && scene_) {
+  if (sim_playing_ && world_) {
     const double frame_s = ImGui::GetIO().DeltaTime;
     for (int steps = sim_clock_.advance(frame_s); steps > 0; --steps) {
-      scene_->step_water(sim_clock_.step_s);
+      world_->step(sim_clock_.step_s);
       sim_time_s_ += sim_clock_.step_s;
       scene_needs_render_ = true;
     }
   }
 }
 
+void EditorSession::reset_water() {
+  // A world made anew from the level: every surface still, every prop where the level puts it.
+  world_.reset();
+  scene_change_count_ = ~document_->editor().change_count();
+  sim_time_s_ = 0.0;
+}
+
 void EditorSession::render_viewport(int fb_width, int fb_height) {
-  if (!document_ || !scene_ || !overlay_) return;
+  if (!document_ || !world_ || !scene_ || !overlay_) return;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float scale_x = static_cast<float>(fb_width) / std::max(display.x, 1.0f);
   const float scale_y = static_cast<float>(fb_height) / std::max(display.y, 1.0f);
@@ -592,7 +622,12 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   if (!same_camera(camera, last_rendered_camera_)) scene_needs_render_ = true;
   if (scene_needs_render_) {
     scene_->set_heights_view(show_heights_ ? render::WaterRenderer::kDefaultHeightsViewM : 0.0f);
-    scene_->render({camera, sim_time_s_}, *scene_target_);
+    if (Status drawn = render::render_view(*world_, kViewportView, camera, sim_time_s_, *scene_,
+                                           *scene_target_);
+        !drawn) {
+      set_status("error: " + drawn.error().message());
+    }
+    record_drawn_plan();
     if (!same_camera(camera, last_rendered_camera_) || !overlay_has_positions_) {
       overlay_->render_positions(camera, width, height);
       overlay_has_positions_ = true;
@@ -667,6 +702,7 @@ void EditorSession::set_document(Document document) {
   if (document_ && document_->editor().stroke_active()) document_->editor().cancel_stroke();
   drag_ = Drag::kNone;
   document_.emplace(std::move(document));
+  world_.reset();
   scene_.reset();
   overlay_.reset();
   auto overlay = MaskOverlay::create(document_->level());
@@ -682,9 +718,8 @@ void EditorSession::set_document(Document document) {
   tool_ = Tool::kPaint;  // a drag over the terrain paints the first surface at once
   place_surface_armed_ = false;
   rename_surface_id_ = -1;
-  scheduler_ = reflect::ReflectionScheduler();
   priority_history_.clear();
-  reflective_change_count_ = ~uint64_t{0};
+  last_plan_ = {};
   sim_time_s_ = 0.0;
 }
 

@@ -5,9 +5,10 @@
 //
 // Per frame: poll GLFW (callbacks queue key, button, cursor and wheel events, so a click or
 // drag shorter than a slow llvmpipe frame is still seen in order), start the ImGui frame, apply
-// queued viewport input (strokes go to the model at once), lay out the panels, rebuild the
-// scene if the level changed and no stroke is active, render the scene only when something it
-// shows changed, draw the overlay over a copy of it, then ImGui on top.
+// queued viewport input (strokes go to the model at once), lay out the panels, update the
+// world in place if the level changed and no stroke is active, render the scene only when
+// something it shows changed (the priority plot records the plan that was drawn), draw the overlay
+// over a copy of it, then ImGui on top.
 
 #include <deque>
 #include <filesystem>
@@ -24,8 +25,9 @@
 #include "model/document.h"
 #include "model/recent_files.h"
 #include "reflect/reflection_scheduler.h"
-#include "render/fixed_step.h"
 #include "render/scene_renderer.h"
+#include "world/fixed_step.h"
+#include "world/world.h"
 #include "ui/editor_options.h"
 #include "ui/mask_overlay.h"
 #include "ui/viewer_launcher.h"
@@ -68,6 +70,8 @@ class EditorSession {
   int run();
 
  private:
+  // The editor's world has one view: the viewport.
+  static constexpr world::ViewId kViewportView = 0;
   // What to do once the unsaved-changes question is answered (or a pending Save As succeeds).
   enum class Pending { kNone, kQuit, kOpen, kNew };
   enum class Drag { kNone, kStroke, kRotate, kPan, kProp };
@@ -115,7 +119,10 @@ class EditorSession {
   void draw_status_bar(const PixelRect& rect);
   void draw_help_window();
   void draw_modals();
-  void update_scheduler(double now_s);
+  // After the viewport's scene was drawn: its plan into the priority plot's history.
+  void record_drawn_plan();
+  // The water and props back to the level's start (the Reset water button).
+  void reset_water();
   // For slider drags: true when this change continues the drag that the previous change
   // started (so the model merges them into one undo step).
   bool coalesce_with_previous_change();
@@ -129,13 +136,16 @@ class EditorSession {
   ViewerLauncher launcher_;
   std::optional<Document> document_;
 
-  // Rendering: the scene is rebuilt from the level after committed changes; scene_target_
-  // keeps the last scene image so idle frames only redraw the overlay and the UI.
+  // Rendering: the world takes committed changes in place (only surfaces whose samples or
+  // settings changed restart); scene_target_ keeps the last scene image so idle frames only
+  // redraw the overlay and the UI.
+  world::PropAssets prop_assets_;  // the level's glTF assets, loaded once for world and renderer
+  std::optional<world::World> world_;
   std::optional<render::SceneRenderer> scene_;
   std::optional<MaskOverlay> overlay_;
   std::unique_ptr<gl::RenderTarget> scene_target_;
   std::unique_ptr<gl::RenderTarget> composite_target_;
-  uint64_t scene_change_count_ = 0;  // the editor's change_count() the scene was built from
+  uint64_t scene_change_count_ = 0;  // the editor's change_count() the world was synced to
   bool scene_needs_render_ = true;
   double last_scene_build_s_ = -1.0;
   double scene_build_ms_ = 0.0;
@@ -177,15 +187,12 @@ class EditorSession {
 
   // Simulation preview.
   bool sim_playing_ = false;
-  render::FixedStep sim_clock_;
+  world::FixedStep sim_clock_;
   double sim_time_s_ = 0.0;
   float ripple_radius_m_ = 3.0f;
   float ripple_amplitude_m_ = 0.8f;
 
-  // Schedule preview: the runtime's scheduler run on the editor's camera.
-  reflect::ReflectionScheduler scheduler_;
-  std::vector<reflect::ReflectiveSurface> reflective_surfaces_;
-  uint64_t reflective_change_count_ = ~uint64_t{0};
+  // Schedule preview: the plans the world made for the viewport, as drawn.
   reflect::CapturePlan last_plan_;
   std::map<int, std::deque<float>> priority_history_;  // per group id, oldest first
 

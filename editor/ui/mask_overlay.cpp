@@ -6,95 +6,11 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "render/terrain_renderer.h"
-#include "ui/inline_program.h"
+#include "gl/shader_program.h"
 
 namespace tarn::editor {
 
 namespace {
-
-const char* const kPositionsVertexShader = R"(#version 450 core
-layout(location = 0) in vec3 position_m;
-uniform mat4 view_projection;
-out vec3 world_m;
-void main() {
-  world_m = position_m;
-  gl_Position = view_projection * vec4(position_m, 1.0);
-}
-)";
-
-// alpha 1 marks pixels that show terrain (the buffer is cleared to 0).
-const char* const kPositionsFragmentShader = R"(#version 450 core
-in vec3 world_m;
-out vec4 position;
-void main() { position = vec4(world_m, 1.0); }
-)";
-
-const char* const kScreenVertexShader = R"(#version 450 core
-void main() {
-  vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
-// Mask sample (i, j) lies at world (i, j) * size / (mask_size - 1), so the sample nearest a
-// world point is round(point / size * (mask_size - 1)).
-const char* const kTintFragmentShader = R"(#version 450 core
-uniform sampler2D positions;
-uniform usampler2D mask;
-uniform ivec2 mask_size;
-uniform vec2 terrain_size_m;
-uniform int show_mask;
-uniform int selected_id;
-uniform float mask_opacity;
-uniform int brush_visible;
-uniform vec2 brush_center_m;
-uniform float brush_radius_m;
-uniform vec3 brush_color;
-out vec4 color;
-
-vec3 tint(uint id) {
-  // The golden angle spreads neighbouring ids around the hue circle.
-  float hue = fract(float(id) * 0.618034 + 0.55);
-  vec3 rgb = clamp(abs(mod(hue * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
-  return mix(vec3(1.0), rgb, 0.75);
-}
-
-uint id_at(ivec2 texel) {
-  return texelFetch(mask, clamp(texel, ivec2(0), mask_size - 1), 0).r;
-}
-
-void main() {
-  vec4 world = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
-  if (world.a == 0.0) discard;  // sky
-  vec2 xz = world.xz;
-  vec4 c = vec4(0.0);
-  if (show_mask != 0) {
-    ivec2 texel = ivec2(floor(xz / terrain_size_m * vec2(mask_size - 1) + 0.5));
-    uint id = id_at(texel);
-    if (id != 0u) {
-      bool selected = int(id) == selected_id;
-      c = vec4(tint(id), selected ? mask_opacity : mask_opacity * 0.45);
-      // The selected surface's shore: a sample with a neighbour of another id.
-      if (selected && (id_at(texel + ivec2(1, 0)) != id || id_at(texel - ivec2(1, 0)) != id ||
-                       id_at(texel + ivec2(0, 1)) != id || id_at(texel - ivec2(0, 1)) != id)) {
-        c = vec4(mix(tint(id), vec3(1.0), 0.5), min(1.0, mask_opacity + 0.4));
-      }
-    }
-  }
-  if (brush_visible != 0) {
-    float d = distance(xz, brush_center_m);
-    // Metres per pixel here, for a ring about two pixels wide; capped where the buffer jumps
-    // from one hill to the ground behind it.
-    float metres_per_pixel = clamp(fwidth(d), 1e-4, brush_radius_m * 0.25);
-    float ring = 1.0 - smoothstep(0.75, 1.75, abs(d - brush_radius_m) / metres_per_pixel);
-    if (d < brush_radius_m) c = vec4(mix(c.rgb, brush_color, 0.25 / max(c.a + 0.25, 0.25)),
-                                     max(c.a, 0.12));
-    c = mix(c, vec4(brush_color, 1.0), ring);
-  }
-  if (c.a <= 0.0) discard;
-  color = c;
-}
-)";
 
 GLint uniform(GLuint program, const char* name) {
   return glGetUniformLocation(program, name);
@@ -114,14 +30,13 @@ glm::vec3 surface_tint(int id) {
 }
 
 Result<MaskOverlay> MaskOverlay::create(const Level& level) {
-  auto positions = build_inline_program("mask overlay positions", kPositionsVertexShader,
-                                        kPositionsFragmentShader);
+  auto positions = gl::ShaderProgram::build("mask_positions.vert", "mask_positions.frag");
   if (!positions) return positions.error();
-  auto tint = build_inline_program("mask overlay tint", kScreenVertexShader, kTintFragmentShader);
+  auto tint = gl::ShaderProgram::build("fullscreen.vert", "mask_tint.frag");
   if (!tint) return tint.error();
   MaskOverlay overlay;
-  overlay.positions_program_ = std::move(*positions);
-  overlay.tint_program_ = std::move(*tint);
+  overlay.positions_program_.emplace(std::move(*positions));
+  overlay.tint_program_.emplace(std::move(*tint));
   overlay.screen_vao_ = gl::make_vertex_array();
 
   // The same mesh the terrain renderer draws, so the tint lies exactly on the visible ground.
@@ -181,7 +96,7 @@ void MaskOverlay::render_positions(const CameraState& camera, int width, int hei
   glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const GLuint program = positions_program_.get();
+  const GLuint program = positions_program_->name();
   glUseProgram(program);
   glUniformMatrix4fv(uniform(program, "view_projection"), 1, GL_FALSE,
                      glm::value_ptr(camera.view_projection()));
@@ -200,7 +115,7 @@ void MaskOverlay::render_positions(const CameraState& camera, int width, int hei
 
 void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) const {
   if (!positions_ || (!style.show_mask && !brush.visible)) return;
-  const GLuint program = tint_program_.get();
+  const GLuint program = tint_program_->name();
   glUseProgram(program);
   glUniform1i(uniform(program, "positions"), 0);
   glUniform1i(uniform(program, "mask"), 1);

@@ -10,11 +10,13 @@
 // that buffer and tints each pixel from the mask and the brush.
 
 #include <memory>
+#include <optional>
 
 #include "core/camera.h"
 #include "core/error.h"
 #include "gl/gl_objects.h"
 #include "gl/render_target.h"
+#include "gl/shader_program.h"
 #include "level/level.h"
 #include "model/brush.h"
 
@@ -49,9 +51,9 @@ class MaskOverlay {
 
  private:
   MaskOverlay() = default;
-  gl::ProgramName positions_program_;
-  gl::ProgramName tint_program_;
-  gl::VertexArray screen_vao_;  // attribute-less screen triangle
+  std::optional<gl::ShaderProgram> positions_program_;  // shaders/mask_positions.*
+  std::optional<gl::ShaderProgram> tint_program_;       // fullscreen.vert, mask_tint.frag
+  gl::VertexArray screen_vao_;                          // attribute-less screen triangle
   std::unique_ptr<gl::RenderTarget> positions_;
   gl::VertexArray vao_;
   gl::Buffer vertices_;

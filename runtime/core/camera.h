@@ -1,6 +1,6 @@
 #pragma once
-// The camera as a plain value: passed into the renderer and (later) the reflection
-// scheduler each frame, never held globally. World units are metres, +Y up, right-handed.
+// The camera as a plain value: passed into the world (its reflection schedulers and picking)
+// and the renderer each frame, never held globally. World units are metres, +Y up, right-handed.
 
 #include <glm/glm.hpp>
 

@@ -1,15 +1,19 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
   common/water_mask.glsl
+  fullscreen.vert
   marker.frag
   marker.vert
+  mask_positions.frag
+  mask_positions.vert
+  mask_tint.frag
   prop.frag
   prop.vert
   sky.frag
   sky.vert
   terrain.frag
-  tone_map.frag
   terrain.vert
+  tone_map.frag
   water.frag
   water.vert
   water_cutoff.frag
@@ -30,6 +34,7 @@ add_custom_command(
 
 add_library(tarn_gl STATIC
   gl_context.cpp
+  gl_error_log.cpp
   render_target.cpp
   shader_program.cpp
   ${EMBEDDED_SHADERS_CPP})

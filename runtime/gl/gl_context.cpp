@@ -99,10 +99,12 @@ Result<std::unique_ptr<Window>> Window::create(int width, int height, const std:
   glfwSwapInterval(1);
   auto result = std::unique_ptr<Window>(new Window(window));
   if (Status version = check_version(); !version) return version.error();
+  result->errors_ = GlErrorLog::install();
   return result;
 }
 
 Window::~Window() {
+  errors_.reset();  // while the context is still current
   glfwDestroyWindow(window_);
   glfwTerminate();
 }
@@ -153,10 +155,12 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
   }
   auto result = std::unique_ptr<HeadlessContext>(new HeadlessContext(display, context));
   if (Status version = check_version(); !version) return version.error();
+  result->errors_ = GlErrorLog::install();
   return result;
 }
 
 HeadlessContext::~HeadlessContext() {
+  errors_.reset();  // while the context is still current
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);
   eglTerminate(display_);
@@ -168,6 +172,15 @@ std::string describe_current_context() {
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
   };
   return "OpenGL " + text(GL_VERSION) + " / " + text(GL_RENDERER);
+}
+
+std::string describe_gl_errors(const GlErrorLog& errors) {
+  return std::to_string(errors.count()) + (errors.count() == 1 ? " GL error" : " GL errors");
+}
+
+Status check_no_gl_errors(const GlErrorLog& errors) {
+  if (errors.count() == 0) return Ok{};
+  return Error{"", "OpenGL", describe_gl_errors(errors) + " (the first: " + errors.first() + ")"};
 }
 
 }  // namespace tarn::gl

@@ -1,6 +1,7 @@
 #pragma once
 // The scheduling trace: one JSON object per frame, one per line (JSON Lines), written by
-// tarn-schedule and (later) tarn-viewer --trace. Outside checks read it; keep the shape:
+// tarn-schedule and tarn-viewer --trace (the same lines for the same path). Outside checks read it;
+// keep the shape:
 //   {"frame": int, "t": float, "captured": [group ids],
 //    "surfaces": [{"id", "group", "visible", "grade", "priority", "w"}]}
 

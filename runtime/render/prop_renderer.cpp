@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <map>
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "assets/gltf_asset.h"
 #include "render/terrain_renderer.h"  // set_lighting_uniforms
 
@@ -29,103 +27,85 @@ gl::Texture upload_rgba8(int width, int height, const uint8_t* rgba, bool srgb) 
   return texture;
 }
 
-// The level's placement of a prop: origin at its position, turned by yaw about +Y, scaled.
-glm::mat4 placement(const Prop& prop) {
-  return glm::translate(glm::mat4(1.0f), glm::vec3(prop.position_m)) *
-         glm::rotate(glm::mat4(1.0f), glm::radians(static_cast<float>(prop.yaw_deg)),
-                     glm::vec3(0, 1, 0)) *
-         glm::scale(glm::mat4(1.0f), glm::vec3(static_cast<float>(prop.scale)));
-}
-
 }  // namespace
 
-Result<PropRenderer> PropRenderer::create(const Level& level,
-                                          const std::filesystem::path& level_folder) {
+Result<PropRenderer> PropRenderer::create() {
   auto program = gl::ShaderProgram::build("prop.vert", "prop.frag");
   if (!program) return program.error();
   PropRenderer renderer(std::move(*program));
   const uint8_t white[4] = {255, 255, 255, 255};
   renderer.white_ = upload_rgba8(1, 1, white, false);
-
-  std::map<std::string, std::optional<size_t>> loaded;  // asset path -> index, nullopt: broken
-  for (size_t i = 0; i < level.props.size(); ++i) {
-    const Prop& prop = level.props[i];
-    auto [it, first] = loaded.try_emplace(prop.asset);
-    if (first) {
-      const std::filesystem::path path = level_folder / prop.asset;
-      std::error_code ec;
-      if (std::filesystem::is_regular_file(path, ec)) {
-        auto asset = assets::load_gltf_asset(path);
-        if (!asset) {
-          std::fprintf(stderr, "warning: %s; props[%zu] is left out\n",
-                       asset.error().message().c_str(), i);
-        } else {
-          GpuAsset gpu;
-          for (const assets::TextureImage& image : asset->textures) {
-            gpu.textures.push_back(
-                upload_rgba8(image.width, image.height, image.rgba8.data(), true));
-          }
-          for (const assets::MeshPart& part : asset->parts) {
-            if (part.indices.empty()) continue;
-            GpuPart p;
-            std::vector<float> interleaved;
-            interleaved.reserve(part.positions_m.size() * 8);
-            for (size_t v = 0; v < part.positions_m.size(); ++v) {
-              const glm::vec2 uv = part.uv0.empty() ? glm::vec2(0.0f) : part.uv0[v];
-              interleaved.insert(
-                  interleaved.end(),
-                  {part.positions_m[v].x, part.positions_m[v].y, part.positions_m[v].z,
-                   part.normals[v].x, part.normals[v].y, part.normals[v].z, uv.x, uv.y});
-            }
-            p.vertices = gl::make_buffer();
-            glNamedBufferStorage(p.vertices.get(),
-                                 static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
-                                 interleaved.data(), 0);
-            p.indices = gl::make_buffer();
-            glNamedBufferStorage(p.indices.get(),
-                                 static_cast<GLsizeiptr>(part.indices.size() * sizeof(uint32_t)),
-                                 part.indices.data(), 0);
-            p.index_count = static_cast<GLsizei>(part.indices.size());
-            p.vao = gl::make_vertex_array();
-            const GLuint vao = p.vao.get();
-            glVertexArrayVertexBuffer(vao, 0, p.vertices.get(), 0, 8 * sizeof(float));
-            glVertexArrayElementBuffer(vao, p.indices.get());
-            for (GLuint a = 0; a < 3; ++a) {
-              glEnableVertexArrayAttrib(vao, a);
-              glVertexArrayAttribFormat(vao, a, a == 2 ? 2 : 3, GL_FLOAT, GL_FALSE,
-                                        a * 3 * sizeof(float));
-              glVertexArrayAttribBinding(vao, a, 0);
-            }
-            if (part.material >= 0) {
-              const assets::Material& m = asset->materials[static_cast<size_t>(part.material)];
-              p.base_color_factor = m.base_color_factor;
-              p.double_sided = m.double_sided;
-              if (m.base_color_texture >= 0) {
-                p.texture = gpu.textures[static_cast<size_t>(m.base_color_texture)].get();
-              }
-            }
-            gpu.parts.push_back(std::move(p));
-          }
-          it->second = renderer.assets_.size();
-          renderer.assets_.push_back(std::move(gpu));
-          renderer.asset_bounds_.push_back({asset->bounds_min_m, asset->bounds_max_m});
-        }
-      }
-    }
-    if (it->second) {
-      renderer.instances_.push_back(Instance{*it->second, placement(prop)});
-      renderer.shapes_.push_back(renderer.asset_bounds_[*it->second]);
-    } else {
-      renderer.instances_.push_back(std::nullopt);
-      renderer.shapes_.push_back(std::nullopt);
-    }
-  }
   return renderer;
 }
 
-void PropRenderer::update(const sim::PropMotion& motion) {
-  for (size_t i = 0; i < instances_.size() && i < motion.size(); ++i) {
-    if (instances_[i] && motion.present(i)) instances_[i]->model = motion.model_matrix(i);
+size_t PropRenderer::upload(const assets::Asset& asset) {
+  GpuAsset gpu;
+  for (const assets::TextureImage& image : asset.textures) {
+    gpu.textures.push_back(upload_rgba8(image.width, image.height, image.rgba8.data(), true));
+  }
+  for (const assets::MeshPart& part : asset.parts) {
+    if (part.indices.empty()) continue;
+    GpuPart p;
+    std::vector<float> interleaved;
+    interleaved.reserve(part.positions_m.size() * 8);
+    for (size_t v = 0; v < part.positions_m.size(); ++v) {
+      const glm::vec2 uv = part.uv0.empty() ? glm::vec2(0.0f) : part.uv0[v];
+      interleaved.insert(interleaved.end(),
+                         {part.positions_m[v].x, part.positions_m[v].y, part.positions_m[v].z,
+                          part.normals[v].x, part.normals[v].y, part.normals[v].z, uv.x, uv.y});
+    }
+    p.vertices = gl::make_buffer();
+    glNamedBufferStorage(p.vertices.get(),
+                         static_cast<GLsizeiptr>(interleaved.size() * sizeof(float)),
+                         interleaved.data(), 0);
+    p.indices = gl::make_buffer();
+    glNamedBufferStorage(p.indices.get(),
+                         static_cast<GLsizeiptr>(part.indices.size() * sizeof(uint32_t)),
+                         part.indices.data(), 0);
+    p.index_count = static_cast<GLsizei>(part.indices.size());
+    p.vao = gl::make_vertex_array();
+    const GLuint vao = p.vao.get();
+    glVertexArrayVertexBuffer(vao, 0, p.vertices.get(), 0, 8 * sizeof(float));
+    glVertexArrayElementBuffer(vao, p.indices.get());
+    for (GLuint a = 0; a < 3; ++a) {
+      glEnableVertexArrayAttrib(vao, a);
+      glVertexArrayAttribFormat(vao, a, a == 2 ? 2 : 3, GL_FLOAT, GL_FALSE, a * 3 * sizeof(float));
+      glVertexArrayAttribBinding(vao, a, 0);
+    }
+    if (part.material >= 0) {
+      const assets::Material& m = asset.materials[static_cast<size_t>(part.material)];
+      p.base_color_factor = m.base_color_factor;
+      p.double_sided = m.double_sided;
+      if (m.base_color_texture >= 0) {
+        p.texture = gpu.textures[static_cast<size_t>(m.base_color_texture)].get();
+      }
+    }
+    gpu.parts.push_back(std::move(p));
+  }
+  assets_.push_back(std::move(gpu));
+  return assets_.size() - 1;
+}
+
+void PropRenderer::sync(const Level& level, const world::PropAssets& assets,
+                        const std::filesystem::path& level_folder) {
+  instances_.clear();
+  for (const Prop& prop : level.props) {
+    auto [it, first] = uploaded_.try_emplace(level_folder / prop.asset);
+    if (first) {
+      if (const assets::Asset* asset = assets.find(level_folder, prop.asset))
+        it->second = upload(*asset);
+    }
+    if (it->second) {
+      instances_.push_back(Instance{*it->second, glm::mat4(1.0f)});
+    } else {
+      instances_.push_back(std::nullopt);
+    }
+  }
+}
+
+void PropRenderer::set_poses(std::span<const glm::mat4> poses) {
+  for (size_t i = 0; i < instances_.size() && i < poses.size(); ++i) {
+    if (instances_[i]) instances_[i]->model = poses[i];
   }
 }
 
@@ -137,14 +117,12 @@ size_t PropRenderer::drawn_prop_count() const {
 }
 
 void PropRenderer::draw(const glm::mat4& view_projection, glm::vec3 eye_m,
-                        const SceneLighting& lighting, glm::vec4 clip_plane_world) const {
+                        const SceneLighting& lighting) const {
   if (drawn_prop_count() == 0) return;
   program_.use();
   program_.set("u_view_proj", view_projection);
-  program_.set("u_clip_plane_world", clip_plane_world);
   program_.set("u_base_color_texture", 0);
   set_lighting_uniforms(program_, eye_m, lighting);
-  glEnable(GL_CLIP_DISTANCE0);
   const GLboolean culling = glIsEnabled(GL_CULL_FACE);
   for (const auto& instance : instances_) {
     if (!instance) continue;
@@ -159,7 +137,6 @@ void PropRenderer::draw(const glm::mat4& view_projection, glm::vec3 eye_m,
       if (culling && part.double_sided) glEnable(GL_CULL_FACE);
     }
   }
-  glDisable(GL_CLIP_DISTANCE0);
 }
 
 }  // namespace tarn::render

@@ -1,9 +1,11 @@
 #pragma once
-// The level's props: each glTF/GLB asset loaded once (tarn_assets) and uploaded, drawn lit
-// with its base colour factor and texture wherever its prop stands, floats or sails.
+// The level's props: each glTF/GLB asset (loaded once into world::PropAssets) uploaded once,
+// drawn lit with its base colour factor and texture at the pose the world gives it.
 
 #include <filesystem>
+#include <map>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -13,32 +15,25 @@
 #include "gl/shader_program.h"
 #include "level/level.h"
 #include "render/scene_lighting.h"
-#include "sim/prop_motion.h"
+#include "world/prop_assets.h"
 
 namespace tarn::render {
 
-// A clip plane that keeps everything (gl_ClipDistance = 0 everywhere).
-inline constexpr glm::vec4 kNoClipPlane{0.0f};
-
 class PropRenderer {
  public:
-  // Loads every prop's asset relative to `level_folder`. A missing or malformed asset is not
-  // an error: that prop is left out, with a warning on stderr (the level loader warns about
-  // missing files already). Needs a current GL context.
-  static Result<PropRenderer> create(const Level& level, const std::filesystem::path& level_folder);
+  // Needs a current GL context.
+  static Result<PropRenderer> create();
 
-  // Per level prop, its asset's bounds, or nullopt where it was left out: what
-  // sim::PropMotion needs.
-  const std::vector<std::optional<sim::PropShape>>& shapes() const { return shapes_; }
-
-  // Takes the poses of the props that move.
-  void update(const sim::PropMotion& motion);
+  // Takes the level's props: uploads the assets not uploaded yet (from `assets`, relative to
+  // `level_folder`); a prop whose asset is missing or broken is left out.
+  void sync(const Level& level, const world::PropAssets& assets,
+            const std::filesystem::path& level_folder);
+  // Where each level prop stands this frame (world::FrameState::prop_poses).
+  void set_poses(std::span<const glm::mat4> poses);
 
   // Draws every prop into the bound target with depth testing (the caller sets face culling
-  // and winding; double-sided materials turn culling off for themselves). clip_plane_world
-  // (n, d) keeps points with dot(n, p) + d >= 0.
-  void draw(const glm::mat4& view_projection, glm::vec3 eye_m, const SceneLighting& lighting,
-            glm::vec4 clip_plane_world = kNoClipPlane) const;
+  // and winding; double-sided materials turn culling off for themselves).
+  void draw(const glm::mat4& view_projection, glm::vec3 eye_m, const SceneLighting& lighting) const;
 
   size_t drawn_prop_count() const;
 
@@ -62,13 +57,14 @@ class PropRenderer {
   };
 
   explicit PropRenderer(gl::ShaderProgram program) : program_(std::move(program)) {}
+  // Uploads one asset's parts and textures; returns its index in assets_.
+  size_t upload(const assets::Asset& asset);
 
   gl::ShaderProgram program_;
   gl::Texture white_;
   std::vector<GpuAsset> assets_;
-  std::vector<std::optional<Instance>> instances_;  // per level prop
-  std::vector<std::optional<sim::PropShape>> shapes_;
-  std::vector<sim::PropShape> asset_bounds_;  // per entry of assets_
+  std::vector<std::optional<Instance>> instances_;                   // per level prop
+  std::map<std::filesystem::path, std::optional<size_t>> uploaded_;  // path -> assets_ index
 };
 
 }  // namespace tarn::render

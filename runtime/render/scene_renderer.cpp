@@ -3,36 +3,25 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reflect/level_surfaces.h"
-
 namespace tarn::render {
 
-Result<SceneRenderer> SceneRenderer::create(const Level& level, const SceneOptions& options) {
+Result<SceneRenderer> SceneRenderer::create(const Level& level, const world::PropAssets& assets,
+                                            const std::filesystem::path& level_folder) {
   auto sky = SkyRenderer::create();
   if (!sky) return sky.error();
   auto terrain = TerrainRenderer::create(level.terrain);
   if (!terrain) return terrain.error();
+  auto props = PropRenderer::create();
+  if (!props) return props.error();
+  props->sync(level, assets, level_folder);
   auto markers = MarkerRenderer::create();
   if (!markers) return markers.error();
-  auto water_sim = WaterSimulation::create(level, options.water);
-  if (!water_sim) return water_sim.error();
-  auto water = WaterRenderer::create(level, *water_sim);
+  auto water = WaterRenderer::create(level);
   if (!water) return water.error();
   auto tone_mapper = ToneMapper::create();
   if (!tone_mapper) return tone_mapper.error();
-  SceneRenderer renderer(std::move(*sky), std::move(*terrain), std::move(*markers),
-                         std::move(*water_sim), std::move(*water), std::move(*tone_mapper));
-  auto props = PropRenderer::create(level, options.level_folder);
-  if (!props) return props.error();
-  renderer.water_sim_.set_props(sim::PropMotion(level, props->shapes()));
-  renderer.props_.emplace(std::move(*props));
-  renderer.schedule_ = reflect::options_from(level.schedule);
-  renderer.reflective_surfaces_ = reflect::reflective_surfaces(level);
-  for (const reflect::ReflectiveSurface& s : renderer.reflective_surfaces_) {
-    const WaterSurface* surface = level.water.find(s.id);
-    renderer.reflection_scale_.push_back(surface ? surface->reflection.scale : 0.5);
-  }
-  return renderer;
+  return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*props), std::move(*markers),
+                       std::move(*water), std::move(*tone_mapper));
 }
 
 void SceneRenderer::draw_opaque(const RenderView& view) const {
@@ -45,9 +34,8 @@ void SceneRenderer::draw_opaque(const RenderView& view) const {
   glFrontFace(view.mirrored ? GL_CW : GL_CCW);
   terrain_.draw(view, lighting_);
   // Props right after the terrain, in every pass that draws it (the main view and the
-  // reflection captures). A capture may pass its water plane (n, d) as the clip plane so
-  // that nothing under the water shows in the mirror; the oblique near plane does it now.
-  if (props_) props_->draw(view.view_projection, view.eye_m, lighting_, kNoClipPlane);
+  // reflection captures, whose oblique near plane cuts away what lies under their water).
+  props_.draw(view.view_projection, view.eye_m, lighting_);
   marker_renderer_.draw(view, markers_);
   glFrontFace(GL_CCW);
   glDisable(GL_CULL_FACE);
@@ -69,48 +57,33 @@ void SceneRenderer::resize(int width, int height) {
                             0);
 }
 
-void SceneRenderer::capture_reflections(const FrameInput& frame, glm::ivec2 size_px) {
-  double gpu_ms = 0.0;
-  for (const auto& [group, ms] : captures_.take_finished_timings()) {
-    scheduler_.report_capture_ms(group, ms);
-    gpu_ms += ms;
-  }
-  if (gpu_ms > 0.0) last_capture_gpu_ms_ = gpu_ms;
-  if (!water_.settings().effects.reflection) return;
-  for (const int group : plan_.captured_groups) {
-    const auto g = std::find_if(plan_.groups.begin(), plan_.groups.end(),
-                                [&](const reflect::GroupPlan& p) { return p.id == group; });
-    if (g == plan_.groups.end()) continue;
-    // The group captures at the finest scale any of its surfaces asks for.
-    double scale = 0.0;
-    for (size_t k = 0; k < reflective_surfaces_.size(); ++k) {
-      if (std::find(g->surface_ids.begin(), g->surface_ids.end(), reflective_surfaces_[k].id) !=
-          g->surface_ids.end()) {
-        scale = std::max(scale, reflection_scale_[k]);
-      }
-    }
-    const glm::ivec2 capture_px(static_cast<int>(std::lround(size_px.x * scale)),
-                                static_cast<int>(std::lround(size_px.y * scale)));
-    captures_.capture(
-        group, g->plane, frame.camera, capture_px, frame.time_s,
+void SceneRenderer::capture_reflections(const world::FrameState& frame,
+                                        ReflectionCaptures& captures, glm::ivec2 size_px) {
+  for (const world::CaptureRequest& request : frame.captures) {
+    const glm::ivec2 capture_px(static_cast<int>(std::lround(size_px.x * request.scale)),
+                                static_cast<int>(std::lround(size_px.y * request.scale)));
+    captures.capture(
+        request.group, request.plane, frame.camera, capture_px, frame.time_s,
         [this](const RenderView& view) { draw_opaque(view); }, mirror_);
   }
 }
 
-std::vector<SurfaceReflection> SceneRenderer::surface_reflections() const {
+std::vector<SurfaceReflection> SceneRenderer::surface_reflections(
+    const world::FrameState& frame, const ReflectionCaptures& captures) const {
   std::vector<SurfaceReflection> out;
-  for (const WaterSimulation::Surface& s : water_sim_.surfaces()) {
+  const reflect::CapturePlan& plan = frame.plan;
+  for (const world::WaterSimulation::Surface& s : frame.water->surfaces()) {
     SurfaceReflection r;
-    const auto plan = std::find_if(plan_.surfaces.begin(), plan_.surfaces.end(),
-                                   [&](const reflect::SurfacePlan& p) { return p.id == s.id; });
-    if (plan != plan_.surfaces.end() && plan->blend.b) {
-      const auto b = captures_.find(plan->group, plan->blend.b->time_s);
-      const auto a = plan->blend.a ? captures_.find(plan->group, plan->blend.a->time_s)
-                                   : std::optional<ReflectionCaptures::Capture>();
+    const auto surface = std::find_if(plan.surfaces.begin(), plan.surfaces.end(),
+                                      [&](const reflect::SurfacePlan& p) { return p.id == s.id; });
+    if (surface != plan.surfaces.end() && surface->blend.b) {
+      const auto b = captures.find(surface->group, surface->blend.b->time_s);
+      const auto a = surface->blend.a ? captures.find(surface->group, surface->blend.a->time_s)
+                                      : std::optional<ReflectionCaptures::Capture>();
       if (b) {
         r.texture_b = b->texture;
         r.view_projection_b = b->view_projection;
-        r.w = static_cast<float>(plan->blend.w);
+        r.w = static_cast<float>(surface->blend.w);
         if (a) {
           r.texture_a = a->texture;
           r.view_projection_a = a->view_projection;
@@ -137,16 +110,25 @@ std::vector<uint8_t> SceneRenderer::read_water_mask() const {
   return mask;
 }
 
-void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& target) {
+Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
+                                                 const gl::RenderTarget& target) {
   resize(target.width(), target.height());
   const glm::ivec2 size_px(target.width(), target.height());
+  if (Status synced = water_.sync(frame); !synced) return synced.error();
+  props_.set_poses(frame.prop_poses);
 
-  plan_ = scheduler_.plan(frame.camera, reflective_surfaces_, schedule_, frame.time_s);
-  capture_reflections(frame, size_px);
+  ReflectionCaptures& captures = captures_[frame.view];
+  world::FrameReport report;
+  report.capture_gpu_ms = captures.take_finished_timings();
+  double gpu_ms = 0.0;
+  for (const auto& timing : report.capture_gpu_ms)
+    gpu_ms += timing.second;
+  if (gpu_ms > 0.0) last_capture_gpu_ms_ = gpu_ms;
+  capture_reflections(frame, captures, size_px);
   std::vector<int> planned_groups;
-  for (const reflect::GroupPlan& g : plan_.groups)
+  for (const reflect::GroupPlan& g : frame.plan.groups)
     planned_groups.push_back(g.id);
-  captures_.retain(planned_groups);
+  captures.retain(planned_groups);
 
   const RenderView main_view = RenderView::of(frame.camera);
   hdr_->bind();
@@ -166,7 +148,7 @@ void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& targ
   glClearNamedFramebufferfv(cutoff_framebuffer_.get(), GL_COLOR, 0, no_water);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  water_.draw_cutoff(main_view, water_sim_);
+  water_.draw_cutoff(main_view, frame);
 
   hdr_->bind();
   WaterPassInputs inputs;
@@ -177,10 +159,20 @@ void SceneRenderer::render(const FrameInput& frame, const gl::RenderTarget& targ
   inputs.inverse_projection = glm::inverse(frame.camera.projection());
   inputs.viewport_size = glm::vec2(size_px);
   inputs.time_s = frame.time_s;
-  const std::vector<SurfaceReflection> reflections = surface_reflections();
-  water_.draw(main_view, lighting_, water_sim_, inputs, reflections);
+  const std::vector<SurfaceReflection> reflections = surface_reflections(frame, captures);
+  water_.draw(main_view, lighting_, frame, inputs, reflections);
   glDisable(GL_DEPTH_TEST);
   tone_mapper_.draw(*hdr_, target, lighting_.exposure);
+  return report;
+}
+
+Status render_view(world::World& world, world::ViewId view, const CameraState& camera,
+                   double time_s, SceneRenderer& renderer, const gl::RenderTarget& target) {
+  const world::FrameState frame = world.frame(view, camera, time_s);
+  auto report = renderer.render(frame, target);
+  if (!report) return report.error();
+  world.report(view, *report);
+  return Ok{};
 }
 
 }  // namespace tarn::render

@@ -1,10 +1,12 @@
 #pragma once
-// Draws one frame of a level into a render target: the reflection captures the scheduler
-// plans, the opaque scene (sky, terrain, markers) into HDR, a copy of its colour and depth
-// for refraction, the water cut-off mask, the water, and the tone map. It owns the water
-// simulation and steps it when told to. Takes the camera, time and step sizes as values.
+// Draws one world::FrameState into a render target: the reflection captures it asks for, the
+// opaque scene (sky, terrain, props, markers) into HDR, a copy of its colour and depth for
+// refraction, the water cut-off mask, the water, and the tone map. It owns GPU resources only
+// (shaders, meshes, textures, the captures of each view); what to draw, capture and simulate
+// is the world's decision (world/world.h), and what it measures goes back in a FrameReport.
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -12,7 +14,6 @@
 #include "core/camera.h"
 #include "gl/render_target.h"
 #include "level/level.h"
-#include "reflect/reflection_scheduler.h"
 #include "render/marker_renderer.h"
 #include "render/prop_renderer.h"
 #include "render/reflection_captures.h"
@@ -21,54 +22,36 @@
 #include "render/terrain_renderer.h"
 #include "render/tone_mapper.h"
 #include "render/water_renderer.h"
-#include "render/water_simulation.h"
+#include "world/frame_state.h"
+#include "world/prop_assets.h"
+#include "world/world.h"
 
 namespace tarn::render {
 
-struct FrameInput {
-  CameraState camera;
-  double time_s = 0.0;
-};
-
-struct SceneOptions {
-  WaterSimOptions water;                     // CPU simulation by default: repeatable bit for bit
-  std::filesystem::path level_folder = ".";  // the props' asset paths are relative to it
-};
-
 class SceneRenderer {
  public:
-  static Result<SceneRenderer> create(const Level& level, const SceneOptions& options = {});
+  // The level's terrain and props (their assets from `assets`, relative to level_folder).
+  // Needs a current GL context.
+  static Result<SceneRenderer> create(const Level& level, const world::PropAssets& assets,
+                                      const std::filesystem::path& level_folder);
 
-  // Advances every water surface by one step of dt_s. Call it with a fixed dt (see
-  // FixedStep) so the water depends on the number of steps, not on frame times.
-  // The props float, sail and push water in the same step (WaterSimulation::step).
-  void step_water(double dt_s) {
-    water_sim_.step(dt_s);
-    if (props_ && water_sim_.props()) props_->update(*water_sim_.props());
+  // Takes an edited level's props (the terrain stays; a new terrain needs a new renderer).
+  // The water follows the frame states by itself.
+  void sync_props(const Level& level, const world::PropAssets& assets,
+                  const std::filesystem::path& level_folder) {
+    props_.sync(level, assets, level_folder);
   }
-  // Drops a ripple on whichever surface has free water at point_m (world x, z); false when
-  // none does.
-  bool drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
-    return water_sim_.drop(point_m, radius_m, amplitude_m);
-  }
-  WaterSimulation& water() { return water_sim_; }
-  const WaterSimulation& water() const { return water_sim_; }
 
-  // Plans this frame's reflection captures at frame.time_s (non-decreasing from call to
-  // call), renders into an RGBA16F target of target's size, then tone-maps into target.
-  void render(const FrameInput& frame, const gl::RenderTarget& target);
-  // The plan the last render() carried out: captures, grades, priorities and blend weights.
-  const reflect::CapturePlan& last_plan() const { return plan_; }
-  // GPU milliseconds of the last render()'s captures, summed; 0 until their timer results
-  // arrive (a frame or two later), so read it as a trailing figure.
+  // Carries out the frame's captures and GPU water work, renders into an RGBA16F target of
+  // target's size, then tone-maps into target. Returns the capture timings that arrived.
+  // Fails only when the GPU water cannot be set up.
+  Result<world::FrameReport> render(const world::FrameState& frame, const gl::RenderTarget& target);
+  // GPU milliseconds of the captures whose timings the last render() returned, summed; 0
+  // until any arrive (a frame or two after the captures), so read it as a trailing figure.
   double last_capture_gpu_ms() const { return last_capture_gpu_ms_; }
 
   const SceneLighting& lighting() const { return lighting_; }
   void set_exposure(float exposure) { lighting_.exposure = exposure; }
-  const reflect::ScheduleOptions& schedule() const { return schedule_; }
-  void set_schedule(const reflect::ScheduleOptions& schedule) { schedule_ = schedule; }
-  const RenderSettings& render_settings() const { return water_.settings(); }
-  void set_render_settings(const RenderSettings& settings) { water_.set_settings(settings); }
   // See WaterRenderer::set_heights_view (a debug view, not a level setting).
   void set_heights_view(float saturate_m) { water_.set_heights_view(saturate_m); }
   float heights_view() const { return water_.heights_view(); }
@@ -77,39 +60,37 @@ class SceneRenderer {
   // The last render()'s water mask, one byte per pixel (non-zero where water is the nearest
   // thing), top row first like RenderTarget::read_rgb8. Benchmarks score water pixels with it.
   std::vector<uint8_t> read_water_mask() const;
+  // A GPU-simulated surface's heights, read back (empty for CPU surfaces).
+  std::vector<float> gpu_heights(int surface_id) const { return water_.gpu_heights(surface_id); }
 
  private:
-  SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, MarkerRenderer markers,
-                WaterSimulation water_sim, WaterRenderer water, ToneMapper tone_mapper)
+  SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, PropRenderer props,
+                MarkerRenderer markers, WaterRenderer water, ToneMapper tone_mapper)
       : sky_(std::move(sky)),
         terrain_(std::move(terrain)),
+        props_(std::move(props)),
         marker_renderer_(std::move(markers)),
-        water_sim_(std::move(water_sim)),
         water_(std::move(water)),
         tone_mapper_(std::move(tone_mapper)) {}
-  // Sky, terrain and markers for one view into the bound target (cleared by the caller).
+  // Sky, terrain, props and markers for one view into the bound target (cleared by the caller).
   void draw_opaque(const RenderView& view) const;
   void resize(int width, int height);
-  void capture_reflections(const FrameInput& frame, glm::ivec2 size_px);
-  std::vector<SurfaceReflection> surface_reflections() const;
+  void capture_reflections(const world::FrameState& frame, ReflectionCaptures& captures,
+                           glm::ivec2 size_px);
+  std::vector<SurfaceReflection> surface_reflections(const world::FrameState& frame,
+                                                     const ReflectionCaptures& captures) const;
 
   SceneLighting lighting_;
   SkyRenderer sky_;
   TerrainRenderer terrain_;
-  std::optional<PropRenderer> props_;  // set in create(), after the water simulation
+  PropRenderer props_;
   MarkerRenderer marker_renderer_;
-  WaterSimulation water_sim_;
   WaterRenderer water_;
   ToneMapper tone_mapper_;
   std::vector<Marker> markers_;
 
-  reflect::ReflectionScheduler scheduler_;
-  reflect::ScheduleOptions schedule_;
-  std::vector<reflect::ReflectiveSurface> reflective_surfaces_;
-  std::vector<double> reflection_scale_;  // per reflective surface, its capture resolution
   reflect::ReflectionViewOptions mirror_;
-  reflect::CapturePlan plan_;
-  ReflectionCaptures captures_;
+  std::map<world::ViewId, ReflectionCaptures> captures_;  // each view's own
   double last_capture_gpu_ms_ = 0.0;
 
   std::unique_ptr<gl::RenderTarget> hdr_;          // the scene in linear light, sized to the output
@@ -117,5 +98,10 @@ class SceneRenderer {
   gl::Texture cutoff_;                             // R8: 1 where water is nearest
   gl::Framebuffer cutoff_framebuffer_;             // cutoff_ + hdr_'s depth, for testing
 };
+
+// One frame of `view`: the world's frame state for the camera at time_s, drawn into target,
+// and the renderer's measurements handed back to the world. What every app does per frame.
+Status render_view(world::World& world, world::ViewId view, const CameraState& camera,
+                   double time_s, SceneRenderer& renderer, const gl::RenderTarget& target);
 
 }  // namespace tarn::render

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 
-#include "level/water_bounds.h"
 #include "render/detail_normal_map.h"
 #include "render/terrain_renderer.h"
 
@@ -29,40 +28,41 @@ enum Unit : GLuint {
 };
 }  // namespace
 
-Result<WaterRenderer> WaterRenderer::create(const Level& level, const WaterSimulation& water) {
+Result<WaterRenderer> WaterRenderer::create(const Level& level) {
   auto shade = gl::ShaderProgram::build("water.vert", "water.frag");
   if (!shade) return shade.error();
   auto cutoff = gl::ShaderProgram::build("water.vert", "water_cutoff.frag");
   if (!cutoff) return cutoff.error();
   WaterRenderer renderer(std::move(*shade), std::move(*cutoff));
-  renderer.settings_ = level.render;
-  const WaterMask& mask = level.water.mask;
-  const Terrain& terrain = level.terrain;
-  renderer.terrain_size_m_ = glm::vec2(terrain.size_m);
-
-  renderer.mask_ = gl::make_texture(GL_TEXTURE_2D);
-  glTextureStorage2D(renderer.mask_.get(), 1, GL_R16UI, mask.width, mask.height);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-  glTextureSubImage2D(renderer.mask_.get(), 0, 0, 0, mask.width, mask.height, GL_RED_INTEGER,
-                      GL_UNSIGNED_SHORT, mask.ids.data());
-  glTextureParameteri(renderer.mask_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTextureParameteri(renderer.mask_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  renderer.terrain_size_m_ = glm::vec2(level.terrain.size_m);
   renderer.detail_slopes_ = make_detail_slope_texture();
+  renderer.vao_ = gl::make_vertex_array();
+  return renderer;
+}
 
-  // A grid per surface, one vertex per simulation cell. Its outer ring (pinned, so always at
-  // the still level) is pulled out to at least one mask sample past the painted bounds, so
-  // the mask test in the fragment shader, not the grid's extent, decides where water ends.
-  const double dx = terrain.size_m.x / (mask.width - 1);
-  const double dz = terrain.size_m.y / (mask.height - 1);
-  const std::vector<MaskBounds> bounds = painted_bounds(level.water);
-  for (const WaterSimulation::Surface& s : water.surfaces()) {
-    glm::vec4 outer(s.origin_m, s.origin_m + glm::vec2(s.width - 1, s.height - 1) * s.cell_m);
-    for (const MaskBounds& b : bounds) {
-      if (b.id != s.id || b.empty()) continue;
-      outer = glm::vec4(std::min(outer.x, static_cast<float>((b.min_i - 1) * dx)),
-                        std::min(outer.y, static_cast<float>((b.min_j - 1) * dz)),
-                        std::max(outer.z, static_cast<float>((b.max_i + 1) * dx)),
-                        std::max(outer.w, static_cast<float>((b.max_j + 1) * dz)));
+Status WaterRenderer::sync(const world::FrameState& frame) {
+  settings_ = frame.render;
+  const WaterMask& mask = *frame.mask;
+  if (mask_version_ != frame.mask_version) {
+    if (mask_size_ != glm::ivec2(mask.width, mask.height)) {
+      mask_ = gl::make_texture(GL_TEXTURE_2D);
+      glTextureStorage2D(mask_.get(), 1, GL_R16UI, mask.width, mask.height);
+      glTextureParameteri(mask_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTextureParameteri(mask_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      mask_size_ = glm::ivec2(mask.width, mask.height);
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+    glTextureSubImage2D(mask_.get(), 0, 0, 0, mask.width, mask.height, GL_RED_INTEGER,
+                        GL_UNSIGNED_SHORT, mask.ids.data());
+    mask_version_ = frame.mask_version;
+  }
+  // A grid per surface, one vertex per simulation cell.
+  std::map<int, Grid> kept;
+  for (const world::WaterSimulation::Surface& s : frame.water->surfaces()) {
+    auto old = grids_.find(s.id);
+    if (old != grids_.end() && old->second.layout_version == s.layout_version) {
+      kept.emplace(s.id, std::move(old->second));
+      continue;
     }
     std::vector<uint32_t> indices;
     indices.reserve(static_cast<size_t>(s.width - 1) * (s.height - 1) * 6);
@@ -74,32 +74,30 @@ Result<WaterRenderer> WaterRenderer::create(const Level& level, const WaterSimul
         indices.insert(indices.end(), {v, below, v + 1, v + 1, below, below + 1});
       }
     }
-    const WaterSurface* surface = level.water.find(s.id);
-    Grid grid{outer, surface ? static_cast<float>(surface->fog.density) : 0.0f, gl::make_buffer(),
-              static_cast<GLsizei>(indices.size())};
+    Grid grid{s.layout_version, gl::make_buffer(), static_cast<GLsizei>(indices.size())};
     glNamedBufferStorage(grid.indices.get(),
                          static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
                          0);
-    renderer.grids_.push_back(std::move(grid));
+    kept.emplace(s.id, std::move(grid));
   }
-  renderer.vao_ = gl::make_vertex_array();
-  return renderer;
+  grids_ = std::move(kept);
+  return heights_.sync(frame);
 }
 
 void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
-                                      const WaterSimulation::Surface& s, const Grid& grid) const {
+                                      const world::WaterSimulation::Surface& s) const {
   glProgramUniform1ui(program.name(), glGetUniformLocation(program.name(), "u_surface_id"),
                       static_cast<GLuint>(s.id));
   program.set("u_level_m", s.level_m);
   program.set("u_grid_size", glm::ivec2(s.width, s.height));
   program.set("u_origin_m", s.origin_m);
   program.set("u_cell_m", s.cell_m);
-  program.set("u_outer_m", grid.outer_m);
+  program.set("u_outer_m", s.outer_m);
 }
 
 void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderView& view,
-                               WaterSimulation& water,
-                               std::span<const SurfaceReflection> reflections) const {
+                               const world::FrameState& frame,
+                               std::span<const SurfaceReflection> reflections) {
   program.set("u_terrain_size_m", terrain_size_m_);
   program.set("u_mask", static_cast<int>(kMaskUnit));
   program.set("u_heights", static_cast<int>(kHeightsUnit));
@@ -107,19 +105,20 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
   glBindTextureUnit(kMaskUnit, mask_.get());
   glBindVertexArray(vao_.get());
   const std::array<glm::vec4, 6> planes = reflect::frustum_planes(view.view_projection);
-  for (size_t k = 0; k < grids_.size(); ++k) {
-    const WaterSimulation::Surface& s = water.surfaces()[k];
-    const Grid& grid = grids_[k];
+  const world::WaterSimulation& water = *frame.water;
+  for (size_t k = 0; k < water.surfaces().size(); ++k) {
+    const world::WaterSimulation::Surface& s = water.surfaces()[k];
+    const Grid& grid = grids_.at(s.id);
     // Surfaces out of view are skipped (their heights upload when they come into view).
-    const reflect::Box bounds{{grid.outer_m.x, s.level_m - kMaxWaveHeightM, grid.outer_m.y},
-                              {grid.outer_m.z, s.level_m + kMaxWaveHeightM, grid.outer_m.w}};
+    const reflect::Box bounds{{s.outer_m.x, s.level_m - kMaxWaveHeightM, s.outer_m.y},
+                              {s.outer_m.z, s.level_m + kMaxWaveHeightM, s.outer_m.w}};
     if (!reflect::box_intersects_frustum(planes, bounds)) continue;
-    glBindTextureUnit(kHeightsUnit, water.height_texture(k));
-    set_grid_uniforms(program, s, grid);
+    glBindTextureUnit(kHeightsUnit, heights_.texture(water, k));
+    set_grid_uniforms(program, s);
     if (k < reflections.size()) {
       const SurfaceReflection& r = reflections[k];
       program.set("u_fog_color", s.fog_color);
-      program.set("u_fog_density", grid.fog_density);
+      program.set("u_fog_density", s.fog_density);
       program.set("u_has_a", r.texture_a != 0 ? 1 : 0);
       program.set("u_has_b", r.texture_b != 0 ? 1 : 0);
       program.set("u_reflection_vp_a", r.view_projection_a);
@@ -133,18 +132,18 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
   }
 }
 
-void WaterRenderer::draw_cutoff(const RenderView& view, WaterSimulation& water) const {
+void WaterRenderer::draw_cutoff(const RenderView& view, const world::FrameState& frame) {
   if (grids_.empty()) return;
   cutoff_.use();
   cutoff_.set("u_view_proj", view.view_projection);
   glDepthMask(GL_FALSE);
-  draw_grids(cutoff_, view, water, {});
+  draw_grids(cutoff_, view, frame, {});
   glDepthMask(GL_TRUE);
 }
 
 void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
-                         WaterSimulation& water, const WaterPassInputs& inputs,
-                         std::span<const SurfaceReflection> reflections) const {
+                         const world::FrameState& frame, const WaterPassInputs& inputs,
+                         std::span<const SurfaceReflection> reflections) {
   if (grids_.empty()) return;
   const gl::ShaderProgram& p = shade_;
   p.use();
@@ -176,7 +175,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   glBindTextureUnit(kDetailUnit, detail_slopes_.get());
   // Depth writes on: the scene's depth was copied already, and where surfaces overlap on
   // screen the nearer one must win.
-  draw_grids(p, view, water, reflections);
+  draw_grids(p, view, frame, reflections);
   for (GLuint unit = kSceneColorUnit; unit <= kReflectionBUnit; ++unit)
     glBindTextureUnit(unit, 0);
 }

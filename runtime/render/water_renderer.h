@@ -4,6 +4,7 @@
 // reflection, refraction, Fresnel, depth fog and the sun's highlight (shaders/water.frag).
 // It draws what it is handed: the scene copy, the cut-off mask and each surface's captures.
 
+#include <map>
 #include <span>
 #include <vector>
 
@@ -12,7 +13,8 @@
 #include "level/level.h"
 #include "render/render_view.h"
 #include "render/scene_lighting.h"
-#include "render/water_simulation.h"
+#include "render/water_heights.h"
+#include "world/frame_state.h"
 
 namespace tarn::render {
 
@@ -36,20 +38,23 @@ struct WaterPassInputs {
 
 class WaterRenderer {
  public:
-  // One grid per surface of `water` (their cell layouts are fixed from here on).
-  static Result<WaterRenderer> create(const Level& level, const WaterSimulation& water);
+  // The shaders and textures for a level's terrain size.
+  static Result<WaterRenderer> create(const Level& level);
 
+  // Takes the frame's mask, surfaces (a grid per surface, one vertex per simulation cell,
+  // rebuilt when a surface's layout changes) and effect settings; carries out its GPU water
+  // work. Call once per frame before drawing it.
+  Status sync(const world::FrameState& frame);
   // The cut-off mask: call with the scene's depth bound for testing (not writing) and an R8
-  // target cleared to 0. Non-const `water` as for draw().
-  void draw_cutoff(const RenderView& view, WaterSimulation& water) const;
+  // target cleared to 0.
+  void draw_cutoff(const RenderView& view, const world::FrameState& frame);
   // Draws every surface, opaque (refraction is composited in the shader), depth tested.
-  // `reflections` holds one entry per surface of `water`, in its order. Takes the simulation
-  // non-const because CPU surfaces upload changed heights as they are drawn.
-  void draw(const RenderView& view, const SceneLighting& lighting, WaterSimulation& water,
-            const WaterPassInputs& inputs, std::span<const SurfaceReflection> reflections) const;
-
-  void set_settings(const RenderSettings& settings) { settings_ = settings; }
-  const RenderSettings& settings() const { return settings_; }
+  // `reflections` holds one entry per surface of the frame's water, in its order. CPU
+  // surfaces upload changed heights as they are drawn.
+  void draw(const RenderView& view, const SceneLighting& lighting, const world::FrameState& frame,
+            const WaterPassInputs& inputs, std::span<const SurfaceReflection> reflections);
+  // The GPU-simulated heights of a surface (see WaterHeights::gpu_heights).
+  std::vector<float> gpu_heights(int surface_id) const { return heights_.gpu_heights(surface_id); }
   // A debug view: each surface coloured by its simulated height instead of shaded, grey at
   // the still level, full red (above) or blue (below) at saturate_m; 0 turns it off.
   void set_heights_view(float saturate_m) { heights_view_m_ = saturate_m; }
@@ -58,25 +63,28 @@ class WaterRenderer {
   float heights_view() const { return heights_view_m_; }
 
  private:
+  // A surface's triangles over its cells (they depend only on its size in cells).
   struct Grid {
-    glm::vec4 outer_m;  // x0, z0, x1, z1: where the grid's outer ring of vertices is drawn
-    float fog_density = 0.0f;
+    uint64_t layout_version = 0;
     gl::Buffer indices;
     GLsizei index_count = 0;
   };
   WaterRenderer(gl::ShaderProgram shade, gl::ShaderProgram cutoff)
       : shade_(std::move(shade)), cutoff_(std::move(cutoff)) {}
-  void set_grid_uniforms(const gl::ShaderProgram& program, const WaterSimulation::Surface& s,
-                         const Grid& grid) const;
-  void draw_grids(const gl::ShaderProgram& program, const RenderView& view, WaterSimulation& water,
-                  std::span<const SurfaceReflection> reflections) const;
+  void set_grid_uniforms(const gl::ShaderProgram& program,
+                         const world::WaterSimulation::Surface& s) const;
+  void draw_grids(const gl::ShaderProgram& program, const RenderView& view,
+                  const world::FrameState& frame, std::span<const SurfaceReflection> reflections);
 
   gl::ShaderProgram shade_;
   gl::ShaderProgram cutoff_;
   gl::Texture mask_;
+  glm::ivec2 mask_size_{0};
+  uint64_t mask_version_ = 0;  // the frame mask version mask_ holds
   gl::Texture detail_slopes_;
-  gl::VertexArray vao_;      // attribute-less: vertices come from gl_VertexID and the heights
-  std::vector<Grid> grids_;  // one per WaterSimulation surface
+  gl::VertexArray vao_;        // attribute-less: vertices come from gl_VertexID and the heights
+  std::map<int, Grid> grids_;  // by surface id
+  WaterHeights heights_;
   glm::vec2 terrain_size_m_{0.0f};
   RenderSettings settings_;
   float heights_view_m_ = 0.0f;

@@ -1,7 +1,8 @@
 // tarn-bench reflections: every reflection policy at the same capture budget, side by side in
 // one run, along a level's camera path, headless at a fixed size. Each policy has its own
-// SceneRenderer (and its own, identical, deterministic water), all render the same frame in
-// turn; the every-frame policy without interpolation is the reference the others are scored
+// world::World (its own scheduler and its own, identical, deterministic water); one
+// SceneRenderer draws every world's frame in turn (each as its own view, so their captures
+// stay apart); the every-frame policy without interpolation is the reference the others are scored
 // against on the water pixels: PSNR, and popping (pop_p99: the 99th percentile over frames of
 // how much more the water changed from the previous frame than the reference's water did).
 
@@ -30,6 +31,7 @@
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "render/scene_renderer.h"
+#include "world/world.h"
 
 namespace tarn::bench {
 namespace {
@@ -49,7 +51,8 @@ struct Run {
   std::string label;
   SchedulePolicy policy = SchedulePolicy::kGraded;
   bool interpolate = true;
-  std::unique_ptr<render::SceneRenderer> scene;
+  std::unique_ptr<world::World> world;
+  world::ViewId view = 0;
   std::vector<double> frame_ms;
   std::vector<double> captures;
   std::vector<double> psnr_db;     // per frame (stat frames only)
@@ -178,6 +181,7 @@ int run_reflections_suite(std::span<const std::string> args) {
     return 1;
   }
   // The reference first: the others are scored against it frame by frame.
+  world::PropAssets assets;
   std::vector<Run> runs(5);
   const std::tuple<const char*, SchedulePolicy, bool> kRuns[] = {
       {"every-frame", SchedulePolicy::kEveryFrame, false},
@@ -188,21 +192,28 @@ int run_reflections_suite(std::span<const std::string> args) {
   for (size_t r = 0; r < runs.size(); ++r) {
     Run& run = runs[r];
     std::tie(run.label, run.policy, run.interpolate) = kRuns[r];
-    render::SceneOptions scene_options;
-    scene_options.level_folder = loaded->folder;
-    auto scene = render::SceneRenderer::create(level, scene_options);
-    if (!scene) {
-      std::fprintf(stderr, "error: %s\n", scene.error().message().c_str());
+    world::WorldOptions world_options;
+    world_options.level_folder = loaded->folder;
+    auto world = world::World::create(level, assets, world_options);
+    if (!world) {
+      std::fprintf(stderr, "error: %s\n", world.error().message().c_str());
       return 1;
     }
-    run.scene = std::make_unique<render::SceneRenderer>(std::move(*scene));
-    reflect::ScheduleOptions schedule = run.scene->schedule();
+    run.world = std::make_unique<world::World>(std::move(*world));
+    run.view = static_cast<world::ViewId>(r);
+    reflect::ScheduleOptions schedule = run.world->schedule();
     schedule.policy = run.policy;
     schedule.interpolate = run.interpolate;
     schedule.budget.captures_per_frame =
         run.policy == SchedulePolicy::kEveryFrame ? 64 : o.captures;
     schedule.budget.budget_ms = 0.0;
-    run.scene->set_schedule(schedule);
+    run.world->set_schedule(schedule);
+  }
+  // After the worlds: they load the props' assets the renderer uploads.
+  auto renderer = render::SceneRenderer::create(level, assets, loaded->folder);
+  if (!renderer) {
+    std::fprintf(stderr, "error: %s\n", renderer.error().message().c_str());
+    return 1;
   }
 
   gl::RenderTarget target(o.width, o.height);
@@ -218,20 +229,23 @@ int run_reflections_suite(std::span<const std::string> args) {
     double reference_delta = 0.0;
     for (size_t r = 0; r < runs.size(); ++r) {
       Run& run = runs[r];
-      if (frame > 0) run.scene->step_water(o.dt_s);
+      if (frame > 0) run.world->step(o.dt_s);
+      Status drawn = Ok{};
       const double ms = time_ms([&] {
-        run.scene->render({camera, t_s}, target);
+        drawn = render::render_view(*run.world, run.view, camera, t_s, *renderer, target);
         glFinish();
       });
+      if (!drawn) return fail(drawn.error().message());
       std::vector<uint8_t> pixels = target.read_rgb8();
       if (r == 0) {
         reference = pixels;
-        water = run.scene->read_water_mask();
+        water = renderer->read_water_mask();
         if (!run.previous.empty()) reference_delta = mean_abs_change(pixels, run.previous, water);
       }
       if (counted) {
         run.frame_ms.push_back(ms);
-        run.captures.push_back(static_cast<double>(run.scene->last_plan().captured_groups.size()));
+        run.captures.push_back(
+            static_cast<double>(run.world->last_plan(run.view)->captured_groups.size()));
         double squared = 0.0, n = 0.0;
         for (size_t p = 0; p < water.size(); ++p) {
           if (!water[p]) continue;
@@ -354,6 +368,9 @@ int run_reflections_suite(std::span<const std::string> args) {
                   " (is gnuplot installed? scripts/install-deps.sh installs it)");
     }
     std::filesystem::remove(data);
+  }
+  if (Status clean = gl::check_no_gl_errors((*context)->gl_errors()); !clean) {
+    return fail(clean.error().message());
   }
   return 0;
 }

@@ -35,6 +35,15 @@ pixels_changed() {  # pixels_changed A B: how many pixels differ by more than 2 
   compare -metric AE -fuzz 2% "$scratch/$1.png" "$scratch/$2.png" null: 2>&1 || true
 }
 
+# The first frame can take seconds on a loaded machine: wait until the window shows the scene
+# (its sky is never black) before comparing frames.
+for _ in $(seq 60); do
+  shot first
+  mean=$(convert "$scratch/first.png" -format '%[fx:mean]' info:)
+  awk -v m="$mean" 'BEGIN { exit !(m > 0.1) }' && break
+  sleep 0.5
+done
+
 # F1 hides the HUD (its fps counter changes every frame). Then, with a still camera, only
 # the water's small animated ripples change: less than 0.5 % of the picture between two
 # frames (a camera that drifts changes most of it).

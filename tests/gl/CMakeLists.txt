@@ -1,10 +1,12 @@
 # Tests that need an OpenGL 4.5 context: headless through EGL (llvmpipe works).
 add_executable(tarn_gl_tests
+  gl_error_log_test.cpp
   gpu_wave_sim_test.cpp
   pool_level.cpp
   water_render_test.cpp
-  water_simulation_test.cpp)
+  water_heights_test.cpp)
 target_link_libraries(tarn_gl_tests PRIVATE tarn_render tarn_warnings GTest::gtest_main)
+target_include_directories(tarn_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(tarn_gl_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(tarn_gl_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

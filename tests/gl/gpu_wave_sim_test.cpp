@@ -7,12 +7,16 @@
 #include <span>
 
 #include "gl_test_context.h"
+#include "water_fixture.h"
 #include "render/gpu_wave_sim.h"
 #include "sim/height_field.h"
 #include "sim/thread_pool.h"
 
 namespace tarn::render {
 namespace {
+
+using testing::max_abs;
+using testing::max_abs_diff;
 
 class GpuWaveSimTest : public testing::GlTest {};
 
@@ -40,21 +44,6 @@ sim::HeightField make_field(const sim::SimParams& params) {
   field.add_impulse(70, 60, -0.6f);
   field.add_impulse(10, 70, 0.8f);
   return field;
-}
-
-float max_abs_diff(std::span<const float> a, std::span<const float> b) {
-  EXPECT_EQ(a.size(), b.size());
-  float m = 0.0f;
-  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k)
-    m = std::max(m, std::abs(a[k] - b[k]));
-  return m;
-}
-
-float max_abs(std::span<const float> a) {
-  float m = 0.0f;
-  for (float x : a)
-    m = std::max(m, std::abs(x));
-  return m;
 }
 
 TEST_F(GpuWaveSimTest, UploadsTheFieldAsItIs) {

@@ -26,7 +26,10 @@ class WaterRender : public testing::GlTest {
   void SetUp() override {
     testing::GlTest::SetUp();
     level_ = testing::make_pool_level();
-    auto scene = SceneRenderer::create(level_);
+    auto world = world::World::create(level_, assets_);
+    ASSERT_TRUE(world.ok()) << world.error().message();
+    world_ = std::make_unique<world::World>(std::move(*world));
+    auto scene = SceneRenderer::create(level_, assets_, ".");
     ASSERT_TRUE(scene.ok()) << scene.error().message();
     scene_ = std::make_unique<SceneRenderer>(std::move(*scene));
     camera_ = camera_on_path(level_.cameras.at("fixed"), 0.0, float(kWidth) / kHeight,
@@ -38,17 +41,18 @@ class WaterRender : public testing::GlTest {
   void reflection_only(bool reflection) {
     RenderSettings settings;
     settings.effects = {reflection, false, false, false, false, false, false};
-    scene_->set_render_settings(settings);
+    world_->set_render_settings(settings);
     // The newest capture only: with blending, a capture fades in over the next interval.
-    reflect::ScheduleOptions schedule = scene_->schedule();
+    reflect::ScheduleOptions schedule = world_->schedule();
     schedule.interpolate = false;
-    scene_->set_schedule(schedule);
+    world_->set_schedule(schedule);
   }
 
   std::vector<uint8_t> render(const std::vector<Marker>& markers) {
     scene_->set_markers(markers);
     gl::RenderTarget target(kWidth, kHeight);
-    scene_->render({camera_, time_s_}, target);
+    const Status drawn = render_view(*world_, 0, camera_, time_s_, *scene_, target);
+    EXPECT_TRUE(drawn.ok()) << drawn.error().message();
     time_s_ += 1.0 / 60.0;  // each render is a frame of its own, captured afresh
     std::vector<uint8_t> pixels = target.read_rgb8();
     if (const char* dump = std::getenv("TARN_TEST_DUMP")) {
@@ -81,6 +85,8 @@ class WaterRender : public testing::GlTest {
   }
 
   Level level_;
+  world::PropAssets assets_;
+  std::unique_ptr<world::World> world_;
   std::unique_ptr<SceneRenderer> scene_;
   CameraState camera_;
   double time_s_ = 0.0;
@@ -149,14 +155,14 @@ TEST_F(WaterRender, MarkerUnderTheWaterShowsThroughRefraction) {
   RenderSettings settings;
   settings.effects.detail_normals = false;
   settings.effects.displacement = false;
-  scene_->set_render_settings(settings);
+  world_->set_render_settings(settings);
   EXPECT_GT(changed(render({}), render({marker})).size(), 10u);
 }
 
 TEST_F(WaterRender, HeightsViewShowsARaisedDropInRedAndStillWaterInGrey) {
   const float level = static_cast<float>(testing::kPoolWaterLevelM);
   const glm::vec2 drop_m(32.0f, 34.0f), still_m(20.0f, 34.0f);  // 12 m apart, both in the pool
-  ASSERT_TRUE(scene_->drop(drop_m, 2.0f, 0.5f));
+  ASSERT_TRUE(world_->drop(drop_m, 2.0f, 0.5f));
   auto rgb_at = [&](const std::vector<uint8_t>& pixels, glm::vec2 xz) {
     const glm::ivec2 p(pixel_of({xz.x, level, xz.y}));
     const size_t k = (static_cast<size_t>(p.y) * kWidth + static_cast<size_t>(p.x)) * 3;

@@ -7,14 +7,17 @@ add_executable(tarn_unit_tests
   level_io_test.cpp
   level_validation_test.cpp
   mirror_test.cpp
+  picking_test.cpp
   reflect_test.cpp
   schedule_options_test.cpp
   sim_options_test.cpp
   sim_test.cpp
   terrain_mesh_test.cpp
-  viewer_options_test.cpp)
-target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_model tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_viewer_options tarn_warnings GTest::gtest_main
+  viewer_options_test.cpp
+  world_test.cpp)
+target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_model tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_viewer_options tarn_world tarn_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json PkgConfig::OIIO z)
+target_include_directories(tarn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(tarn_unit_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 set(unit_test_environment "")

@@ -87,4 +87,30 @@ std::string read_text(const fs::path& path) {
   return out.str();
 }
 
+Level grid_level(int w, int h, double spacing_m, float height_value) {
+  Level level;
+  level.name = "Grid";
+  level.terrain.size_m = {(w - 1) * spacing_m, (h - 1) * spacing_m};
+  level.terrain.height_m = {0.0, 100.0};
+  Heightmap& map = level.terrain.heightmap;
+  map.width = w;
+  map.height = h;
+  map.format = SampleFormat::kUint16;
+  map.values.assign(static_cast<size_t>(w) * h, height_value);
+  WaterMask& mask = level.water.mask;
+  mask.width = w;
+  mask.height = h;
+  mask.ids.assign(static_cast<size_t>(w) * h, 0);
+  WaterSurface a;
+  a.id = 1;
+  a.name = "A";
+  a.level_m = 10.0;
+  WaterSurface b;
+  b.id = 2;
+  b.name = "B";
+  b.level_m = 20.0;
+  level.water.surfaces = {a, b};
+  return level;
+}
+
 }  // namespace tarn::testing

@@ -22,6 +22,10 @@ class ScratchDir {
   std::filesystem::path path_;
 };
 
+// A flat w x h-sample level, spacing_m apart, every height value height_value of its 0..100 m
+// range, nothing painted, surfaces A (id 1) at 10 m and B (id 2) at 20 m.
+Level grid_level(int w, int h, double spacing_m, float height_value = 0.0f);
+
 // A 16x12-sample level with two surfaces painted into its mask and one camera path.
 Level make_small_level();
 

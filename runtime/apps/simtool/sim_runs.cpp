@@ -149,6 +149,11 @@ int run_to_exr(const SimOptions& o) {
   if (!grid) return report(grid.error());
   (*grid)->step_many(o.dt_s, o.steps);
   (*grid)->finish();
+  if (context) {
+    if (Status clean = gl::check_no_gl_errors(context->gl_errors()); !clean) {
+      return report(clean.error());
+    }
+  }
   if (Status written = write_exr(o.out_exr, o.size, (*grid)->heights()); !written) {
     return report(written.error());
   }
@@ -215,6 +220,11 @@ int run_bench(const SimOptions& o) {
                                     {"mcells_per_s", mcells}};
       if (has_plain) row["speedup_vs_plain_loop"] = plain_seconds / seconds_per_step;
       rows.push_back(row);
+    }
+  }
+  if (context) {
+    if (Status clean = gl::check_no_gl_errors(context->gl_errors()); !clean) {
+      return report(clean.error());
     }
   }
   if (!o.json_file.empty()) {

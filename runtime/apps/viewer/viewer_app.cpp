@@ -23,9 +23,10 @@
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "reflect/trace.h"
-#include "render/fixed_step.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
+#include "world/fixed_step.h"
+#include "world/world.h"
 
 namespace tarn::viewer {
 
@@ -40,6 +41,8 @@ int report(const Error& error) {
 // default views, that the simulation spreads as a ring.
 constexpr float kDropRadiusM = 3.0f;
 constexpr float kDropAmplitudeM = 0.8f;
+// The viewer draws one view of its world.
+constexpr world::ViewId kView = 0;
 // A left press and release that moved at most this far is a click, not a drag.
 constexpr double kClickSlopPx = 3.0;
 
@@ -101,9 +104,9 @@ class Viewer {
       : options_(options), loaded_(std::move(loaded)) {}
 
   // The --drop ripples, dropped before frame 0 is drawn (headless and window alike).
-  void drop_initial_ripples(render::SceneRenderer& scene) const {
+  void drop_initial_ripples(world::World& world) const {
     for (const DropPoint& point : options_.drops) {
-      if (!scene.drop(glm::vec2(point.x_m, point.z_m), kDropRadiusM, kDropAmplitudeM)) {
+      if (!world.drop(glm::vec2(point.x_m, point.z_m), kDropRadiusM, kDropAmplitudeM)) {
         std::fprintf(stderr, "warning: --drop %g,%g is not on free water of any surface\n",
                      static_cast<double>(point.x_m), static_cast<double>(point.z_m));
       }
@@ -111,22 +114,21 @@ class Viewer {
   }
 
   const Level& level() const { return loaded_.level; }
-  render::SceneOptions scene_options() const {
-    render::SceneOptions scene;
-    scene.water.backend =
-        options_.gpu_water ? render::WaterBackend::kGpu : render::WaterBackend::kCpu;
-    scene.level_folder = loaded_.folder;  // the props' assets are relative to it
-    return scene;
+  world::WorldOptions world_options() const {
+    world::WorldOptions options;
+    options.water.wave_surfaces_on_gpu = options_.gpu_water;
+    options.level_folder = loaded_.folder;  // the props' assets are relative to it
+    return options;
   }
   float far_m() const { return far_plane_for(level().terrain); }
 
   // The command line's overrides of the level's schedule, effects and exposure.
-  void configure(render::SceneRenderer& scene) const {
+  void configure(world::World& world, render::SceneRenderer& scene) const {
     scene.set_exposure(options_.exposure);
-    scene.set_schedule(options_.schedule.applied_to(scene.schedule()));
-    RenderSettings settings = scene.render_settings();
+    world.set_schedule(options_.schedule.applied_to(world.schedule()));
+    RenderSettings settings = world.render_settings();
     if (options_.effects) settings.effects = *options_.effects;
-    scene.set_render_settings(settings);
+    world.set_render_settings(settings);
     if (options_.heights_view_m) scene.set_heights_view(*options_.heights_view_m);
   }
 
@@ -181,8 +183,8 @@ class Viewer {
   void handle_input(GLFWwindow* window, ViewState& view, double dt_s);
   void draw_hud(const ViewState& view, double frame_ms, double fps,
                 const RenderSettings& settings) const;
-  void draw_overlay(const render::SceneRenderer& scene, const OverlayHistory& history,
-                    double now_s) const;
+  void draw_overlay(const world::World& world, const render::SceneRenderer& scene,
+                    const OverlayHistory& history, double now_s) const;
 
   const ViewerOptions& options_;
   LoadedLevel loaded_;
@@ -192,9 +194,12 @@ int Viewer::run_headless() {
   if (Status ready = prepare_sequence(); !ready) return report(ready.error());
   auto context = gl::HeadlessContext::create();
   if (!context) return report(context.error());
-  auto scene = render::SceneRenderer::create(level(), scene_options());
+  world::PropAssets assets;
+  auto world = world::World::create(level(), assets, world_options());
+  if (!world) return report(world.error());
+  auto scene = render::SceneRenderer::create(level(), assets, loaded_.folder);
   if (!scene) return report(scene.error());
-  configure(*scene);
+  configure(*world, *scene);
   gl::RenderTarget target(options_.width, options_.height);
   const float aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
   const ViewState view = initial_view(aspect);
@@ -202,16 +207,21 @@ int Viewer::run_headless() {
   const double dt_s = options_.dt_s.value_or(kDefaultHeadlessDtS);
 
   const auto start = std::chrono::steady_clock::now();
-  drop_initial_ripples(*scene);
+  drop_initial_ripples(*world);
   std::ostringstream trace;
   for (int frame = 0; frame < frames; ++frame) {
-    const double t_s = frame * dt_s;         // fixed steps: the same command gives the same image
-    if (frame > 0) scene->step_water(dt_s);  // frame k shows the water after k steps
-    scene->render({camera_at(view, t_s, aspect), t_s}, target);
+    const double t_s = frame * dt_s;   // fixed steps: the same command gives the same image
+    if (frame > 0) world->step(dt_s);  // frame k shows the water after k steps
+    if (Status drawn =
+            render::render_view(*world, kView, camera_at(view, t_s, aspect), t_s, *scene, target);
+        !drawn) {
+      return report(drawn.error());
+    }
     if (const auto path = sequence_path(frame)) {
       if (Status saved = save_screenshot(target, *path); !saved) return report(saved.error());
     }
-    if (options_.trace_jsonl) trace << reflect::trace_line(frame, t_s, scene->last_plan()) << "\n";
+    if (options_.trace_jsonl)
+      trace << reflect::trace_line(frame, t_s, *world->last_plan(kView)) << "\n";
   }
   glFinish();
   if (options_.trace_jsonl) {
@@ -221,9 +231,13 @@ int Viewer::run_headless() {
   }
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf("%s: %d frame(s) at %dx%d, %.1f ms per frame (%s)\n", level().name.c_str(), frames,
-              options_.width, options_.height, total_ms / frames,
-              gl::describe_current_context().c_str());
+  std::printf("%s: %d frame(s) at %dx%d, %.1f ms per frame (%s), %s\n", level().name.c_str(),
+              frames, options_.width, options_.height, total_ms / frames,
+              gl::describe_current_context().c_str(),
+              gl::describe_gl_errors((*context)->gl_errors()).c_str());
+  if (Status clean = gl::check_no_gl_errors((*context)->gl_errors()); !clean) {
+    return report(clean.error());
+  }
   if (options_.screenshot_png) {
     if (Status saved = save_screenshot(target, *options_.screenshot_png); !saved) {
       return report(saved.error());
@@ -311,9 +325,12 @@ int Viewer::run_window() {
       gl::Window::create(options_.width, options_.height, "tarn-viewer — " + level().name);
   if (!window) return report(window.error());
   GLFWwindow* handle = (*window)->handle();
-  auto scene = render::SceneRenderer::create(level(), scene_options());
+  world::PropAssets assets;
+  auto world = world::World::create(level(), assets, world_options());
+  if (!world) return report(world.error());
+  auto scene = render::SceneRenderer::create(level(), assets, loaded_.folder);
   if (!scene) return report(scene.error());
-  configure(*scene);
+  configure(*world, *scene);
 
   int fb_width = 0, fb_height = 0;
   (*window)->framebuffer_size(fb_width, fb_height);
@@ -371,8 +388,8 @@ int Viewer::run_window() {
 
   // With --dt every frame takes one step of it, as headless runs do; otherwise the water
   // takes fixed 1/60 s steps for the time that passed.
-  render::FixedStep water_clock;
-  drop_initial_ripples(*scene);
+  world::FixedStep water_clock;
+  drop_initial_ripples(*world);
   std::ostringstream trace;
   OverlayHistory history;
   view.overlay = options_.overlay;
@@ -413,10 +430,10 @@ int Viewer::run_window() {
     }
     for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
       if (!pressed(GLFW_KEY_1 + static_cast<int>(k))) continue;
-      RenderSettings settings = scene->render_settings();
+      RenderSettings settings = world->render_settings();
       bool& flag = settings.effects.*kWaterEffectFlags[k].flag;
       flag = !flag;
-      scene->set_render_settings(settings);
+      world->set_render_settings(settings);
       std::printf("%s %s\n", kWaterEffectFlags[k].label().c_str(), flag ? "on" : "off");
       std::fflush(stdout);
     }
@@ -456,9 +473,9 @@ int Viewer::run_window() {
       glfwGetWindowSize(handle, &window_w, &window_h);
       const glm::vec2 ndc(static_cast<float>(2.0 * click_px.x / std::max(window_w, 1) - 1.0),
                           static_cast<float>(1.0 - 2.0 * click_px.y / std::max(window_h, 1)));
-      if (auto hit = scene->water().pick(render::camera_ray(camera, ndc))) {
-        scene->drop(glm::vec2(hit->point_m.x, hit->point_m.z), kDropRadiusM, kDropAmplitudeM);
-        const int id = scene->water().surfaces()[static_cast<size_t>(hit->surface_index)].id;
+      if (auto hit = world->pick_water(world::ray_through_ndc(camera, ndc))) {
+        world->drop(glm::vec2(hit->point_m.x, hit->point_m.z), kDropRadiusM, kDropAmplitudeM);
+        const int id = hit->surface_id;
         const WaterSurface* surface = level().water.find(id);
         // A line per ripple: from far away a ripple is only a few pixels, so say where it went.
         std::printf("ripple at (%.1f, %.1f) m on %s\n", static_cast<double>(hit->point_m.x),
@@ -468,16 +485,19 @@ int Viewer::run_window() {
     }
     view.clicks_px.clear();
     if (options_.dt_s) {
-      if (frame > 0) scene->step_water(*options_.dt_s);
+      if (frame > 0) world->step(*options_.dt_s);
     } else {
       for (int s = water_clock.advance(real_dt_s); s > 0; --s)
-        scene->step_water(water_clock.step_s);
+        world->step(water_clock.step_s);
     }
 
-    scene->render({camera, sim_time_s}, *target);
-    history.record(scene->last_plan(), frame_ms, sim_time_s);
+    if (Status drawn = render::render_view(*world, kView, camera, sim_time_s, *scene, *target);
+        !drawn) {
+      return report(drawn.error());
+    }
+    history.record(*world->last_plan(kView), frame_ms, sim_time_s);
     if (options_.trace_jsonl) {
-      trace << reflect::trace_line(frame, sim_time_s, scene->last_plan()) << "\n";
+      trace << reflect::trace_line(frame, sim_time_s, *world->last_plan(kView)) << "\n";
     }
     const bool last_frame = options_.frames && frame + 1 == *options_.frames;
     if (options_.screenshot_png && last_frame) {
@@ -500,8 +520,8 @@ int Viewer::run_window() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    draw_hud(view, frame_ms, fps, scene->render_settings());
-    if (view.overlay) draw_overlay(*scene, history, sim_time_s);
+    draw_hud(view, frame_ms, fps, world->render_settings());
+    if (view.overlay) draw_overlay(*world, *scene, history, sim_time_s);
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     // A minimised window can have no pixels: that frame of the sequence is left out.
@@ -525,12 +545,15 @@ int Viewer::run_window() {
       return report(written.error());
     }
   }
+  if (Status clean = gl::check_no_gl_errors((*window)->gl_errors()); !clean) {
+    return report(clean.error());
+  }
   return exit_code;
 }
 
-void Viewer::draw_overlay(const render::SceneRenderer& scene, const OverlayHistory& history,
-                          double now_s) const {
-  const reflect::CapturePlan& plan = scene.last_plan();
+void Viewer::draw_overlay(const world::World& world, const render::SceneRenderer& scene,
+                          const OverlayHistory& history, double now_s) const {
+  const reflect::CapturePlan& plan = *world.last_plan(kView);
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, 10.0f), ImGuiCond_Always,
                           ImVec2(1.0f, 0.0f));
@@ -539,7 +562,7 @@ void Viewer::draw_overlay(const render::SceneRenderer& scene, const OverlayHisto
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                    ImGuiWindowFlags_NoNav);
-  const reflect::ScheduleOptions& schedule = scene.schedule();
+  const reflect::ScheduleOptions& schedule = world.schedule();
   ImGui::Text("policy %s, %d captures/frame%s", to_string(schedule.policy),
               schedule.budget.captures_per_frame, schedule.interpolate ? "" : ", no interp");
   ImGui::Text("captured now: %zu   predicted %.2f ms   GPU %.2f ms", plan.captured_groups.size(),

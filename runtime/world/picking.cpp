@@ -1,19 +1,22 @@
-#include "model/picking.h"
+#include "world/picking.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "model/brush.h"
+#include "level/terrain_grid.h"
 
-namespace tarn::editor {
+namespace tarn::world {
 
 Ray ray_through_pixel(const CameraState& camera, glm::dvec2 pixel, glm::dvec2 viewport_px) {
+  return ray_through_ndc(
+      camera, {2.0 * pixel.x / viewport_px.x - 1.0, 1.0 - 2.0 * pixel.y / viewport_px.y});
+}
+
+Ray ray_through_ndc(const CameraState& camera, glm::dvec2 ndc) {
   const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera.view_projection()));
-  const double ndc_x = 2.0 * pixel.x / viewport_px.x - 1.0;
-  const double ndc_y = 1.0 - 2.0 * pixel.y / viewport_px.y;
   auto unproject = [&](double ndc_z) {
-    const glm::dvec4 p = inverse * glm::dvec4(ndc_x, ndc_y, ndc_z, 1.0);
+    const glm::dvec4 p = inverse * glm::dvec4(ndc.x, ndc.y, ndc_z, 1.0);
     return glm::dvec3(p) / p.w;
   };
   const glm::dvec3 near_point = unproject(-1.0);
@@ -128,4 +131,4 @@ std::optional<PlacementHit> pick_placement(const Level& level, const Ray& ray) {
   return std::nullopt;
 }
 
-}  // namespace tarn::editor
+}  // namespace tarn::world

@@ -1,6 +1,7 @@
 #pragma once
-// Picking for clicks in the viewport: a ray through a pixel of a CameraState, its first hit on
-// the heightmap, and its hit on a water surface's plane. Pure math, no GL.
+// Picking for clicks in a view (the editor's viewport, the viewer's window): a ray through a
+// pixel of a CameraState, its first hit on the heightmap, and its hit on a water surface's
+// plane. One Ray and one WaterHit for every tool. Pure math, no GL.
 
 #include <optional>
 
@@ -9,7 +10,7 @@
 #include "core/camera.h"
 #include "level/level.h"
 
-namespace tarn::editor {
+namespace tarn::world {
 
 struct Ray {
   glm::dvec3 origin_m{0.0};
@@ -20,6 +21,8 @@ struct Ray {
 // Pixels count from the top-left corner, y down (as mouse coordinates do); (0.5, 0.5) is the
 // centre of the top-left pixel. The ray starts on the near plane.
 Ray ray_through_pixel(const CameraState& camera, glm::dvec2 pixel, glm::dvec2 viewport_px);
+// The same ray through a point given in normalised device coordinates (x, y in [-1, 1], +y up).
+Ray ray_through_ndc(const CameraState& camera, glm::dvec2 ndc);
 
 struct TerrainHit {
   glm::dvec3 point_m{0.0};  // on the terrain surface; (point.x, point.z) is the brush centre
@@ -51,4 +54,4 @@ struct PlacementHit {
 };
 std::optional<PlacementHit> pick_placement(const Level& level, const Ray& ray);
 
-}  // namespace tarn::editor
+}  // namespace tarn::world

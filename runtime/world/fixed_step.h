@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace tarn::render {
+namespace tarn::world {
 
 struct FixedStep {
   double step_s = 1.0 / 60.0;
@@ -24,4 +24,4 @@ struct FixedStep {
   }
 };
 
-}  // namespace tarn::render
+}  // namespace tarn::world

@@ -1,0 +1,61 @@
+#version 450 core
+// The editor's mask overlay, pass 2: each surface's samples tinted in its own colour (the
+// selected one outlined) and the brush circle, over the terrain positions of pass 1.
+// Mask sample (i, j) lies at world (i, j) * size / (mask_size - 1), so the sample nearest a
+// world point is round(point / size * (mask_size - 1)). tint() must match surface_tint() in
+// editor/ui/mask_overlay.cpp.
+uniform sampler2D positions;
+uniform usampler2D mask;
+uniform ivec2 mask_size;
+uniform vec2 terrain_size_m;
+uniform int show_mask;
+uniform int selected_id;
+uniform float mask_opacity;
+uniform int brush_visible;
+uniform vec2 brush_center_m;
+uniform float brush_radius_m;
+uniform vec3 brush_color;
+out vec4 color;
+
+vec3 tint(uint id) {
+  // The golden angle spreads neighbouring ids around the hue circle.
+  float hue = fract(float(id) * 0.618034 + 0.55);
+  vec3 rgb = clamp(abs(mod(hue * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+  return mix(vec3(1.0), rgb, 0.75);
+}
+
+uint id_at(ivec2 texel) {
+  return texelFetch(mask, clamp(texel, ivec2(0), mask_size - 1), 0).r;
+}
+
+void main() {
+  vec4 world = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
+  if (world.a == 0.0) discard;  // sky
+  vec2 xz = world.xz;
+  vec4 c = vec4(0.0);
+  if (show_mask != 0) {
+    ivec2 texel = ivec2(floor(xz / terrain_size_m * vec2(mask_size - 1) + 0.5));
+    uint id = id_at(texel);
+    if (id != 0u) {
+      bool selected = int(id) == selected_id;
+      c = vec4(tint(id), selected ? mask_opacity : mask_opacity * 0.45);
+      // The selected surface's shore: a sample with a neighbour of another id.
+      if (selected && (id_at(texel + ivec2(1, 0)) != id || id_at(texel - ivec2(1, 0)) != id ||
+                       id_at(texel + ivec2(0, 1)) != id || id_at(texel - ivec2(0, 1)) != id)) {
+        c = vec4(mix(tint(id), vec3(1.0), 0.5), min(1.0, mask_opacity + 0.4));
+      }
+    }
+  }
+  if (brush_visible != 0) {
+    float d = distance(xz, brush_center_m);
+    // Metres per pixel here, for a ring about two pixels wide; capped where the buffer jumps
+    // from one hill to the ground behind it.
+    float metres_per_pixel = clamp(fwidth(d), 1e-4, brush_radius_m * 0.25);
+    float ring = 1.0 - smoothstep(0.75, 1.75, abs(d - brush_radius_m) / metres_per_pixel);
+    if (d < brush_radius_m) c = vec4(mix(c.rgb, brush_color, 0.25 / max(c.a + 0.25, 0.25)),
+                                     max(c.a, 0.12));
+    c = mix(c, vec4(brush_color, 1.0), ring);
+  }
+  if (c.a <= 0.0) discard;
+  color = c;
+}

@@ -1,6 +1,7 @@
 add_subdirectory(unit)
 if(NOT TARN_UNIT_TESTS_ONLY)
   add_subdirectory(golden)
+  add_subdirectory(viewer)
   add_subdirectory(cli)
   add_subdirectory(e2e)
   add_subdirectory(gl)

@@ -8,6 +8,9 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(GTest REQUIRED)
 # glTF assets are loaded by a pure library (tarn_assets), so the unit-test-only build needs it too.
 find_package(TinyGLTF REQUIRED)
+# The tools' command lines (runtime/apps/common); header-only, and the option parsers are linked
+# into the unit tests, so the unit-test-only build needs it too.
+find_package(CLI11 2.1 REQUIRED CONFIG)
 
 if(NOT TARN_UNIT_TESTS_ONLY)
   find_package(benchmark REQUIRED)

@@ -51,15 +51,21 @@ add_library(tarn_reflect STATIC
   reflect/view_geometry.cpp)
 target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE tarn_warnings nlohmann_json::nlohmann_json)
 
+# The tools' shared command-line front-end over CLI11 (run_tool, the option declarations, the
+# schedule and camera options). GL-free: the option parsers built on it are unit-tested.
+add_library(tarn_tool_cli STATIC
+  apps/common/command_line.cpp
+  apps/common/shared_options.cpp)
+target_include_directories(tarn_tool_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
+target_link_libraries(tarn_tool_cli PUBLIC tarn_reflect CLI11::CLI11 PRIVATE tarn_warnings)
+
 # tarn-viewer's command line, parsed without GL so the unit tests can cover it.
 add_library(tarn_viewer_options STATIC apps/viewer/viewer_options.cpp)
-target_include_directories(tarn_viewer_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(tarn_viewer_options PUBLIC tarn_level PRIVATE tarn_warnings)
+target_link_libraries(tarn_viewer_options PUBLIC tarn_tool_cli PRIVATE tarn_warnings)
 
 # tarn-sim's command line, likewise.
 add_library(tarn_simtool_options STATIC apps/simtool/sim_options.cpp)
-target_include_directories(tarn_simtool_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(tarn_simtool_options PUBLIC tarn_sim PRIVATE tarn_warnings)
+target_link_libraries(tarn_simtool_options PUBLIC tarn_tool_cli tarn_sim PRIVATE tarn_warnings)
 
 # tarn-schedule: the scheduler alone along a camera path, no GPU, so it builds with the pure
 # libraries (and under the sanitizers).
@@ -67,7 +73,7 @@ add_library(tarn_schedule_tool STATIC
   apps/schedule/schedule_options.cpp
   apps/schedule/schedule_run.cpp)
 target_include_directories(tarn_schedule_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps)
-target_link_libraries(tarn_schedule_tool PUBLIC tarn_reflect PRIVATE tarn_warnings)
+target_link_libraries(tarn_schedule_tool PUBLIC tarn_tool_cli PRIVATE tarn_warnings)
 add_executable(tarn-schedule apps/schedule/tarn_schedule_main.cpp)
 target_link_libraries(tarn-schedule PRIVATE tarn_schedule_tool tarn_warnings)
 

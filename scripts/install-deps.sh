@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git clang-format
   libglfw3-dev libimgui-dev libstb-dev libglm-dev libtinygltf-dev
-  libopenimageio-dev openimageio-tools nlohmann-json3-dev
+  libopenimageio-dev openimageio-tools nlohmann-json3-dev libcli11-dev
   libepoxy-dev libegl-dev libopengl0 libgl1 libgl1-mesa-dri libegl-mesa0 libgbm1
   libgtest-dev libgmock-dev libbenchmark-dev zlib1g-dev
   xvfb xauth xdotool x11-utils imagemagick

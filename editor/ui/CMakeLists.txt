@@ -3,7 +3,7 @@
 # The command line, parsed without GL so the unit tests can cover it.
 add_library(tarn_editor_options STATIC editor_options.cpp)
 target_include_directories(tarn_editor_options PUBLIC ${PROJECT_SOURCE_DIR}/editor)
-target_link_libraries(tarn_editor_options PUBLIC tarn_core PRIVATE tarn_warnings)
+target_link_libraries(tarn_editor_options PUBLIC tarn_tool_cli PRIVATE tarn_warnings)
 
 # The shortcut table (the Help window's list; a test holds the README's copy to it).
 add_library(tarn_editor_shortcuts STATIC shortcuts.cpp)

@@ -1,11 +1,12 @@
 #pragma once
 // tarn-editor's command line, parsed into a value (no GL, no ImGui here, so it is unit-tested).
+// Every option is declared once in editor_options.cpp; `tarn-editor --help` lists them.
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "common/command_line.h"
 #include "model/document.h"  // kDefaultAutosaveIntervalS
 
 namespace tarn::editor {
@@ -15,11 +16,10 @@ struct EditorOptions {
   int width = 1280;        // window size in pixels
   int height = 720;
   double autosave_interval_s = kDefaultAutosaveIntervalS;  // 0 = autosave off
-  bool show_help = false;
 };
 
-// Parses argv[1..]; an Error names the option and the reason.
-Result<EditorOptions> parse_editor_options(const std::vector<std::string>& args);
-std::string editor_usage();
+// apps::parse_command_line(kEditorCommandLine, args) parses argv[1..] (an Error names the
+// option and the reason); apps::help_text() is --help.
+extern const apps::ToolInterface<EditorOptions> kEditorCommandLine;
 
 }  // namespace tarn::editor

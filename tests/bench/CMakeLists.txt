@@ -4,7 +4,7 @@ add_executable(tarn-bench
   bench_paint.cpp
   bench_reflections.cpp
   tarn_bench_main.cpp)
-target_link_libraries(tarn-bench PRIVATE tarn_editor_model tarn_render tarn_warnings
+target_link_libraries(tarn-bench PRIVATE tarn_editor_model tarn_render tarn_tool_cli tarn_warnings
   nlohmann_json::nlohmann_json)
 
 # A smoke run: the paint suite in quick mode writes well-formed JSON (timings not checked).

@@ -11,15 +11,17 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "bench_suites.h"
 #include "bench_timing.h"
-#include "core/parse_number.h"
+#include "common/command_line.h"
 #include "model/level_editor.h"
 
 namespace tarn::bench {
@@ -33,7 +35,7 @@ constexpr double kDabTargetMs = 1.0;
 constexpr double kCommitTargetMs = 50.0;
 
 struct PaintOptions {
-  int size = 4096;  // mask side, samples (1 m apart)
+  std::optional<int> size;  // mask side, samples (1 m apart); default 4096, 512 with --quick
   bool quick = false;
   std::string json_file;
 };
@@ -141,50 +143,23 @@ std::vector<glm::dvec2> mouse_path(const std::vector<glm::dvec2>& corners, doubl
   return path;
 }
 
-void print_usage() {
-  std::printf(
-      "usage: tarn-bench paint [--size N] [--quick] [--json FILE]\n"
-      "  --size N     mask side in samples, 64..8192 (default 4096)\n"
-      "  --quick      a 512 mask and few repeats (a smoke run; numbers mean little)\n"
-      "  --json FILE  also write the results as JSON\n");
+void declare(CLI::App& app, PaintOptions& o) {
+  apps::add_number(app, "--size", "N", o.size, apps::NumberRange{64.0, 8192.0},
+                   "a mask side in samples", "mask side in samples (default 4096)");
+  apps::add_flag(app, "--quick", o.quick,
+                 "a 512 mask and few repeats (a smoke run; numbers mean little)");
+  apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
+                 "also write the results as JSON");
 }
 
-}  // namespace
+const apps::ToolInterface<PaintOptions> kPaintCommandLine{
+    .usage = "tarn-bench paint [--size N] [--quick] [--json FILE]",
+    .about = "",
+    .declare = declare,
+};
 
-int run_paint_suite(std::span<const std::string> args) {
-  PaintOptions options;
-  bool size_given = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&]() -> const std::string* { return i + 1 < args.size() ? &args[++i] : nullptr; };
-    if (arg == "--help" || arg == "-h") {
-      print_usage();
-      return 0;
-    } else if (arg == "--quick") {
-      options.quick = true;
-    } else if (arg == "--size") {
-      const std::string* text = value();
-      const auto size = text ? parse_number<int>(*text) : std::nullopt;
-      if (!size || *size < 64 || *size > 8192) {
-        std::fprintf(stderr, "error: tarn-bench paint: --size: must be an integer in [64, 8192]\n");
-        return 1;
-      }
-      options.size = *size;
-      size_given = true;
-    } else if (arg == "--json") {
-      const std::string* text = value();
-      if (!text || text->empty()) {
-        std::fprintf(stderr, "error: tarn-bench paint: --json: needs a file name\n");
-        return 1;
-      }
-      options.json_file = *text;
-    } else {
-      std::fprintf(stderr, "error: tarn-bench paint: unknown option \"%s\"\n", arg.c_str());
-      return 1;
-    }
-  }
-  if (options.quick && !size_given) options.size = 512;
-  const int size = options.size;
+int run_paint(const PaintOptions& options) {
+  const int size = options.size.value_or(options.quick ? 512 : 4096);
   const int strokes = options.quick ? 2 : 8;
   const int dabs = options.quick ? 20 : 200;
   const int repeats = options.quick ? 1 : 7;
@@ -309,6 +284,12 @@ int run_paint_suite(std::span<const std::string> args) {
     }
   }
   return 0;
+}
+
+}  // namespace
+
+int run_paint_suite(std::span<const std::string> args) {
+  return apps::run_tool(kPaintCommandLine, {args.begin(), args.end()}, run_paint);
 }
 
 }  // namespace tarn::bench

@@ -20,11 +20,12 @@
 #include <tuple>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "bench_suites.h"
 #include "bench_timing.h"
-#include "core/parse_number.h"
+#include "common/shared_options.h"
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
 #include "level/framing.h"
@@ -42,6 +43,7 @@ struct ReflectionsOptions {
   int warmup_frames = 30;  // left out of the statistics: every policy starts with no captures
   double dt_s = 1.0 / 30.0;
   int captures = 2;
+  bool quick = false;  // 160x90, 16 frames, warm-up 4, whatever else is given
   std::optional<std::string> json_file, markdown_file, plot_file;
 };
 
@@ -59,20 +61,42 @@ struct Run {
   std::vector<uint8_t> previous;  // last frame's pixels
 };
 
-void print_usage() {
-  std::printf(
-      "usage: tarn-bench reflections [options]\n"
-      "  --level L         level folder (default levels/terraces)\n"
-      "  --camera NAME     camera path to follow (default walk, else the level's first)\n"
-      "  --size WxH        frame size (default 640x360)\n"
-      "  --frames N        frames to render (default 300), --warmup N left out (default 30)\n"
-      "  --dt S            seconds per frame (default 1/30)\n"
-      "  --captures K      capture budget per frame for every policy (default 2)\n"
-      "  --quick           160x90, 16 frames, warm-up 4 (a smoke run; numbers mean little)\n"
-      "  --json FILE       write {\"rows\": [...]} as JSON\n"
-      "  --markdown FILE   write the table as Markdown (it is printed to stdout as well)\n"
-      "  --plot FILE.png   plot per-frame PSNR and frame times (needs gnuplot)\n");
+void declare(CLI::App& app, ReflectionsOptions& o) {
+  apps::add_text(app, "--level", "L", o.level_path, "needs a level folder",
+                 "level folder (default levels/terraces)");
+  apps::add_camera_option(app, o.camera,
+                          "camera path to follow (default walk, else the level's first)");
+  apps::add_size_option(app, o.width, o.height, "frame size (default 640x360)");
+  apps::add_number(app, "--frames", "N", o.frames, apps::NumberRange{2.0, 100000.0},
+                   "a whole number of frames", "frames to render (default 300)");
+  apps::add_number(app, "--warmup", "N", o.warmup_frames, apps::NumberRange{0.0, 100000.0},
+                   "a whole number of frames", "frames left out of the statistics (default 30)");
+  apps::add_number(app, "--dt", "S", o.dt_s, apps::kTimeStepRangeS, "seconds per frame",
+                   "seconds per frame (default 1/30)");
+  apps::add_number(app, "--captures", "K", o.captures, apps::kCapturesPerFrameRange,
+                   "a capture count", "capture budget per frame for every policy (default 2)");
+  apps::add_flag(app, "--quick", o.quick,
+                 "160x90, 16 frames, warm-up 4 (a smoke run; numbers mean little)");
+  apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
+                 "write {\"rows\": [...]} as JSON");
+  apps::add_text(app, "--markdown", "FILE", o.markdown_file, "needs a file name",
+                 "write the table as Markdown (it is printed to stdout as well)");
+  apps::add_text(app, "--plot", "FILE.png", o.plot_file, "needs a file name",
+                 "plot per-frame PSNR and frame times (needs gnuplot)");
 }
+
+Status check(const ReflectionsOptions& o, const apps::OptionGiven&) {
+  if (!o.quick && o.warmup_frames >= o.frames)
+    return Error{"", "--warmup", "must be smaller than --frames"};
+  return Ok{};
+}
+
+const apps::ToolInterface<ReflectionsOptions> kReflectionsCommandLine{
+    .usage = "tarn-bench reflections [options]",
+    .about = "",
+    .declare = declare,
+    .check = check,
+};
 
 int fail(const std::string& reason) {
   std::fprintf(stderr, "error: tarn-bench reflections: %s\n", reason.c_str());
@@ -105,60 +129,13 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
-int run_reflections_suite(std::span<const std::string> args) {
-  ReflectionsOptions o;
-  bool quick = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&]() -> std::optional<std::string> {
-      if (i + 1 >= args.size()) return std::nullopt;
-      return args[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      print_usage();
-      return 0;
-    } else if (arg == "--quick") {
-      quick = true;
-    } else if (arg == "--level") {
-      auto v = value();
-      if (!v || v->empty()) return fail("--level: needs a level folder");
-      o.level_path = *v;
-    } else if (arg == "--camera") {
-      auto v = value();
-      if (!v || v->empty()) return fail("--camera: needs a camera path name");
-      o.camera = *v;
-    } else if (arg == "--size") {
-      auto v = value();
-      auto size = v ? parse_pixel_size(*v) : std::nullopt;
-      if (!size) return fail("--size: expected WxH like 640x360, each side in [16, 8192]");
-      o.width = size->width;
-      o.height = size->height;
-    } else if (arg == "--frames" || arg == "--warmup" || arg == "--captures") {
-      auto v = value();
-      auto n = v ? parse_number<int>(*v) : std::nullopt;
-      const int lo = arg == "--frames" ? 2 : 0;
-      if (!n || *n < lo || *n > 100000) return fail(arg + ": needs a whole number");
-      (arg == "--frames" ? o.frames : arg == "--warmup" ? o.warmup_frames : o.captures) = *n;
-    } else if (arg == "--dt") {
-      auto v = value();
-      auto dt = v ? parse_number<double>(*v) : std::nullopt;
-      if (!dt || !std::isfinite(*dt) || *dt <= 0.0 || *dt > 1.0) return fail("--dt: in (0, 1]");
-      o.dt_s = *dt;
-    } else if (arg == "--json" || arg == "--markdown" || arg == "--plot") {
-      auto v = value();
-      if (!v || v->empty()) return fail(arg + ": needs a file name");
-      (arg == "--json" ? o.json_file : arg == "--markdown" ? o.markdown_file : o.plot_file) = *v;
-    } else {
-      return fail("unknown option \"" + arg + "\" (see --help)");
-    }
-  }
-  if (quick) {
+int run_reflections(ReflectionsOptions o) {
+  if (o.quick) {
     o.width = 160;
     o.height = 90;
     o.frames = 16;
     o.warmup_frames = 4;
   }
-  if (o.warmup_frames >= o.frames) return fail("--warmup must be smaller than --frames");
 
   auto loaded = load_level(o.level_path);
   if (!loaded) {
@@ -169,8 +146,8 @@ int run_reflections_suite(std::span<const std::string> args) {
   if (level.cameras.empty()) return fail(o.level_path + ": the level has no camera path");
   const std::string camera_name =
       o.camera ? *o.camera : (level.cameras.count("walk") ? "walk" : level.cameras.begin()->first);
-  const auto path = level.cameras.find(camera_name);
-  if (path == level.cameras.end()) return fail("--camera " + camera_name + ": no such path");
+  const auto path = apps::find_camera_path(level, o.level_path, camera_name);
+  if (!path) return apps::report(path.error());
 
   auto context = gl::HeadlessContext::create();
   if (!context) {
@@ -212,7 +189,7 @@ int run_reflections_suite(std::span<const std::string> args) {
   std::vector<uint8_t> reference_previous;
   for (int frame = 0; frame < o.frames; ++frame) {
     const double t_s = frame * o.dt_s;
-    const CameraState camera = camera_on_path(path->second, t_s, aspect, far_m);
+    const CameraState camera = camera_on_path(**path, t_s, aspect, far_m);
     const bool counted = frame >= o.warmup_frames;
     std::vector<uint8_t> reference, water;
     double reference_delta = 0.0;
@@ -356,6 +333,10 @@ int run_reflections_suite(std::span<const std::string> args) {
     std::filesystem::remove(data);
   }
   return 0;
+}
+
+int run_reflections_suite(std::span<const std::string> args) {
+  return apps::run_tool(kReflectionsCommandLine, {args.begin(), args.end()}, run_reflections);
 }
 
 }  // namespace tarn::bench

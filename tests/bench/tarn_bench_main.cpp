@@ -1,13 +1,15 @@
 // tarn-bench <suite> [options]: the project's benchmarks, one suite per subcommand. Timings are
 // reported, never asserted (DESIGN.md, Testing).
 
-#include <cstdio>
-#include <cstring>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "bench_suites.h"
+#include "common/command_line.h"
 
 namespace {
 
@@ -18,30 +20,42 @@ constexpr tarn::bench::BenchSuite kBenchSuites[] = {
      tarn::bench::run_reflections_suite},
 };
 
-void print_usage(std::FILE* out) {
-  std::fprintf(out,
-               "usage: tarn-bench <suite> [options]   (tarn-bench <suite> --help for its "
-               "options)\n\nsuites:\n");
-  for (const auto& suite : kBenchSuites)
-    std::fprintf(out, "  %-12s %s\n", suite.name, suite.summary);
+// The suite's name and its own options, which the suite parses.
+struct BenchCommand {
+  std::vector<std::string> suite_and_options;
+};
+
+std::string suite_list() {
+  std::string list = "\nsuites:\n";
+  for (const auto& suite : kBenchSuites) {
+    std::string name = suite.name;
+    name.resize(std::max<size_t>(name.size(), 12), ' ');
+    list += "  " + name + " " + suite.summary + "\n";
+  }
+  return list;
+}
+
+int run_suite(const BenchCommand& command) {
+  const std::vector<std::string>& words = command.suite_and_options;
+  if (words.empty()) return tarn::apps::report({"", "SUITE", "missing: name a suite (see --help)"});
+  for (const auto& suite : kBenchSuites) {
+    if (words.front() == suite.name)
+      return suite.run(std::span<const std::string>(words).subspan(1));
+  }
+  return tarn::apps::report({"", words.front(), "unknown suite (see --help)"});
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "error: tarn-bench: no suite given (try --help)\n");
-    return 1;
-  }
-  const std::string first = argv[1];
-  if (first == "--help" || first == "-h") {
-    print_usage(stdout);
-    return 0;
-  }
-  const std::vector<std::string> rest(argv + 2, argv + argc);
-  for (const auto& suite : kBenchSuites) {
-    if (first == suite.name) return suite.run(std::span<const std::string>(rest));
-  }
-  std::fprintf(stderr, "error: tarn-bench: unknown suite \"%s\" (try --help)\n", first.c_str());
-  return 1;
+  const std::string suites = suite_list();
+  const tarn::apps::ToolInterface<BenchCommand> command_line{
+      .usage = "tarn-bench SUITE [options]   (tarn-bench SUITE --help for its options)",
+      .about = "",
+      .declare = [](CLI::App&, BenchCommand&) {},
+      .check = nullptr,
+      .footer = suites.c_str(),
+      .rest = &BenchCommand::suite_and_options,
+  };
+  return tarn::apps::run_tool(command_line, argc, argv, run_suite);
 }

@@ -12,8 +12,9 @@ add_executable(tarn_unit_tests
   sim_options_test.cpp
   sim_test.cpp
   terrain_mesh_test.cpp
+  tool_options_test.cpp
   viewer_options_test.cpp)
-target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_model tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_viewer_options tarn_warnings GTest::gtest_main
+target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_model tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_tool_cli tarn_viewer_options tarn_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json PkgConfig::OIIO z)
 target_compile_definitions(tarn_unit_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)

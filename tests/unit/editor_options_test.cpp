@@ -8,7 +8,10 @@ namespace tarn::editor {
 namespace {
 
 Result<EditorOptions> parse(std::vector<std::string> args) {
-  return parse_editor_options(args);
+  auto line = apps::parse_command_line(kEditorCommandLine, args);
+  if (!line) return line.error();
+  EXPECT_FALSE(line->help);
+  return line->options;
 }
 
 TEST(EditorOptions, NoArgumentsOpenNothingAt1280x720) {
@@ -18,7 +21,6 @@ TEST(EditorOptions, NoArgumentsOpenNothingAt1280x720) {
   EXPECT_EQ(options->width, 1280);
   EXPECT_EQ(options->height, 720);
   EXPECT_DOUBLE_EQ(options->autosave_interval_s, 120.0);
-  EXPECT_FALSE(options->show_help);
 }
 
 TEST(EditorOptions, LevelAndEveryOption) {
@@ -44,10 +46,10 @@ TEST(EditorOptions, AutosaveZeroTurnsItOff) {
 }
 
 TEST(EditorOptions, Help) {
-  auto options = parse({"--help"});
-  ASSERT_TRUE(options.ok());
-  EXPECT_TRUE(options->show_help);
-  EXPECT_NE(editor_usage().find("--size WxH"), std::string::npos);
+  auto line = apps::parse_command_line(kEditorCommandLine, {"--help"});
+  ASSERT_TRUE(line.ok()) << line.error().message();
+  EXPECT_TRUE(line->help);
+  EXPECT_NE(apps::help_text(kEditorCommandLine).find("--size WxH"), std::string::npos);
 }
 
 // Each refusal names the option it is about.

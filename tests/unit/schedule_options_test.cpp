@@ -8,7 +8,10 @@ namespace tarn::schedule {
 namespace {
 
 Result<ScheduleToolOptions> parse(std::vector<std::string> args) {
-  return parse_schedule_options(args);
+  auto line = apps::parse_command_line(kScheduleCommandLine, args);
+  if (!line) return line.error();
+  EXPECT_FALSE(line->help);
+  return line->options;
 }
 
 TEST(ScheduleOptions, EveryOption) {

@@ -8,7 +8,10 @@ namespace tarn::simtool {
 namespace {
 
 Result<SimOptions> parse(std::vector<std::string> args) {
-  return parse_sim_options(args);
+  auto line = apps::parse_command_line(kSimCommandLine, args);
+  if (!line) return line.error();
+  EXPECT_FALSE(line->help);
+  return line->options;
 }
 
 TEST(SimOptions, ARunWithEveryOption) {

@@ -8,7 +8,10 @@ namespace tarn::viewer {
 namespace {
 
 Result<ViewerOptions> parse(std::vector<std::string> args) {
-  return parse_viewer_options(args);
+  auto line = apps::parse_command_line(kViewerCommandLine, args);
+  if (!line) return line.error();
+  EXPECT_FALSE(line->help);
+  return line->options;
 }
 
 TEST(ViewerOptions, DefaultsForAWindow) {
@@ -46,9 +49,9 @@ TEST(ViewerOptions, DropsAreRepeatable) {
 }
 
 TEST(ViewerOptions, HelpNeedsNoLevel) {
-  auto options = parse({"--help"});
-  ASSERT_TRUE(options.ok());
-  EXPECT_TRUE(options->show_help);
+  auto line = apps::parse_command_line(kViewerCommandLine, {"--help"});
+  ASSERT_TRUE(line.ok()) << line.error().message();
+  EXPECT_TRUE(line->help);
 }
 
 TEST(ViewerOptions, CheckAssetNeedsNoLevel) {

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/shared_options.h"
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "reflect/level_surfaces.h"
@@ -12,28 +13,14 @@
 
 namespace tarn::schedule {
 
-namespace {
-
-int report(const Error& error) {
-  std::fprintf(stderr, "error: %s\n", error.message().c_str());
-  return 1;
-}
-
-}  // namespace
+using apps::report;
 
 int run_schedule(const ScheduleToolOptions& o) {
   auto loaded = load_level(o.level_path);
   if (!loaded) return report(loaded.error());
   const Level& level = loaded->level;
-  auto path = level.cameras.find(o.camera);
-  if (path == level.cameras.end()) {
-    std::string names;
-    for (const auto& [name, p] : level.cameras)
-      names += (names.empty() ? "" : ", ") + name;
-    return report(Error{level_json_path(o.level_path).string(), "--camera " + o.camera,
-                        "no camera path of that name (the level has: " +
-                            (names.empty() ? std::string("none") : names) + ")"});
-  }
+  auto path = apps::find_camera_path(level, o.level_path, *o.camera);
+  if (!path) return report(path.error());
 
   const reflect::ScheduleOptions options =
       o.schedule.applied_to(reflect::options_from(level.schedule));
@@ -51,7 +38,7 @@ int run_schedule(const ScheduleToolOptions& o) {
   std::ostringstream trace;
   for (int frame = 0; frame < o.frames; ++frame) {
     const double t_s = frame * o.dt_s;
-    const CameraState camera = camera_on_path(path->second, t_s, aspect, far_m);
+    const CameraState camera = camera_on_path(**path, t_s, aspect, far_m);
     const reflect::CapturePlan plan = scheduler.plan(camera, surfaces, options, t_s);
     trace << reflect::trace_line(frame, t_s, plan) << "\n";
     for (const reflect::GroupPlan& group : plan.groups) {

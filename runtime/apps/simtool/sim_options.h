@@ -5,12 +5,13 @@
 //            --out FILE.exr
 //   tarn-sim --bench [--model wave|columns] [--sizes 64,128,...] [--backend cpu|gpu|all]
 //            [--threads T] [--json FILE]
+// Every option is declared once in sim_options.cpp; `tarn-sim --help` lists them.
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "common/command_line.h"
 #include "sim/sim_params.h"
 
 namespace tarn::simtool {
@@ -24,9 +25,7 @@ enum class Backend { kCpu, kGpu, kAll };
 
 struct SimOptions {
   bool bench = false;
-  bool help = false;
   sim::SimParams params;
-  bool model_given = false;
   int size = 0;
   int steps = -1;
   double dt_s = 0.016;
@@ -38,8 +37,8 @@ struct SimOptions {
   std::string json_file;
 };
 
-Result<SimOptions> parse_sim_options(const std::vector<std::string>& args);
-std::string sim_usage();
+// apps::parse_command_line(kSimCommandLine, args) parses argv[1..].
+extern const apps::ToolInterface<SimOptions> kSimCommandLine;
 const char* to_string(Backend backend);
 
 }  // namespace tarn::simtool

@@ -20,10 +20,7 @@ namespace tarn::simtool {
 
 namespace {
 
-int report(const Error& error) {
-  std::fprintf(stderr, "error: %s\n", error.message().c_str());
-  return 1;
-}
+using apps::report;
 
 int thread_count(const SimOptions& o) {
   return o.threads > 0 ? o.threads

@@ -18,6 +18,7 @@
 #include <optional>
 #include <sstream>
 
+#include "common/shared_options.h"
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
 #include "level/framing.h"
@@ -31,10 +32,7 @@ namespace tarn::viewer {
 
 namespace {
 
-int report(const Error& error) {
-  std::fprintf(stderr, "error: %s\n", error.message().c_str());
-  return 1;
-}
+using apps::report;
 
 // A ripple from a click or --drop: a bump this wide and high, clearly visible from the
 // default views, that the simulation spreads as a ring.
@@ -587,13 +585,9 @@ int run_viewer(const ViewerOptions& options) {
   for (const std::string& warning : loaded->warnings) {
     std::fprintf(stderr, "warning: %s\n", warning.c_str());
   }
-  if (options.camera && !loaded->level.cameras.count(*options.camera)) {
-    std::string names;
-    for (const auto& [name, path] : loaded->level.cameras)
-      names += (names.empty() ? "" : ", ") + name;
-    return report(Error{level_json_path(options.level_path).string(), "--camera " + *options.camera,
-                        "no camera path of that name (the level has: " +
-                            (names.empty() ? std::string("none") : names) + ")"});
+  if (options.camera) {
+    auto path = apps::find_camera_path(loaded->level, options.level_path, *options.camera);
+    if (!path) return report(path.error());
   }
   Viewer viewer(options, std::move(*loaded));
   return options.headless ? viewer.run_headless() : viewer.run_window();

@@ -1,44 +1,13 @@
 #include "viewer/viewer_options.h"
 
-#include <algorithm>
-#include <cmath>
+#include <CLI/CLI.hpp>
 
+#include <algorithm>
+
+#include "common/shared_options.h"
 #include "core/parse_number.h"
 
 namespace tarn::viewer {
-
-std::string viewer_usage() {
-  return R"(usage: tarn-viewer LEVEL [options]
-  LEVEL                 a level folder or its level.json
-  --headless            render without a window (EGL, no display needed)
-  --size WxH            frame size in pixels (default 1280x720)
-  --camera NAME         follow the level's camera path NAME (default: a view of the whole terrain)
-  --frames N            render N frames and stop (headless default 1)
-  --dt S                fixed time step in seconds (headless default 1/60; window: real time)
-  --screenshot FILE.png write the last frame to FILE.png
-  --sequence DIR        write frames as DIR/frame-NNNNN.png (in a window: as shown, HUD and
-                        overlay included; headless with --frames and --dt: repeatable)
-  --sequence-every K    only every K-th frame of the sequence (default 1)
-  --drop X,Z            drop a ripple at world point (X, Z) metres on frame 0 (repeatable)
-  --water-sim cpu|gpu   where the wave-model water steps (default cpu: repeatable bit for bit)
-  --exposure E          scales the HDR scene before tone mapping (default 1)
-  --check-asset FILE    load one .gltf/.glb, print a summary line (triangles, bounds,
-                        materials) and exit; no LEVEL needed
-  --policy P            reflection schedule: graded, every-frame, round-robin or nearest
-                        (default: the level's)
-  --captures K          reflection captures per frame, 0..64 (default: the level's)
-  --budget-ms X         capture milliseconds per frame, 0 = none (default: the level's)
-  --no-interp           show each surface's newest capture only, no blending
-  --trace FILE.jsonl    write the reflection plan of every frame, as tarn-schedule does
-  --effects LIST        water effects that are on: all, none, or a comma list of reflection,
-                        refraction, fresnel, fog, specular, detail_normals, displacement
-                        (default: the level's; keys 1-7 toggle them)
-  --overlay             start with the reflection overlay shown (key O)
-  --heights-view M      colour the water by its simulated height instead of shading it: grey
-                        at rest, red above, blue below, full colour at M metres (key H: 0.05)
-  --help                this text
-)";
-}
 
 std::optional<WaterEffects> parse_effects(const std::string& list) {
   WaterEffects all;
@@ -58,138 +27,91 @@ std::optional<WaterEffects> parse_effects(const std::string& list) {
   return effects;
 }
 
-Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args) {
-  ViewerOptions options;
-  bool sequence_every_given = false;
-  auto fail = [](const std::string& option, const std::string& reason) {
-    return Error{"", option, reason};
-  };
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& arg = args[k];
-    auto value = [&]() -> std::optional<std::string> {
-      if (k + 1 >= args.size()) return std::nullopt;
-      return args[++k];
-    };
-    if (arg == "--help" || arg == "-h") {
-      options.show_help = true;
-    } else if (arg == "--headless") {
-      options.headless = true;
-    } else if (arg == "--size") {
-      auto v = value();
-      if (!v) return fail(arg, "needs a value like 1280x720");
-      auto size = parse_pixel_size(*v);
-      if (!size) {
-        return fail(arg, "expected WxH like 1280x720, each side between 16 and 8192 pixels, got '" +
-                             *v + "'");
-      }
-      options.width = size->width;
-      options.height = size->height;
-    } else if (arg == "--camera") {
-      auto v = value();
-      if (!v || v->empty()) return fail(arg, "needs a camera path name");
-      options.camera = *v;
-    } else if (arg == "--frames" || arg == "--sequence-every") {
-      auto v = value();
-      auto n = v ? parse_number<int>(*v) : std::nullopt;
-      if (!n || *n < 1) return fail(arg, "needs a whole number of frames, at least 1");
-      if (arg == "--frames") {
-        options.frames = *n;
-      } else {
-        options.sequence_every = *n;
-        sequence_every_given = true;
-      }
-    } else if (arg == "--dt") {
-      auto v = value();
-      auto dt = v ? parse_number<double>(*v) : std::nullopt;
-      if (!dt || !std::isfinite(*dt) || *dt <= 0.0 || *dt > 1.0) {
-        return fail(arg, "needs a time step in seconds, in (0, 1]");
-      }
-      options.dt_s = *dt;
-    } else if (arg == "--screenshot") {
-      auto v = value();
-      if (!v || v->size() < 5 || !v->ends_with(".png")) return fail(arg, "needs a FILE.png path");
-      options.screenshot_png = *v;
-    } else if (arg == "--sequence") {
-      auto v = value();
-      if (!v || v->empty()) return fail(arg, "needs a folder for the frames");
-      options.sequence_dir = *v;
-    } else if (arg == "--drop") {
-      auto v = value();
-      const size_t comma = v ? v->find(',') : std::string::npos;
-      auto x = comma == std::string::npos ? std::nullopt : parse_number<float>(v->substr(0, comma));
-      auto z =
-          comma == std::string::npos ? std::nullopt : parse_number<float>(v->substr(comma + 1));
-      if (!x || !z || !std::isfinite(*x) || !std::isfinite(*z)) {
-        return fail(arg, "needs a world point X,Z in metres, like 120,88");
-      }
-      options.drops.push_back({*x, *z});
-    } else if (arg == "--exposure") {
-      auto v = value();
-      auto e = v ? parse_number<float>(*v) : std::nullopt;
-      if (!e || *e < 0.01f || *e > 100.0f) return fail(arg, "needs an exposure in [0.01, 100]");
-      options.exposure = *e;
-    } else if (arg == "--water-sim") {
-      auto v = value();
-      if (!v || (*v != "cpu" && *v != "gpu")) return fail(arg, "must be cpu or gpu");
-      options.gpu_water = *v == "gpu";
-    } else if (arg == "--check-asset") {
-      auto v = value();
-      if (!v || v->empty()) return fail(arg, "needs a .gltf or .glb FILE");
-      options.check_asset_path = *v;
-    } else if (arg == "--policy") {
-      auto v = value();
-      options.schedule.policy = v ? schedule_policy_named(*v) : std::nullopt;
-      if (!options.schedule.policy)
-        return fail(arg, "must be graded, every-frame, round-robin or nearest");
-    } else if (arg == "--captures") {
-      auto v = value();
-      auto n = v ? parse_number<int>(*v) : std::nullopt;
-      if (!n || *n < 0 || *n > 64) return fail(arg, "needs a capture count in [0, 64]");
-      options.schedule.captures_per_frame = *n;
-    } else if (arg == "--budget-ms") {
-      auto v = value();
-      auto ms = v ? parse_number<double>(*v) : std::nullopt;
-      if (!ms || !std::isfinite(*ms) || *ms < 0.0)
-        return fail(arg, "needs milliseconds of at least 0");
-      options.schedule.budget_ms = *ms;
-    } else if (arg == "--no-interp") {
-      options.schedule.no_interp = true;
-    } else if (arg == "--trace") {
-      auto v = value();
-      if (!v || v->empty()) return fail(arg, "needs a FILE.jsonl path");
-      options.trace_jsonl = *v;
-    } else if (arg == "--effects") {
-      auto v = value();
-      auto effects = v ? parse_effects(*v) : std::nullopt;
-      if (!effects) {
-        return fail(arg,
-                    "needs all, none, or a comma list of reflection, refraction, fresnel, "
-                    "fog, specular, detail_normals, displacement");
-      }
-      options.effects = *effects;
-    } else if (arg == "--overlay") {
-      options.overlay = true;
-    } else if (arg == "--heights-view") {
-      auto v = value();
-      auto m = v ? parse_number<float>(*v) : std::nullopt;
-      if (!m || !std::isfinite(*m) || *m <= 0.0f || *m > 10.0f)
-        return fail(arg, "needs metres at full colour, in (0, 10]");
-      options.heights_view_m = *m;
-    } else if (arg.starts_with("-")) {
-      return fail(arg, "unknown option (see --help)");
-    } else if (options.level_path.empty()) {
-      options.level_path = arg;
-    } else {
-      return fail(arg, "only one LEVEL may be given");
-    }
-  }
-  if (sequence_every_given && !options.sequence_dir) {
-    return fail("--sequence-every", "needs --sequence DIR to say where the frames go");
-  }
-  if (!options.show_help && !options.check_asset_path && options.level_path.empty()) {
-    return fail("LEVEL", "missing: give a level folder or its level.json (see --help)");
-  }
-  return options;
+namespace {
+
+// The effect names --effects takes, comma separated, in the order of kWaterEffectFlags.
+std::string effect_names() {
+  std::string names;
+  for (const WaterEffectFlag& effect : kWaterEffectFlags)
+    names += (names.empty() ? "" : ", ") + std::string(effect.name);
+  return names;
 }
+
+void declare(CLI::App& app, ViewerOptions& o) {
+  apps::add_positional(app, "LEVEL", o.level_path, "a level folder or its level.json");
+  apps::add_flag(app, "--headless", o.headless, "render without a window (EGL, no display needed)");
+  apps::add_size_option(app, o.width, o.height, "frame size in pixels (default 1280x720)");
+  apps::add_camera_option(
+      app, o.camera, "follow the level's camera path NAME\n(default: a view of the whole terrain)");
+  apps::add_number(app, "--frames", "N", o.frames, apps::NumberRange{.min = 1},
+                   "a whole number of frames", "render N frames and stop (headless default 1)");
+  apps::add_number(app, "--dt", "S", o.dt_s, apps::kTimeStepRangeS, "a time step in seconds",
+                   "fixed time step in seconds\n(headless default 1/60; window: real time)");
+  apps::add_text(app, "--screenshot", "FILE.png", o.screenshot_png, "needs a FILE.png path",
+                 "write the last frame to FILE.png", ".png");
+  apps::add_text(app, "--sequence", "DIR", o.sequence_dir, "needs a folder for the frames",
+                 "write frames as DIR/frame-NNNNN.png (in a window: as shown,\nHUD and overlay "
+                 "included; headless with --frames and --dt: repeatable)");
+  apps::add_number(app, "--sequence-every", "K", o.sequence_every, apps::NumberRange{.min = 1},
+                   "a whole number of frames", "only every K-th frame of the sequence (default 1)");
+  apps::add_value(
+      app, "--drop", "X,Z", "drop a ripple at world point (X, Z) metres on frame 0 (repeatable)",
+      [&o](const std::string& text) {
+        const size_t comma = text.find(',');
+        const auto x =
+            comma == std::string::npos ? std::nullopt : parse_number<float>(text.substr(0, comma));
+        const auto z =
+            comma == std::string::npos ? std::nullopt : parse_number<float>(text.substr(comma + 1));
+        if (!x || !z) return std::string("needs a world point X,Z in metres, like 120,88");
+        o.drops.push_back({*x, *z});
+        return std::string();
+      },
+      apps::Repeats::kYes);
+  apps::add_choice(
+      app, "--water-sim", "cpu|gpu", {"cpu", "gpu"},
+      [&o](size_t index) { o.gpu_water = index == 1; },
+      "where the wave-model water steps\n(default cpu: repeatable bit for bit)");
+  apps::add_number(app, "--exposure", "E", o.exposure, apps::NumberRange{0.01, 100.0},
+                   "an exposure", "scales the HDR scene before tone mapping (default 1)");
+  apps::add_text(app, "--check-asset", "FILE", o.check_asset_path, "needs a .gltf or .glb FILE",
+                 "load one .gltf/.glb, print a summary line (triangles, bounds,\nmaterials) and "
+                 "exit; no LEVEL needed");
+  apps::add_schedule_options(app, o.schedule);
+  apps::add_text(app, "--trace", "FILE.jsonl", o.trace_jsonl, "needs a FILE.jsonl path",
+                 "write the reflection plan of every frame, as tarn-schedule does");
+  apps::add_value(app, "--effects", "LIST",
+                  "water effects that are on: all, none, or a comma list of\n" + effect_names() +
+                      "\n(default: the level's; keys 1-7 toggle them)",
+                  [&o](const std::string& text) {
+                    const auto effects = parse_effects(text);
+                    if (!effects) return "needs all, none, or a comma list of " + effect_names();
+                    o.effects = *effects;
+                    return std::string();
+                  });
+  apps::add_flag(app, "--overlay", o.overlay, "start with the reflection overlay shown (key O)");
+  apps::add_number(app, "--heights-view", "M", o.heights_view_m,
+                   apps::NumberRange{0.0, 10.0, true, false}, "metres at full colour",
+                   "colour the water by its simulated height instead of shading\nit: grey at "
+                   "rest, red above, blue below, full colour at M metres");
+}
+
+Status check(const ViewerOptions& o, const apps::OptionGiven& given) {
+  if (given("--sequence-every") && !o.sequence_dir) {
+    return Error{"", "--sequence-every", "needs --sequence DIR to say where the frames go"};
+  }
+  if (!o.check_asset_path && o.level_path.empty()) {
+    return Error{"", "LEVEL", "missing: give a level folder or its level.json (see --help)"};
+  }
+  return Ok{};
+}
+
+}  // namespace
+
+const apps::ToolInterface<ViewerOptions> kViewerCommandLine{
+    .usage = "tarn-viewer LEVEL [options]",
+    .about = "",
+    .declare = declare,
+    .check = check,
+};
 
 }  // namespace tarn::viewer

@@ -1,11 +1,12 @@
 #pragma once
-// tarn-viewer's command line, parsed into a value (no GL here, so it is unit-tested).
+// tarn-viewer's command line, parsed into a value (no GL here, so it is unit-tested). Every
+// option is declared once in viewer_options.cpp; `tarn-viewer --help` lists them.
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/error.h"
+#include "common/command_line.h"
 #include "level/level.h"
 #include "reflect/reflection_scheduler.h"
 
@@ -44,7 +45,6 @@ struct ViewerOptions {
   // --heights-view M: the water coloured by its simulated height, full colour at M metres
   // (key H toggles it, at M or WaterRenderer::kDefaultHeightsViewM).
   std::optional<float> heights_view_m;
-  bool show_help = false;
 };
 
 // "all", "none", or a comma-separated list of reflection, refraction, fresnel, fog, specular,
@@ -53,8 +53,8 @@ std::optional<WaterEffects> parse_effects(const std::string& list);
 
 inline constexpr double kDefaultHeadlessDtS = 1.0 / 60.0;
 
-// Parses argv[1..]; an Error names the option and the reason.
-Result<ViewerOptions> parse_viewer_options(const std::vector<std::string>& args);
-std::string viewer_usage();
+// The command line: apps::parse_command_line(kViewerCommandLine, args) parses argv[1..] (an
+// Error names the option and the reason), apps::help_text() is --help, apps::run_tool() the main.
+extern const apps::ToolInterface<ViewerOptions> kViewerCommandLine;
 
 }  // namespace tarn::viewer

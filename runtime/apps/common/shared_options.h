@@ -1,0 +1,31 @@
+#pragma once
+// Options that several tools share, declared once: the reflection schedule overrides (viewer,
+// tarn-schedule) and the camera path (viewer, tarn-schedule, tarn-bench reflections), with the
+// one "no camera path of that name" refusal.
+
+#include <optional>
+#include <string>
+
+#include "common/command_line.h"
+#include "level/level.h"
+#include "reflect/reflection_scheduler.h"
+
+namespace tarn::apps {
+
+// Reflection captures per frame a command line may ask for (the level format's own limit of
+// schedule.captures_per_frame, docs/level-format.md).
+inline constexpr NumberRange kCapturesPerFrameRange{0.0, 64.0};
+
+// --policy P, --captures K, --budget-ms X, --no-interp: each overrides the level's schedule
+// setting of that name. The policy names come from kSchedulePolicies.
+void add_schedule_options(CLI::App& app, reflect::ScheduleOverrides& schedule);
+
+// --camera NAME: one of the level's camera paths (checked by find_camera_path once it is loaded).
+void add_camera_option(CLI::App& app, std::optional<std::string>& camera, const std::string& help);
+
+// The level's camera path `name`, or the refusal every tool gives:
+// `<level.json>: --camera NAME: no camera path of that name (the level has: a, b)`.
+Result<const CameraPath*> find_camera_path(const Level& level, const std::string& level_path,
+                                           const std::string& name);
+
+}  // namespace tarn::apps

@@ -27,3 +27,6 @@ add_test(NAME schedule.cli_interface
 
 add_test(NAME dependency_rule.pure_libraries_have_no_gl
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pure_libraries_have_no_gl.sh ${PROJECT_SOURCE_DIR})
+
+add_test(NAME bench.cli_interface
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli.sh $<TARGET_FILE_DIR:tarn-bench>)

@@ -7,8 +7,10 @@ bin=$1 src=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-"$bin/tarn-editor" --help >"$scratch/help"
+"$bin/tarn-editor" --help >"$scratch/help" 2>"$scratch/help.err"
 grep -q '^usage: tarn-editor \[LEVEL\]' "$scratch/help" || { echo "--help printed no usage" >&2; exit 1; }
+grep -q -- '--autosave S' "$scratch/help" || { echo "--help lists no --autosave" >&2; exit 1; }
+[[ ! -s "$scratch/help.err" ]] || { echo "--help wrote to stderr" >&2; exit 1; }
 
 refused() {  # refused WHAT PATTERN ARGS...: exit 1 with exactly one line matching PATTERN
   local what=$1 pattern=$2 rc=0
@@ -20,6 +22,10 @@ refused() {  # refused WHAT PATTERN ARGS...: exit 1 with exactly one line matchi
 }
 refused "bad option" '^error: --frobnicate: ' "$bin/tarn-editor" --frobnicate
 refused "bad size" '^error: --size: ' "$bin/tarn-editor" --size 12x
+refused "bad number" '^error: --autosave: needs seconds between autosaves, 0 \(off\) or in \[1, 86400\]$' "$bin/tarn-editor" --autosave 2m
+refused "out of range" '^error: --autosave: needs seconds between autosaves' "$bin/tarn-editor" --autosave 0.5
+refused "repeated option" '^error: --size: given more than once$' "$bin/tarn-editor" --size 640x480 --size 800x600
+refused "two levels" '^error: b: only one LEVEL may be given$' "$bin/tarn-editor" a b
 refused "missing level" '^error: .*nonexistent.*level\.json' "$bin/tarn-editor" "$scratch/nonexistent"
 mkdir "$scratch/broken" && echo '{ "format": "tarn-level", "version": 99 }' >"$scratch/broken/level.json"
 refused "future version" '^error: .*broken/level\.json' "$bin/tarn-editor" "$scratch/broken"

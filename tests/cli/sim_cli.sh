@@ -67,6 +67,18 @@ refused "NaN damping" "--damping: " "${base[@]}" --damping nan
 refused "impulse outside" "--impulse: cell 16,3 is outside" "${base[@]}" --impulse 16,3,1
 refused "missing out" "--out: missing" --model wave --size 16 --steps 1
 refused "unknown option" "--fast: unknown option" "${base[@]}" --fast
+# The shared front-end (runtime/apps/common): bad number, out of range, repeats, extra words.
+refused "bad number" "--steps: needs a step count, at least 0$" --model wave --size 16 --steps ten --out "$scratch/x.exr"
+refused "size out of range" "--size: needs a grid size N, in \[3, 8192\]$" --model wave --size 2 --steps 1 --out "$scratch/x.exr"
+refused "dt out of range" "--dt: needs a time step in seconds, in \(0, 1\]$" "${base[@]}" --dt 2
+refused "repeated option" "--model: given more than once$" "${base[@]}" --model columns
+refused "stray word" "extra: unexpected argument \(see --help\)$" "${base[@]}" extra
+if "$sim" --help >"$scratch/help" 2>"$scratch/err" && [[ ! -s "$scratch/err" ]] &&
+  grep -q '^usage: tarn-sim --model' "$scratch/help" && grep -q -- '--impulse X,Y,AMP' "$scratch/help"; then
+  echo "ok   --help: usage on stdout, exit 0"; passes=$((passes + 1))
+else
+  echo "FAIL --help"; failures=$((failures + 1))
+fi
 refused "out folder missing" ".*/nope/x.exr: --out: the folder does not exist" --model wave --size 16 --steps 1 --out "$scratch/nope/x.exr"
 
 echo "$passes passed, $failures failed"

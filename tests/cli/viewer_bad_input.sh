@@ -103,6 +103,14 @@ expect bad-screenshot "--screenshot: needs a FILE.png path" -- "$bin" "$d" --hea
 expect screenshot-folder-missing ".*/no/such/folder/x.png: screenshot: the folder does not exist" -- "$bin" "$d" --headless --size 32x32 --screenshot "$scratch/no/such/folder/x.png"
 touch "$scratch/a-file"
 expect sequence-under-a-file ".*/a-file/frames: cannot create the folder" -- "$bin" "$d" --headless --size 32x32 --sequence "$scratch/a-file/frames"
+# The shared front-end (runtime/apps/common): bad number, out of range, repeats, missing values.
+expect bad-number "--frames: needs a whole number of frames, at least 1$" -- "$bin" "$d" --headless --frames two
+expect dt-out-of-range "--dt: needs a time step in seconds, in \(0, 1\]$" -- "$bin" "$d" --headless --dt 1.5
+expect captures-out-of-range "--captures: needs a capture count, in \[0, 64\]$" -- "$bin" "$d" --headless --captures 65
+expect bad-policy "--policy: must be graded, every-frame, round-robin or nearest$" -- "$bin" "$d" --headless --policy best
+expect repeated-option "--camera: given more than once$" -- "$bin" "$d" --headless --camera overview --camera overview
+expect missing-value "--exposure: needs a value E$" -- "$bin" "$d" --headless --exposure
+expect two-levels "other: only one LEVEL may be given$" -- "$bin" "$d" other --headless
 expect bad-sequence-every "--sequence-every: needs a whole number" -- "$bin" "$d" --headless --sequence-every 0
 
 echo "$passes passed, $failures failed"

@@ -5,7 +5,9 @@ set -euo pipefail
 bin=$1 src=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-"$bin/tarn-viewer" --help | grep -q -- '--headless'
+"$bin/tarn-viewer" --help >"$scratch/help" 2>"$scratch/help.err"
+grep -q '^usage: tarn-viewer LEVEL' "$scratch/help" && grep -q -- '--headless' "$scratch/help"
+[[ ! -s "$scratch/help.err" ]]
 env -u DISPLAY -u WAYLAND_DISPLAY "$bin/tarn-viewer" "$src/tests/cli/fixture" --headless \
   --size 200x100 --screenshot "$scratch/x.png" | grep -q "wrote $scratch/x.png"
 oiiotool --info "$scratch/x.png" | grep -q '200 x  100, 3 channel, uint8 png'

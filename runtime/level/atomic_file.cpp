@@ -43,6 +43,18 @@ Status fsync_path(const fs::path& path, bool directory) {
   return Ok{};
 }
 
+bool write_permission_denied(const fs::path& folder) {
+  std::error_code ec;
+  fs::path existing = folder.empty() ? fs::path(".") : folder;
+  while (!fs::exists(existing, ec)) {
+    const bool has_parent = existing.has_parent_path() && existing.parent_path() != existing;
+    existing = has_parent ? existing.parent_path() : fs::path(".");
+    if (!has_parent) break;
+  }
+  if (!fs::is_directory(existing, ec)) return false;
+  return ::access(existing.c_str(), W_OK | X_OK) != 0 && (errno == EACCES || errno == EROFS);
+}
+
 Status write_file_synced(const fs::path& path, const std::string& bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return io_error(path, "create", errno);

@@ -45,6 +45,13 @@ class FileTransaction {
   bool committed_ = false;
 };
 
+// Whether this process is denied creating files in `folder`: the folder itself when it exists,
+// else its nearest existing ancestor (where a save would create it) — a folder without write
+// permission or on a read-only file system. Asked with access(2), so root is denied only by
+// the latter. False when something else is in the way (a file where the folder should be):
+// that is not a permission problem and gets its own error.
+bool write_permission_denied(const std::filesystem::path& folder);
+
 // Writes bytes to `path` and fsyncs it.
 Status write_file_synced(const std::filesystem::path& path, const std::string& bytes);
 Status fsync_path(const std::filesystem::path& path, bool directory);

@@ -698,14 +698,17 @@ std::string level_to_json_text(const Level& level) {
   return root.dump(2) + "\n";
 }
 
-Status save_level(const Level& level, const fs::path& folder) {
+Status save_level(const Level& level, const fs::path& folder, FileTransaction::Backups backups) {
   const fs::path json_path = folder / "level.json";
   if (Status valid = validate_level(level, json_path.string()); !valid) return valid;
+  // Asked before anything is written, so the error names the folder rather than the first
+  // temporary file an image writer failed to open.
+  if (write_permission_denied(folder)) return Error{folder.string(), "", "folder is not writable"};
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) return Error{folder.string(), "create folder", ec.message()};
 
-  FileTransaction transaction(folder);
+  FileTransaction transaction(folder, backups);
   const Terrain& t = level.terrain;
   if (Status s = transaction.stage(t.heightmap_file,
                                    [&](const fs::path& temp) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "level/atomic_file.h"
 #include "level/level.h"
 
 namespace tarn {
@@ -35,9 +36,12 @@ Status validate_level(const Level& level, const std::string& file);
 
 // Writes `level` into `folder` (created if missing): every image to a temporary name first,
 // then level.json last as the commit point; each file fsynced and renamed over the old one,
-// whose previous contents stay beside it as `<name>.bak`. On failure the old files are
-// untouched and no temporary file is left behind.
-Status save_level(const Level& level, const std::filesystem::path& folder);
+// whose previous contents stay beside it as `<name>.bak` (with Backups::kNone the `.bak`
+// files are neither written nor touched). A folder this process cannot write into is refused
+// first with "<folder>: folder is not writable". On failure the old files are untouched and
+// no temporary file is left behind.
+Status save_level(const Level& level, const std::filesystem::path& folder,
+                  FileTransaction::Backups backups = FileTransaction::Backups::kKeep);
 
 // The canonical level.json text for `level` (what save_level writes).
 std::string level_to_json_text(const Level& level);

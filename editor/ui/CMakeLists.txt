@@ -10,10 +10,16 @@ add_library(tarn_editor_shortcuts STATIC shortcuts.cpp)
 target_include_directories(tarn_editor_shortcuts PUBLIC ${PROJECT_SOURCE_DIR}/editor)
 target_link_libraries(tarn_editor_shortcuts PRIVATE tarn_warnings)
 
+# Starting tarn-viewer for Play and its scratch folders (processes and files, no GL).
+add_library(tarn_editor_launcher STATIC viewer_launcher.cpp)
+target_include_directories(tarn_editor_launcher PUBLIC ${PROJECT_SOURCE_DIR}/editor)
+target_link_libraries(tarn_editor_launcher PUBLIC tarn_core PRIVATE tarn_warnings)
+
 add_executable(tarn_editor_ui_tests ${PROJECT_SOURCE_DIR}/tests/unit/editor_options_test.cpp
-  ${PROJECT_SOURCE_DIR}/tests/unit/editor_shortcuts_test.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/unit/editor_shortcuts_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/unit/play_scratch_test.cpp)
 target_link_libraries(tarn_editor_ui_tests PRIVATE tarn_editor_options tarn_editor_shortcuts
-  tarn_warnings GTest::gtest_main)
+  tarn_editor_launcher tarn_warnings GTest::gtest_main)
 target_compile_definitions(tarn_editor_ui_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(tarn_editor_ui_tests TEST_PREFIX "editor_ui." DISCOVERY_TIMEOUT 60)
@@ -28,10 +34,9 @@ if(TARGET tarn_editor_model)
     inline_program.cpp
     mask_overlay.cpp
     tarn_editor_main.cpp
-    viewer_launcher.cpp
     viewport_camera.cpp)
   target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_shortcuts
-    tarn_editor_model tarn_render
+    tarn_editor_launcher tarn_editor_model tarn_render
     tarn_reflect imgui_backends tarn_warnings)
 endif()
 

@@ -54,15 +54,17 @@ std::string hex16(uint64_t value) {
   return buffer;
 }
 
-// Whether the recovery's level.json was written after the level's (or the level is gone).
-bool recovery_is_newer(const fs::path& recovery_folder, const fs::path& level_folder) {
+// The copy's and the level's level.json times; the recovery is newer when its level.json was
+// written after the level's (or the level is gone).
+void read_recovery_times(RecoveryInfo& info) {
   std::error_code ec;
-  const auto recovered = fs::last_write_time(recovery_folder / "level.json", ec);
-  if (ec) return false;
-  if (level_folder.empty()) return true;
-  const auto level = fs::last_write_time(level_folder / "level.json", ec);
-  if (ec) return true;
-  return recovered > level;
+  info.copy_time = fs::last_write_time(info.recovery_folder / "level.json", ec);
+  if (ec) return;
+  if (!info.level_folder.empty()) {
+    const auto level = fs::last_write_time(info.level_folder / "level.json", ec);
+    if (!ec) info.level_time = level;
+  }
+  info.newer_than_level = !info.level_time || info.copy_time > *info.level_time;
 }
 
 // Reads <folder>/recovery.json; none when it is missing or not a recovery file.
@@ -82,13 +84,13 @@ std::optional<RecoveryInfo> read_recovery(const fs::path& folder) {
   RecoveryInfo info;
   info.recovery_folder = folder;
   info.level_folder = root["level_folder"].get<std::string>();
-  info.newer_than_level = recovery_is_newer(folder, info.level_folder);
+  read_recovery_times(info);
   return info;
 }
 
 Status remove_recovery_folder(const fs::path& folder) {
   std::error_code ec;
-  if (!fs::exists(folder, ec)) return Ok{};
+  if (folder.empty() || !fs::exists(folder, ec)) return Ok{};
   // Only ever delete what autosave made: a folder holding recovery.json.
   if (!fs::is_regular_file(folder / kRecoveryFile, ec))
     return Error{folder.string(), "discard recovery", "is not a recovery folder"};
@@ -105,6 +107,24 @@ std::string heightmap_name_for(const fs::path& image, SampleFormat format) {
     return "terrain" + extension;
   return format == SampleFormat::kHalf || format == SampleFormat::kFloat ? "terrain.exr"
                                                                          : "terrain.png";
+}
+
+// "level, fog" from the fields of two surfaces with the same id that differ.
+std::string changed_surface_fields(const WaterSurface& a, const WaterSurface& b) {
+  std::vector<std::string> fields;
+  if (a.name != b.name) fields.push_back("name");
+  if (a.level_m != b.level_m) fields.push_back("level");
+  if (a.fog != b.fog) fields.push_back("fog");
+  if (a.sim != b.sim) fields.push_back("simulation");
+  if (a.reflection != b.reflection) fields.push_back("reflection");
+  std::string joined;
+  for (const std::string& field : fields)
+    joined += (joined.empty() ? "" : ", ") + field;
+  return joined;
+}
+
+std::string quoted(const std::string& text) {
+  return "\"" + text + "\"";
 }
 
 }  // namespace
@@ -180,6 +200,77 @@ Status discard_recovery(const RecoveryInfo& recovery) {
   return remove_recovery_folder(recovery.recovery_folder);
 }
 
+std::vector<std::string> describe_level_differences(const Level& on_disk, const Level& copy) {
+  std::vector<std::string> lines;
+  if (on_disk.name != copy.name)
+    lines.push_back("name: " + quoted(on_disk.name) + " on disk, " + quoted(copy.name) +
+                    " in the copy");
+  const Terrain& ta = on_disk.terrain;
+  const Terrain& tb = copy.terrain;
+  if (ta.heightmap != tb.heightmap || ta.heightmap_file != tb.heightmap_file)
+    lines.push_back("terrain: heightmap changed");
+  if (ta.size_m != tb.size_m || ta.height_m != tb.height_m)
+    lines.push_back("terrain: size or heights changed");
+
+  for (const WaterSurface& surface : copy.water.surfaces) {
+    const WaterSurface* before = on_disk.water.find(surface.id);
+    const std::string label = "surface " + std::to_string(surface.id) + " " + quoted(surface.name);
+    if (!before) {
+      lines.push_back(label + ": added");
+    } else if (*before != surface) {
+      lines.push_back(label + ": changed: " + changed_surface_fields(*before, surface));
+    }
+  }
+  for (const WaterSurface& surface : on_disk.water.surfaces) {
+    if (!copy.water.find(surface.id))
+      lines.push_back("surface " + std::to_string(surface.id) + " " + quoted(surface.name) +
+                      ": removed (it is on disk, not in the copy)");
+  }
+
+  const WaterMask& ma = on_disk.water.mask;
+  const WaterMask& mb = copy.water.mask;
+  if (ma.width != mb.width || ma.height != mb.height || ma.ids.size() != mb.ids.size()) {
+    lines.push_back("mask: size differs");
+  } else {
+    size_t changed = 0;
+    for (size_t k = 0; k < ma.ids.size(); ++k)
+      changed += ma.ids[k] != mb.ids[k] ? 1 : 0;
+    if (changed > 0) lines.push_back("mask: " + std::to_string(changed) + " samples changed");
+  }
+  if (on_disk.water.mask_file != copy.water.mask_file) lines.push_back("mask: file name changed");
+
+  // Props have no ids: they are compared by their place in the list.
+  const size_t common = std::min(on_disk.props.size(), copy.props.size());
+  for (size_t k = 0; k < std::max(on_disk.props.size(), copy.props.size()); ++k) {
+    const Prop& prop = k < copy.props.size() ? copy.props[k] : on_disk.props[k];
+    const std::string label = "prop " + std::to_string(k) + " (" + prop.asset + ")";
+    if (k >= common) {
+      lines.push_back(label + (k < copy.props.size() ? ": added" : ": removed"));
+    } else if (on_disk.props[k] != copy.props[k]) {
+      lines.push_back(label + ": changed");
+    }
+  }
+  if (on_disk.schedule != copy.schedule) lines.push_back("reflection schedule changed");
+  if (on_disk.render != copy.render) lines.push_back("water rendering settings changed");
+  if (on_disk.cameras != copy.cameras) lines.push_back("camera paths changed");
+  return lines;
+}
+
+Result<std::vector<std::string>> recovery_differences(const RecoveryInfo& recovery) {
+  auto copy = load_level(recovery.recovery_folder);
+  if (!copy) return copy.error();
+  if (recovery.level_folder.empty())
+    return std::vector<std::string>{"an untitled level: not saved anywhere yet"};
+  std::error_code ec;
+  if (!fs::exists(level_json_path(recovery.level_folder), ec))
+    return std::vector<std::string>{"the level is no longer on disk"};
+  auto on_disk = load_level(recovery.level_folder);
+  if (!on_disk)
+    return std::vector<std::string>{"the level on disk does not load: " +
+                                    on_disk.error().message()};
+  return describe_level_differences(on_disk->level, copy->level);
+}
+
 // --- Document ---
 
 Document::Document(Level level, fs::path folder, SessionConfig config, double now_s)
@@ -207,7 +298,11 @@ Result<Document> Document::recover(const RecoveryInfo& recovery, SessionConfig c
   if (!loaded) return loaded.error();
   // Prop assets are looked up beside the level, not beside its recovery, so load_level's
   // warnings about them do not apply.
-  return Document(std::move(loaded->level), recovery.level_folder, std::move(config), now_s);
+  Document document(std::move(loaded->level), recovery.level_folder, std::move(config), now_s);
+  // An untitled level's copy lies under another editor's name ("untitled-<pid>"): it goes
+  // when this document is saved or discarded, like the document's own.
+  document.recovered_from_ = recovery.recovery_folder;
+  return document;
 }
 
 std::string Document::display_name() const {
@@ -229,13 +324,34 @@ Status Document::save() {
   if (!has_folder())
     return Error{"", "save", "the level has no folder yet: use Save As to choose one"};
   editor_.end_stroke();
-  if (Status s = save_level(editor_.level(), folder_); !s) return s;
+  if (Status s = save_into(folder_); !s) return s;
   saved_state_id_ = editor_.state_id();
   editor_.break_coalescing();
   // The level on disk is now the newest state; an older recovery would only confuse. A
-  // failure to remove it is harmless: it is older than the level, so it is not offered.
-  (void)remove_recovery_folder(recovery_folder());
+  // failure to remove it is harmless: it is older than the level, so it is offered only with
+  // that said.
+  (void)discard_recovery();
   return Ok{};
+}
+
+Status Document::save_into(const fs::path& folder) {
+  const fs::path key = canonical_folder(folder);
+  const bool first_save_here = !saved_into_.contains(key);
+  if (Status s = save_level(
+          editor_.level(), folder,
+          first_save_here ? FileTransaction::Backups::kKeep : FileTransaction::Backups::kNone);
+      !s) {
+    return s;
+  }
+  saved_into_.insert(key);
+  return Ok{};
+}
+
+bool Document::save_as_replaces_level(const fs::path& folder) const {
+  if (folder.empty()) return false;
+  if (has_folder() && canonical_folder(folder) == canonical_folder(folder_)) return false;
+  std::error_code ec;
+  return fs::exists(folder / "level.json", ec);
 }
 
 Status Document::save_as(const fs::path& folder) {
@@ -255,12 +371,12 @@ Status Document::save_as(const fs::path& folder) {
       if (ec) return Error{to.string(), "copy prop asset", ec.message()};
     }
   }
-  if (Status s = save_level(editor_.level(), folder); !s) return s;
-  (void)remove_recovery_folder(recovery_folder());
+  if (Status s = save_into(folder); !s) return s;
+  (void)discard_recovery();  // the one under the old folder's name
   folder_ = folder;
   saved_state_id_ = editor_.state_id();
   editor_.break_coalescing();
-  (void)remove_recovery_folder(recovery_folder());
+  (void)discard_recovery();
   return Ok{};
 }
 
@@ -271,6 +387,7 @@ bool Document::autosave_due(double now_s) const {
 }
 
 Result<bool> Document::autosave(double now_s) {
+  if (auto dropped = drop_recovery_if_clean(); !dropped) return dropped.error();
   if (!autosave_due(now_s)) return false;
   if (Status s = write_recovery(now_s); !s) {
     last_autosave_s_ = now_s;  // retry after another interval, not every frame
@@ -287,8 +404,8 @@ Status Document::write_recovery(double now_s) {
   const fs::path folder = recovery_folder();
   if (folder.empty())
     return Error{"", "autosave", "no recovery folder (neither XDG_STATE_HOME nor HOME is set)"};
-  // An active stroke is saved as far as it got; it stays active.
-  if (Status s = save_level(editor_.level(), folder); !s) return s;
+  // An active stroke is saved as far as it got; it stays active. A recovery needs no .bak.
+  if (Status s = save_level(editor_.level(), folder, FileTransaction::Backups::kNone); !s) return s;
   nlohmann::ordered_json root;
   root["format"] = kRecoveryFormat;
   root["version"] = kRecoveryVersion;
@@ -298,11 +415,25 @@ Status Document::write_recovery(double now_s) {
   if (Status s = transaction.commit(); !s) return s;
   last_autosave_s_ = now_s;
   autosaved_change_count_ = editor_.change_count();
+  wrote_recovery_ = true;
   return Ok{};
 }
 
 Status Document::discard_recovery() {
-  return remove_recovery_folder(recovery_folder());
+  if (Status s = remove_recovery_folder(recovery_folder()); !s) return s;
+  wrote_recovery_ = false;
+  if (Status s = remove_recovery_folder(recovered_from_); !s) return s;
+  recovered_from_.clear();
+  return Ok{};
+}
+
+Result<bool> Document::drop_recovery_if_clean() {
+  if (!wrote_recovery_ || dirty()) return false;
+  wrote_recovery_ = false;  // a copy that cannot be removed is tried once, not every frame
+  if (Status s = remove_recovery_folder(recovery_folder()); !s) return s.error();
+  // The next change is autosaved after a whole interval, as after a save.
+  autosaved_change_count_.reset();
+  return true;
 }
 
 }  // namespace tarn::editor

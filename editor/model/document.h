@@ -10,6 +10,12 @@
 // never clears dirty. A failed save returns the Error, keeps dirty and leaves the files on disk
 // as they were (save_level's guarantee).
 //
+// Backups: save_level keeps the files a save replaces as `<name>.bak`. A document writes them
+// only on its first save into a folder; its later saves into the same folder leave them alone.
+// So the `.bak` files hold the level that was in the folder before this document first wrote
+// there — the level as opened, or the other level a Save As replaced — and never the
+// document's own first save (Save As onto a level, then Ctrl+S, keeps the replaced level).
+//
 // Recovery files live under the recovery root, by default $XDG_STATE_HOME/tarn/recovery/ or
 // ~/.local/state/tarn/recovery/ (not beside the level: level folders may be read-only, or
 // checked into version control, and must hold only the level). Each document gets one folder
@@ -17,13 +23,18 @@
 // (or <root>/<untitled_recovery_name>/ for a level not saved yet) holding a complete level as
 // save_level writes it plus recovery.json:
 //   { "format": "tarn-recovery", "version": 1, "level_folder": "/abs/path or empty" }
-// A successful save removes the document's recovery folder; so does discard_recovery().
+// A recovery copy exists only while it holds work the level on disk lacks: a successful save
+// removes the document's recovery folder, and so does the document becoming clean again (undo
+// back to the saved state; drop_recovery_if_clean(), which autosave() calls every time) and
+// discard_recovery(). So after a normal exit no copy is left, and a copy found at start means
+// an editor did not close normally (or is still running).
 // A recovery counts as newer than its level when its level.json was written after the level's
 // level.json (or the level is gone).
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -68,6 +79,10 @@ struct RecoveryInfo {
   std::filesystem::path recovery_folder;  // a level folder (load_level reads it)
   std::filesystem::path level_folder;     // the level it recovers; empty for an untitled level
   bool newer_than_level = false;
+  // When the copy was autosaved and when the level on disk was last saved (their level.json
+  // files); none for an untitled level or one whose level.json is gone.
+  std::filesystem::file_time_type copy_time{};
+  std::optional<std::filesystem::file_time_type> level_time = std::nullopt;
 };
 
 // The recovery folder a document for `level_folder` (empty: untitled) writes to.
@@ -81,6 +96,16 @@ std::optional<RecoveryInfo> find_recovery(const SessionConfig& config,
 std::vector<RecoveryInfo> list_recoveries(const SessionConfig& config);
 // Deletes a recovery folder.
 Status discard_recovery(const RecoveryInfo& recovery);
+
+// What `copy` changes relative to `on_disk`, one line each, in a fixed order: the name,
+// terrain (heightmap samples, size, heights), surfaces by id ("surface 2 \"Pond\": added",
+// "removed", "changed: level, fog"), mask samples ("mask: 1234 samples changed"), props by
+// index, schedule, water rendering and camera paths. Empty when the levels are equal.
+std::vector<std::string> describe_level_differences(const Level& on_disk, const Level& copy);
+// describe_level_differences() of the level on disk and the recovery copy. An untitled
+// level's copy, or one whose level is gone or does not load, gets one line saying so. Error
+// when the copy itself does not load.
+Result<std::vector<std::string>> recovery_differences(const RecoveryInfo& recovery);
 
 class Document {
  public:
@@ -114,8 +139,12 @@ class Document {
   Status save();
   // As save(), into `folder` (created if missing); on success folder() becomes `folder`.
   // Props' asset files that exist beside the old folder and not beside the new one are copied
-  // along (their paths are relative), so the level still loads with its props.
+  // along (their paths are relative), so the level still loads with its props. It does not
+  // ask: callers ask first when save_as_replaces_level(folder).
   Status save_as(const std::filesystem::path& folder);
+  // Whether save_as(folder) would replace a level other than this document's own: `folder`
+  // holds a level.json and is not folder() (compared with links resolved).
+  bool save_as_replaces_level(const std::filesystem::path& folder) const;
 
   // Autosave: due when autosave is on, the level is dirty, it changed since the last autosave
   // and at least autosave_interval_s passed since the last autosave (or since opening).
@@ -127,14 +156,21 @@ class Document {
   // Writes the recovery now, whatever the timer says.
   Status write_recovery(double now_s);
   std::filesystem::path recovery_folder() const;
-  // Removes this document's recovery folder (after "Don't save" on quit). Missing is fine.
+  // Removes this document's recovery folder (after "Don't save" on quit), and the copy it was
+  // recovered from. Missing is fine.
   Status discard_recovery();
+  // When the document is clean (on disk as it is now) and wrote a recovery copy, removes that
+  // copy: it holds nothing the level on disk lacks. A copy this document did not write (a
+  // crash's, put off with "Not now") is left alone. Returns whether it removed one.
+  Result<bool> drop_recovery_if_clean();
 
   const SessionConfig& config() const { return config_; }
   void set_autosave_interval_s(double interval_s) { config_.autosave_interval_s = interval_s; }
 
  private:
   Document(Level level, std::filesystem::path folder, SessionConfig config, double now_s);
+  // save_level into `folder`, with backups only on this document's first save there.
+  Status save_into(const std::filesystem::path& folder);
 
   LevelEditor editor_;
   std::filesystem::path folder_;
@@ -142,6 +178,10 @@ class Document {
   std::optional<uint64_t> saved_state_id_;  // none: not on disk as it is now
   double last_autosave_s_ = 0.0;
   std::optional<uint64_t> autosaved_change_count_;
+  bool wrote_recovery_ = false;           // the recovery folder holds a copy this document wrote
+  std::filesystem::path recovered_from_;  // the copy recover() loaded, until saved or discarded
+  // Folders (links resolved) this document has saved into: later saves there keep the .bak.
+  std::set<std::filesystem::path> saved_into_;
   std::vector<std::string> warnings_;
 };
 

@@ -15,6 +15,7 @@
 
 #include "level/level_images.h"
 #include "level/level_io.h"
+#include "document_fixture.h"
 #include "level_fixture.h"
 #include "model/brush.h"
 #include "model/document.h"
@@ -607,25 +608,7 @@ TEST(EditorPicking, PlacementLandsOnWaterFirstElseOnTheGround) {
 
 // --- Document: dirty state and saves ---
 
-struct EditorDocumentTest : ::testing::Test {
-  ScratchDir dir;
-  fs::path level_folder = dir / "pond";
-  SessionConfig config;
-
-  void SetUp() override {
-    ASSERT_TRUE(save_level(make_small_level(), level_folder).ok());
-    config.recovery_root = dir / "recovery";
-  }
-  Document open_document(double now_s = 0.0) {
-    auto document = Document::open(level_folder, config, now_s);
-    EXPECT_TRUE(document.ok()) << document.error().message();
-    return std::move(document.value());
-  }
-  static void paint(Document& document, glm::dvec2 point_m) {
-    document.editor().begin_stroke(BrushMode::kPaint, 2.0);
-    document.editor().stroke_to(point_m);
-    document.editor().end_stroke();
-  }
+struct EditorDocumentTest : DocumentFixture {
   std::vector<std::string> folder_listing() const {
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(level_folder))

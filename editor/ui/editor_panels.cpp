@@ -644,7 +644,7 @@ void EditorSession::draw_modals() {
                                           ImGuiInputTextFlags_EnterReturnsTrue);
     if ((ImGui::Button("Save") || entered) && path_input_[0] != '\0') {
       ImGui::CloseCurrentPopup();
-      if (save_as(path_input_) && pending_ != Pending::kNone) continue_pending();
+      request_save_as(path_input_);  // asks first when the folder holds another level
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || escape_pressed_) {
@@ -716,13 +716,29 @@ void EditorSession::draw_modals() {
 
   centre_next();
   if (ImGui::BeginPopupModal("Recover unsaved work", nullptr, kModalFlags)) {
-    ImGui::TextUnformatted("The editor did not close normally; autosaved work was found:");
+    ImGui::TextUnformatted("Autosaved work was found: tarn-editor did not close normally");
+    ImGui::TextUnformatted("(or another tarn-editor is still running).");
     for (size_t k = 0; k < recoveries_.size(); ++k) {
-      const RecoveryInfo& info = recoveries_[k];
+      const RecoveryOffer& offer = recoveries_[k];
+      const RecoveryInfo& info = offer.info;
       ImGui::PushID(static_cast<int>(k));
       ImGui::Separator();
       ImGui::Text("%s",
                   info.level_folder.empty() ? "an untitled level" : info.level_folder.c_str());
+      if (offer.level_time.empty()) {
+        ImGui::Text("autosaved %s", offer.copy_time.c_str());
+      } else {
+        ImGui::Text("autosaved %s; the level on disk was saved %s", offer.copy_time.c_str(),
+                    offer.level_time.c_str());
+      }
+      if (!info.newer_than_level) {
+        ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f),
+                           "This copy is OLDER than the level on disk: recovering it and saving");
+        ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f), "would undo what was saved after it.");
+      }
+      ImGui::TextUnformatted("The copy, against the level on disk:");
+      for (const std::string& line : offer.differences)
+        ImGui::BulletText("%s", line.c_str());
       ImGui::TextDisabled("%s", info.recovery_folder.c_str());
       if (ImGui::Button("Recover")) {
         auto recovered = Document::recover(info, session_config_, glfwGetTime());
@@ -746,7 +762,7 @@ void EditorSession::draw_modals() {
       ImGui::PopID();
     }
     ImGui::Separator();
-    if (recoveries_.empty() || ImGui::Button("Not now")) {
+    if (recoveries_.empty() || ImGui::Button("Not now") || escape_pressed_) {
       recoveries_.clear();
       ImGui::CloseCurrentPopup();
     }
@@ -761,6 +777,8 @@ void EditorSession::draw_modals() {
     if (ImGui::Button("OK") || enter_pressed_ || escape_pressed_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+
+  draw_save_modals();
 }
 
 }  // namespace tarn::editor

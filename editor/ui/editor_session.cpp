@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <numeric>
 
 #include "level/level_io.h"
@@ -31,6 +32,23 @@ constexpr double kBrushStep = 1.2;
 constexpr double kSliderRebuildIntervalS = 0.25;
 // Idle frames wait for input at most this long, so timers (autosave, status fade) still run.
 constexpr double kIdleWaitS = 0.1;
+
+std::filesystem::path temp_root() {
+  std::error_code ec;
+  std::filesystem::path root = std::filesystem::temp_directory_path(ec);
+  return ec ? std::filesystem::path("/tmp") : root;
+}
+
+// "2026-12-16 21:40:03" in local time.
+std::string local_time_text(std::filesystem::file_time_type time) {
+  const std::time_t seconds =
+      std::chrono::system_clock::to_time_t(std::chrono::file_clock::to_sys(time));
+  std::tm parts{};
+  localtime_r(&seconds, &parts);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &parts);
+  return text;
+}
 
 bool same_camera(const CameraState& a, const CameraState& b) {
   return a.position_m == b.position_m && a.forward == b.forward && a.up == b.up &&
@@ -59,7 +77,11 @@ EditorSession::EditorSession(const EditorOptions& options, std::unique_ptr<gl::W
       window_(std::move(window)),
       handle_(window_->handle()),
       recent_(default_recent_files_path(std::getenv("XDG_CONFIG_HOME"), std::getenv("HOME"))),
-      launcher_(executable_folder() / "tarn-viewer") {
+      launcher_(executable_folder() / "tarn-viewer"),
+      play_scratch_(temp_root()) {
+  // Play copies of editors that crashed (only folders this tool marked as its own).
+  if (const size_t removed = remove_stale_play_folders(temp_root()); removed > 0)
+    std::printf("removed %zu play folder(s) left by editors that did not exit\n", removed);
   session_config_.recovery_root =
       default_recovery_root(std::getenv("XDG_STATE_HOME"), std::getenv("HOME"));
   session_config_.autosave_interval_s = options_.autosave_interval_s;
@@ -103,11 +125,7 @@ int EditorSession::run() {
   if (Status loaded = recent_.load(); !loaded)
     set_status("recent files: " + loaded.error().message());
   if (!options_.level_path.empty()) open_level(options_.level_path);
-  // Work a crash left behind: untitled levels, and saved ones whose recovery is newer.
-  for (RecoveryInfo& info : list_recoveries(session_config_)) {
-    if (info.level_folder.empty() || info.newer_than_level) recoveries_.push_back(std::move(info));
-  }
-  if (!recoveries_.empty()) modal_requests_.push_back("Recover unsaved work");
+  find_recoveries();
 
   double last_s = glfwGetTime();
   while (!quit_) {
@@ -188,6 +206,12 @@ int EditorSession::run() {
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  // A normal exit leaves no recovery copy of a clean document (a dirty one only reaches here
+  // through the unsaved-changes question, whose every answer deals with its copy).
+  if (document_) {
+    if (auto dropped = document_->drop_recovery_if_clean(); !dropped)
+      std::fprintf(stderr, "warning: %s\n", dropped.error().message().c_str());
+  }
 
   auto summary = [](std::vector<double> ms) {
     if (ms.empty()) return std::string("none");
@@ -726,15 +750,34 @@ bool EditorSession::save() {
     modal_requests_.push_back("Save level as");
     return false;
   }
-  return finish_save(document_->save());
+  return finish_save(document_->save(), document_->folder());
 }
 
 bool EditorSession::save_as(const std::filesystem::path& folder) {
   if (!document_) return false;
-  return finish_save(document_->save_as(folder));
+  return finish_save(document_->save_as(folder), folder);
 }
 
-bool EditorSession::finish_save(const Status& saved) {
+void EditorSession::request_save_as(const std::filesystem::path& folder) {
+  if (!document_) return;
+  if (document_->save_as_replaces_level(folder)) {
+    replace_folder_ = folder;
+    modal_requests_.push_back("Replace level?");
+    return;
+  }
+  if (save_as(folder) && pending_ != Pending::kNone) continue_pending();
+}
+
+bool EditorSession::finish_save(const Status& saved, const std::filesystem::path& folder) {
+  if (!saved && write_permission_denied(folder)) {
+    // Offered Save As elsewhere; what was pending (a quit, say) goes on after that save.
+    not_writable_folder_ = folder;
+    const std::string message = folder.string() + ": folder is not writable";
+    std::fprintf(stderr, "error: %s\n", message.c_str());
+    set_status("error: " + message);
+    modal_requests_.push_back("Folder not writable");
+    return false;
+  }
   if (!saved) {
     pending_ = Pending::kNone;  // a failed save never goes on to quit or open
     show_error("save failed, nothing on disk changed: " + saved.error().message());
@@ -760,12 +803,16 @@ void EditorSession::play() {
   if (!document_->has_folder() || document_->dirty()) {
     // The viewer plays what is on screen: unsaved edits go to a scratch copy, never over the
     // user's files.
-    folder = std::filesystem::temp_directory_path() / ("tarn-play-" + std::to_string(::getpid())) /
-             (document_->has_folder() ? document_->folder().filename().string() : "untitled");
-    if (Status saved = save_level(document_->level(), folder); !saved) {
+    auto scratch = play_scratch_.folder_for(document_->has_folder() ? document_->display_name()
+                                                                    : std::string("untitled"));
+    Status saved = scratch
+                       ? save_level(document_->level(), *scratch, FileTransaction::Backups::kNone)
+                       : Status(scratch.error());
+    if (!saved) {
       show_error("could not write the copy to play: " + saved.error().message());
       return;
     }
+    folder = *scratch;
   }
   auto pid = launcher_.launch(folder);
   if (!pid) {
@@ -798,6 +845,83 @@ void EditorSession::autosave(double now_s) {
     set_status("autosave failed: " + written.error().message());
   } else if (*written) {
     set_status("autosaved to " + document_->recovery_folder().string());
+  }
+}
+
+void EditorSession::find_recoveries() {
+  recoveries_.clear();
+  for (RecoveryInfo& info : list_recoveries(session_config_)) {
+    RecoveryOffer offer;
+    auto differences = recovery_differences(info);
+    if (differences && differences->empty()) {
+      // Equal to the level on disk: it holds no work, so there is nothing to offer.
+      if (Status removed = discard_recovery(info); removed) {
+        std::printf("removed a recovery copy equal to %s\n", info.level_folder.c_str());
+        continue;
+      }
+    }
+    offer.differences =
+        differences
+            ? std::move(*differences)
+            : std::vector<std::string>{"the copy does not load: " + differences.error().message()};
+    offer.copy_time = local_time_text(info.copy_time);
+    if (info.level_time) offer.level_time = local_time_text(*info.level_time);
+    offer.info = std::move(info);
+    // One line for scripts and logs: which copy, when, older or not, and what it changes.
+    std::string joined;
+    for (const std::string& line : offer.differences)
+      joined += (joined.empty() ? "" : "; ") + line;
+    std::printf(
+        "autosaved work found: %s: autosaved %s%s: %s\n",
+        offer.info.level_folder.empty() ? "untitled level" : offer.info.level_folder.c_str(),
+        offer.copy_time.c_str(),
+        offer.info.newer_than_level ? "" : " (older than the level on disk)", joined.c_str());
+    recoveries_.push_back(std::move(offer));
+  }
+  std::fflush(stdout);
+  if (!recoveries_.empty()) modal_requests_.push_back("Recover unsaved work");
+}
+
+void EditorSession::draw_save_modals() {
+  const ImVec2 center(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+  constexpr ImGuiWindowFlags kModalFlags =
+      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+
+  ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Replace level?", nullptr, kModalFlags)) {
+    ImGui::Text("%s already holds a level.", replace_folder_.c_str());
+    ImGui::TextUnformatted("Replace it with this one?");
+    ImGui::TextDisabled("The files it replaces are kept beside the new ones as <name>.bak;");
+    ImGui::TextDisabled("later saves of this level leave those .bak files alone.");
+    if (ImGui::Button("Replace") || enter_pressed_) {
+      ImGui::CloseCurrentPopup();
+      if (save_as(replace_folder_) && pending_ != Pending::kNone) continue_pending();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || escape_pressed_) {
+      pending_ = Pending::kNone;
+      set_status("not saved: " + replace_folder_.string() + " left as it was");
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Folder not writable", nullptr, kModalFlags)) {
+    ImGui::Text("error: %s: folder is not writable", not_writable_folder_.c_str());
+    ImGui::TextUnformatted("Nothing was saved and nothing on disk changed.");
+    ImGui::TextUnformatted("Save the level into another folder?");
+    if (ImGui::Button("Save As...") || enter_pressed_) {
+      ImGui::CloseCurrentPopup();
+      std::snprintf(path_input_, sizeof path_input_, "%s", not_writable_folder_.c_str());
+      modal_requests_.push_back("Save level as");
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || escape_pressed_) {
+      pending_ = Pending::kNone;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
   }
 }
 

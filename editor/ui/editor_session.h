@@ -56,6 +56,14 @@ struct PixelRect {
   }
 };
 
+// A recovery copy found at start, with what the offer shows about it.
+struct RecoveryOffer {
+  RecoveryInfo info;
+  std::string copy_time;                 // local time the copy was autosaved
+  std::string level_time;                // local time the level on disk was saved; empty when none
+  std::vector<std::string> differences;  // describe_level_differences() lines, or why not
+};
+
 class EditorSession {
  public:
   EditorSession(const EditorOptions& options, std::unique_ptr<gl::Window> window);
@@ -93,8 +101,14 @@ class EditorSession {
   void continue_pending();
   bool save();  // true on success; shows the error otherwise
   bool save_as(const std::filesystem::path& folder);
-  // After a save or save-as: the error, or the recent files and the status line.
-  bool finish_save(const Status& saved);
+  // Save As from the dialog: asks first when `folder` holds another level, then saves and goes
+  // on with what was pending.
+  void request_save_as(const std::filesystem::path& folder);
+  // After a save or save-as into `folder`: the error (for a folder this process may not write,
+  // the offer to Save As elsewhere), or the recent files and the status line.
+  bool finish_save(const Status& saved, const std::filesystem::path& folder);
+  // Autosaved copies under the recovery root: offered, or removed when identical to the level.
+  void find_recoveries();
   void play();
   void undo();
   void redo();
@@ -115,6 +129,8 @@ class EditorSession {
   void draw_status_bar(const PixelRect& rect);
   void draw_help_window();
   void draw_modals();
+  // The save questions: replace another level (Save As), folder not writable (editor_session.cpp).
+  void draw_save_modals();
   void update_scheduler(double now_s);
   // For slider drags: true when this change continues the drag that the previous change
   // started (so the model merges them into one undo step).
@@ -127,6 +143,7 @@ class EditorSession {
   SessionConfig session_config_;
   RecentFiles recent_;
   ViewerLauncher launcher_;
+  PlayScratch play_scratch_;  // unsaved levels played from here; removed on exit
   std::optional<Document> document_;
 
   // Rendering: the scene is rebuilt from the level after committed changes; scene_target_
@@ -206,7 +223,9 @@ class EditorSession {
   double new_height_m_[2] = {0.0, 80.0};
   char rename_input_[128] = {};
   int rename_surface_id_ = -1;
-  std::vector<RecoveryInfo> recoveries_;
+  std::vector<RecoveryOffer> recoveries_;
+  std::filesystem::path replace_folder_;       // Save As target awaiting "Replace level?"
+  std::filesystem::path not_writable_folder_;  // the folder a save was refused by
   std::string title_;
 
   // Frame times, for the status bar and the summary printed on exit.

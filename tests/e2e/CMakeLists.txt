@@ -15,4 +15,14 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_kill_during_save.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_kill_during_save PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  # The two ways of losing work from issue 14: Save As onto another level, and a recovery copy
+  # outliving its work (plus the Play scratch folder left behind).
+  add_test(NAME e2e.editor_save_as_replace
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_save_as_replace.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_save_as_replace PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  add_test(NAME e2e.editor_normal_exit
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_normal_exit.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_normal_exit PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
 endif()

@@ -8,54 +8,20 @@
 # usage: editor_edit_save.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
 bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
-scratch=$(mktemp -d)
-cleanup() {
-  [[ -n ${editor_pid:-} ]] && kill "$editor_pid" 2>/dev/null || true
-  [[ -n ${xvfb_pid:-} ]] && kill "$xvfb_pid" 2>/dev/null || true
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-fail() {
-  echo "$*" >&2
-  echo "--- editor stdout:" >&2; cat "$scratch/stdout" >&2 || true
-  echo "--- editor stderr:" >&2; cat "$scratch/stderr" >&2 || true
-  exit 1
-}
-
-source "$src/scripts/lib/private_xvfb.sh"
-start_private_xvfb "$scratch" 1024x768x24
-# Recent files and recovery copies stay in the scratch folder.
-export XDG_CONFIG_HOME=$scratch/config XDG_STATE_HOME=$scratch/state
+source "$src/tests/e2e/editor_driver.sh"
 
 cp -r "$src/levels/twin-lakes" "$scratch/level"
 cp "$scratch/level/water.png" "$scratch/original-water.png"
 cd "$scratch"
-"$bin/tarn-editor" "$scratch/level" --size 960x540 --autosave 2 >"$scratch/stdout" 2>"$scratch/stderr" &
-editor_pid=$!
-window=$(timeout 30 xdotool search --sync --name 'tarn-editor')
-
-frame_wait() { sleep 0.6; }  # a few frame times on llvmpipe
-title() { xdotool getwindowname "$window"; }
-# until_title PATTERN WHAT: polls the window title (the editor shows "level *" while dirty).
-until_title() {
-  for _ in $(seq 100); do
-    [[ $(title) =~ $1 ]] && return 0
-    sleep 0.1
-  done
-  fail "$2 (title: '$(title)')"
-}
+start_editor "$scratch/level" --size 960x540 --autosave 2
 same_image() { idiff -q "$1" "$2" >/dev/null 2>&1; }
 
 until_title '^tarn-editor — level$' "the level did not open"
 frame_wait
 
-# A drag across the middle of the viewport (the terrain fills it): the button stays down
-# across several frames, and the result is polled for rather than expected after a fixed wait.
-xdotool mousemove --window "$window" 420 300 mousedown 1
-frame_wait
-for x in 440 460 480 500 520 540 560; do xdotool mousemove --window "$window" "$x" 310; sleep 0.1; done
-frame_wait
-xdotool mouseup 1
+# A drag across the middle of the viewport (the terrain fills it); the result is polled for
+# rather than expected after a fixed wait.
+stroke 305
 until_title '\*$' "the stroke did not make the level dirty"
 frame_wait
 
@@ -86,12 +52,6 @@ until_title '^tarn-editor — level$' "the second Ctrl+S did not save"
 same_image "$scratch/original-water.png" "$scratch/level/water.png" ||
   fail "after Ctrl+Z and Ctrl+S the mask differs from the original"
 
-xdotool key --window "$window" ctrl+q
-for _ in $(seq 100); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
-kill -0 "$editor_pid" 2>/dev/null && fail "the editor was still running 10 s after Ctrl+Q"
-rc=0
-wait "$editor_pid" || rc=$?
-editor_pid=
-[[ $rc -eq 0 ]] || fail "the editor exited with $rc after Ctrl+Q"
+quit_and_expect_exit "after the saves"
 echo "stroke autosaved and saved, quit asked while dirty, undo saved the original mask again," \
   "Ctrl+Q exited 0; $(tail -n 1 "$scratch/stdout")"

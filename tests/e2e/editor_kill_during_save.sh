@@ -7,22 +7,7 @@
 # usage: editor_kill_during_save.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
 bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
-scratch=$(mktemp -d)
-cleanup() {
-  [[ -n ${editor_pid:-} ]] && kill -9 "$editor_pid" 2>/dev/null || true
-  [[ -n ${xvfb_pid:-} ]] && kill "$xvfb_pid" 2>/dev/null || true
-  rm -rf "$scratch"
-}
-trap cleanup EXIT
-fail() {
-  echo "$*" >&2
-  echo "--- editor stderr:" >&2; cat "$scratch/stderr" >&2 || true
-  exit 1
-}
-
-source "$src/scripts/lib/private_xvfb.sh"
-start_private_xvfb "$scratch" 1024x768x24
-export XDG_CONFIG_HOME=$scratch/config XDG_STATE_HOME=$scratch/state
+source "$src/tests/e2e/editor_driver.sh"
 
 level=$scratch/level
 cp -r "$src/levels/twin-lakes" "$level"

@@ -25,4 +25,9 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_normal_exit.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_normal_exit PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE)
+  # A save into a folder that is not writable says so and offers Save As (as root: run as nobody).
+  add_test(NAME e2e.editor_save_not_writable
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_save_not_writable.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_save_not_writable PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 endif()

@@ -10,6 +10,7 @@
 #   title / until_title RE WHAT   the window title / poll it (the editor shows "level *" while dirty)
 #   stroke Y                 a left drag across the viewport at height Y (the Paint tool is on)
 #   quit_and_expect_exit WHAT     Ctrl+Q, then the editor must exit 0 within 10 s
+#   replace_field_text TEXT  Ctrl+A in the focused text field, then types TEXT over it
 scratch=$(mktemp -d)
 editor_pid='' viewer_pid='' xvfb_pid=''
 editor_env=()
@@ -62,4 +63,15 @@ quit_and_expect_exit() {
   wait "$editor_pid" || rc=$?
   editor_pid=''
   [[ $rc -eq 0 ]] || fail "$1: the editor exited with $rc after Ctrl+Q"
+}
+# Ctrl stays down across frames so the A tap is seen with it however the frames fall.
+replace_field_text() {
+  xdotool keydown --window "$window" ctrl
+  sleep 0.3
+  xdotool key --window "$window" a
+  sleep 0.3
+  xdotool keyup --window "$window" ctrl
+  sleep 0.2
+  xdotool type --window "$window" --delay 30 "$1"
+  sleep 0.2
 }

@@ -25,16 +25,7 @@ other_is_original() {
 save_as_other() {
   xdotool key --window "$window" ctrl+shift+s
   frame_wait
-  # Ctrl+A selects the field's text; Ctrl stays down across frames so the A tap is seen
-  # with it however the frames fall.
-  xdotool keydown --window "$window" ctrl
-  sleep 0.3
-  xdotool key --window "$window" a
-  sleep 0.3
-  xdotool keyup --window "$window" ctrl
-  sleep 0.2
-  xdotool type --window "$window" --delay 30 "$scratch/other"
-  sleep 0.2
+  replace_field_text "$scratch/other"
   xdotool key --window "$window" Return
   frame_wait
 }

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <set>
 
+#include "level/level_schema.h"
+#include "level/water_bounds.h"
+
 namespace tarn::editor {
 
 namespace {
@@ -22,38 +25,22 @@ enum CoalesceKind : int {
   kPropEdit,
 };
 
+// The level schema's rules (level_schema.h), the same load_level and save_level apply, so an
+// edit can never make a level that will not save.
 bool prop_is_valid(const Prop& p) {
-  const bool finite = std::isfinite(p.position_m.x) && std::isfinite(p.position_m.y) &&
-                      std::isfinite(p.position_m.z) && std::isfinite(p.yaw_deg) &&
-                      std::isfinite(p.scale);
-  return finite && p.scale > 0.0 && !p.asset.empty() && p.asset.front() != '/';
+  return schema::validate_prop(p, "prop", "").ok();
 }
 
-bool finite_in(double v, double lo, double hi) {
-  return std::isfinite(v) && v >= lo && v <= hi;
-}
-
-// The ranges load_level accepts (validate_level in level_io.cpp), so an edit can never make a
-// level that will not save.
 bool surface_is_valid(const WaterSurface& s) {
-  if (!std::isfinite(s.level_m)) return false;
-  for (int c = 0; c < 3; ++c)
-    if (!finite_in(s.fog.color[c], 0.0, 1.0)) return false;
-  if (!std::isfinite(s.fog.density) || s.fog.density < 0.0) return false;
-  if (!std::isfinite(s.sim.cell_m) || s.sim.cell_m <= 0.0) return false;
-  if (!std::isfinite(s.sim.wave_speed) || s.sim.wave_speed <= 0.0) return false;
-  if (!std::isfinite(s.sim.damping) || s.sim.damping <= 0.0 || s.sim.damping > 1.0) return false;
-  if (!std::isfinite(s.reflection.scale) || s.reflection.scale <= 0.0 || s.reflection.scale > 1.0)
-    return false;
-  if (!std::isfinite(s.reflection.importance) || s.reflection.importance < 0.0) return false;
-  return true;
+  return schema::validate_surface(s, "surface", "").ok();
 }
 
-bool schedule_is_valid(const ScheduleSettings& s) {
-  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  return s.captures_per_frame >= 0 && s.captures_per_frame <= 64 && non_negative(s.budget_ms) &&
-         non_negative(s.weights.distance) && non_negative(s.weights.angle) &&
-         non_negative(s.weights.area) && non_negative(s.weights.staleness);
+// Whether `surfaces` over the level's terrain and current mask stay within the simulation's
+// cell budget (one pass over the mask).
+bool within_simulation_budget(const Level& level, const std::vector<WaterSurface>& surfaces) {
+  return schema::validate_simulation_budget(level.terrain, surfaces, painted_bounds(level.water),
+                                            "")
+      .ok();
 }
 
 }  // namespace
@@ -199,6 +186,13 @@ bool LevelEditor::end_stroke() {
   Stroke stroke = std::move(*stroke_);
   stroke_.reset();
   if (stroke.changed.empty()) return false;
+  if (!within_simulation_budget(level_, level_.water.surfaces)) {
+    // Painted past what the simulation may hold: the stroke is taken back as if cancelled.
+    stroke.snapshot.restore(level_.water.mask);
+    note_mask_change(stroke.changed);
+    ++change_count_;
+    return false;
+  }
   EditStep step;
   step.label = stroke.mode == BrushMode::kPaint ? "Paint" : "Erase";
   step.mask = stroke.snapshot.take_delta(level_.water.mask);
@@ -278,6 +272,10 @@ size_t LevelEditor::flood_fill(glm::dvec2 point_m, double water_level_m) {
     }
   }
   if (changed_count == 0) return 0;
+  if (!within_simulation_budget(level_, level_.water.surfaces)) {
+    snapshot.restore(mask);
+    return 0;
+  }
   EditStep step;
   step.label = "Fill";
   step.mask = snapshot.take_delta(mask);
@@ -333,7 +331,10 @@ int LevelEditor::add_surface_at(glm::dvec2 point_m, double offset_m) {
 }
 
 int LevelEditor::add_surface(double level_m) {
-  if (!std::isfinite(level_m)) return 0;
+  if (!schema::kHeightRangeM.contains(level_m) ||
+      level_.water.surfaces.size() >= static_cast<size_t>(schema::kMaxSurfaces)) {
+    return 0;
+  }
   std::set<int> used;
   for (const WaterSurface& s : level_.water.surfaces)
     used.insert(s.id);
@@ -447,8 +448,15 @@ bool LevelEditor::set_surface_kind(int id, const WaterSurface& settings, bool co
   changed.id = id;
   if (!surface_is_valid(changed)) return false;
   std::vector<WaterSurface> after = level_.water.surfaces;
-  for (WaterSurface& s : after)
-    if (s.id == id) s = changed;
+  bool cell_changed = false;
+  for (WaterSurface& s : after) {
+    if (s.id != id) continue;
+    cell_changed = s.sim.cell_m != changed.sim.cell_m;
+    s = changed;
+  }
+  // A smaller cell grows the surface's grid: refused when the level's grids would exceed the
+  // budget (the bounds only need the mask pass when the cell size moves).
+  if (cell_changed && !within_simulation_budget(level_, after)) return false;
   static const char* const kLabels[] = {"Edit surface", "Set level",       "Edit surface",
                                         "Edit fog",     "Edit simulation", "Edit reflection"};
   const char* label = kind >= 0 && kind <= kReflectionEdit ? kLabels[kind] : "Edit surface";
@@ -457,7 +465,7 @@ bool LevelEditor::set_surface_kind(int id, const WaterSurface& settings, bool co
 
 bool LevelEditor::set_schedule(const ScheduleSettings& schedule, bool coalesce) {
   if (stroke_) end_stroke();
-  if (schedule == level_.schedule || !schedule_is_valid(schedule)) return false;
+  if (schedule == level_.schedule || !schema::validate_schedule(schedule, "").ok()) return false;
   EditStep step;
   step.label = "Edit schedule";
   step.schedule_before = level_.schedule;
@@ -470,10 +478,7 @@ bool LevelEditor::set_schedule(const ScheduleSettings& schedule, bool coalesce) 
 
 bool LevelEditor::set_render(const RenderSettings& render, bool coalesce) {
   if (stroke_) end_stroke();
-  if (render == level_.render || !finite_in(render.fresnel_exponent, 0.5, 16.0) ||
-      !finite_in(render.distortion, 0.0, 0.25)) {
-    return false;
-  }
+  if (render == level_.render || !schema::validate_render(render, "").ok()) return false;
   EditStep step;
   step.label = "Edit water rendering";
   step.render_before = level_.render;

@@ -29,6 +29,7 @@
 #include <glm/glm.hpp>
 
 #include "level/level.h"
+#include "level/level_schema.h"
 #include "model/brush.h"
 #include "model/undo_history.h"
 
@@ -62,7 +63,8 @@ class LevelEditor {
   // sees it in level()). Returns the samples changed by this call (empty if none).
   SampleRect stroke_to(glm::dvec2 point_m);
   // Commits the stroke as one undo step (only if it changed something). Returns true if a step
-  // was recorded.
+  // was recorded. A stroke that would take the level's simulation grids past the schema's cell
+  // budget (schema::kMaxSimulationCells) is taken back instead, as cancel_stroke does.
   bool end_stroke();
   bool stroke_active() const { return stroke_.has_value(); }
   // Whether the active stroke has changed any sample so far.
@@ -73,12 +75,14 @@ class LevelEditor {
   // --- Fill and surfaces: each call is one undo step (none if nothing changed) ---
   // Fills from the sample nearest `point_m` (see the rule above) with the selected surface.
   // Returns the number of samples changed; 0 (and no step) when no surface is selected, the
-  // point lies off the terrain, or the terrain there is not below `water_level_m`.
+  // point lies off the terrain, the terrain there is not below `water_level_m`, or the fill
+  // would exceed the simulation's cell budget (the mask is then left as it was).
   size_t flood_fill(glm::dvec2 point_m, double water_level_m);
 
   // Adds a surface at the terrain height under `point_m` (bilinear, metres) plus `offset_m`,
   // with a fresh id (one more than the largest used, or the smallest free one after 65535) and
-  // the name "Water <id>"; selects it. Returns the id, or 0 if all 65535 ids are used.
+  // the name "Water <id>"; selects it. Returns the id, or 0 when the level already has
+  // schema::kMaxSurfaces surfaces or the level lies outside schema::kHeightRangeM.
   int add_surface_at(glm::dvec2 point_m, double offset_m);
   // Adds a surface at `level_m`, otherwise as above.
   int add_surface(double level_m);
@@ -90,9 +94,10 @@ class LevelEditor {
   bool set_surface_level(int id, double level_m, bool coalesce = false);
   // Replaces every property of surface `id` except its id (name, level, fog, sim,
   // reflection) with `settings`'; the id in `settings` is ignored. These setters return false
-  // (and change nothing) when a value lies outside what load_level accepts (NaN, fog colour
-  // outside [0, 1], damping outside (0, 1], ...), so an edit can never make a level that
-  // will not save; the UI clamps its sliders to those ranges.
+  // (and change nothing) when a value lies outside the level schema (level_schema.h: NaN, fog
+  // colour outside [0, 1], damping outside (0, 1], a cell size that takes the simulation past
+  // its cell budget, ...), the rules load_level and save_level apply, so an edit can never
+  // make a level that will not save; the UI clamps its sliders to the schema's ranges.
   //
   // `coalesce`: while a slider is being dragged, pass true on every change after the first:
   // consecutive coalescing edits of the same surface merge into one undo step (until another
@@ -108,8 +113,9 @@ class LevelEditor {
 
   // --- Props (glTF assets placed in the level) ---
   // Adds a prop (asset path relative to the level folder) and returns its index into
-  // level().props; -1 when the prop is not valid (empty or absolute asset path, a position
-  // that is not finite, scale <= 0). One undo step.
+  // level().props; -1 when the prop breaks the level schema (schema::validate_prop: an empty,
+  // absolute or "../" asset path, a position, yaw, scale or density out of range, path keys
+  // out of order or range). One undo step.
   int add_prop(const Prop& prop);
   // Replaces prop `index` (move, rotate, scale, flags). `coalesce` as for the surface setters:
   // a whole mouse drag or slider drag is one undo step. False for a bad index or prop.

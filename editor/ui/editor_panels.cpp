@@ -226,7 +226,8 @@ void EditorSession::draw_surface_properties(const WaterSurface& selected) {
   if (ImGui::IsItemDeactivatedAfterEdit() && rename_input_[0] != '\0')
     editor.rename_surface(id, rename_input_);
 
-  if (drag_double("Level (m)", surface.level_m, 0.05f, -10000.0, 10000.0, "%.2f"))
+  if (drag_double("Level (m)", surface.level_m, 0.05f, schema::kHeightRangeM.min,
+                  schema::kHeightRangeM.max, "%.2f"))
     editor.set_surface_level(id, surface.level_m, coalesce_with_previous_change());
 
   if (ImGui::CollapsingHeader("Fog", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -239,7 +240,8 @@ void EditorSession::draw_surface_properties(const WaterSurface& selected) {
       changed = true;
     }
     bool coalesce = changed && coalesce_with_previous_change();
-    if (drag_double("Density (/m)", surface.fog.density, 0.002f, 0.0, 10.0, "%.3f")) {
+    if (drag_double("Density (/m)", surface.fog.density, 0.002f, schema::kFogDensityRangePerM.min,
+                    schema::kFogDensityRangePerM.max, "%.3f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
@@ -253,15 +255,18 @@ void EditorSession::draw_surface_properties(const WaterSurface& selected) {
       surface.sim.model = model == 0 ? SimModel::kWave : SimModel::kColumns;
       changed = true;
     }
-    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, 0.1, 16.0, "%.2f")) {
+    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, schema::kCellSizeRangeM.min,
+                    schema::kCellSizeRangeM.max, "%.2f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
-    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f, 0.1, 50.0, "%.2f")) {
+    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f,
+                    schema::kWaveSpeedRangeMPerS.min, schema::kWaveSpeedRangeMPerS.max, "%.2f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
-    if (drag_double("Damping", surface.sim.damping, 0.0005f, 0.5, 1.0, "%.4f")) {
+    if (drag_double("Damping", surface.sim.damping, 0.0005f, schema::kDampingRange.min,
+                    schema::kDampingRange.max, "%.4f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
@@ -271,11 +276,13 @@ void EditorSession::draw_surface_properties(const WaterSurface& selected) {
 
   if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool changed = false, coalesce = false;
-    if (drag_double("Importance", surface.reflection.importance, 0.01f, 0.0, 10.0, "%.2f")) {
+    if (drag_double("Importance", surface.reflection.importance, 0.01f,
+                    schema::kImportanceRange.min, schema::kImportanceRange.max, "%.2f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
-    if (drag_double("Scale", surface.reflection.scale, 0.005f, 0.05, 1.0, "%.2f")) {
+    if (drag_double("Scale", surface.reflection.scale, 0.005f, schema::kReflectionScaleRange.min,
+                    schema::kReflectionScaleRange.max, "%.2f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
@@ -315,12 +322,14 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
       schedule.policy = static_cast<SchedulePolicy>(policy);
       changed = true;
     }
-    if (ImGui::SliderInt("Captures/frame", &schedule.captures_per_frame, 0, 8, "%d",
+    if (ImGui::SliderInt("Captures/frame", &schedule.captures_per_frame,
+                         schema::kMinCapturesPerFrame, schema::kMaxCapturesPerFrame, "%d",
                          ImGuiSliderFlags_AlwaysClamp)) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
-    if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, 0.0, 100.0, "%.2f")) {
+    if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, schema::kBudgetRangeMs.min,
+                    schema::kBudgetRangeMs.max, "%.2f")) {
       changed = true;
       coalesce = coalesce_with_previous_change();
     }
@@ -334,7 +343,8 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
                               {"Area weight", &schedule.weights.area},
                               {"Staleness weight", &schedule.weights.staleness}};
     for (const Weight& weight : weights) {
-      if (drag_double(weight.label, *weight.value, 0.01f, 0.0, 10.0, "%.2f")) {
+      if (drag_double(weight.label, *weight.value, 0.01f, schema::kScheduleWeightRange.min,
+                      schema::kScheduleWeightRange.max, "%.2f")) {
         changed = true;
         coalesce = coalesce_with_previous_change();
       }
@@ -361,11 +371,13 @@ void EditorSession::draw_water_rendering_settings() {
     if (ImGui::Checkbox(label.c_str(), &(render.effects.*kWaterEffectFlags[k].flag)))
       changed = true;
   }
-  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f, 0.5, 16.0, "%.2f")) {
+  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f,
+                  schema::kFresnelExponentRange.min, schema::kFresnelExponentRange.max, "%.2f")) {
     changed = true;
     coalesce = coalesce_with_previous_change();
   }
-  if (drag_double("Distortion", render.distortion, 0.001f, 0.0, 0.25, "%.3f")) {
+  if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange.min,
+                  schema::kDistortionRange.max, "%.3f")) {
     changed = true;
     coalesce = coalesce_with_previous_change();
   }
@@ -465,17 +477,19 @@ void EditorSession::draw_props_panel() {
   const auto index = static_cast<size_t>(selected_prop_);
   Prop prop = props[index];
   bool changed = false, coalesce = false;
-  const double lo = -100000.0, hi = 100000.0;
+  const double lo = schema::kPositionRangeM.min, hi = schema::kPositionRangeM.max;
   if (ImGui::DragScalarN("Position (m)", ImGuiDataType_Double, &prop.position_m.x, 3, 0.1f, &lo,
                          &hi, "%.2f")) {
     changed = true;
     coalesce = coalesce_with_previous_change();
   }
-  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, -360.0, 360.0, "%.1f")) {
+  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, schema::kYawRangeDeg.min,
+                  schema::kYawRangeDeg.max, "%.1f")) {
     changed = true;
     coalesce = coalesce_with_previous_change();
   }
-  if (drag_double("Scale", prop.scale, 0.01f, 0.01, 100.0, "%.2f")) {
+  if (drag_double("Scale", prop.scale, 0.01f, schema::kPropScaleRange.min,
+                  schema::kPropScaleRange.max, "%.2f")) {
     changed = true;
     coalesce = coalesce_with_previous_change();
   }
@@ -662,7 +676,7 @@ void EditorSession::draw_modals() {
     ImGui::InputText("##heightmap", heightmap_input_, sizeof heightmap_input_);
     ImGui::SetNextItemWidth(300.0f);
     ImGui::InputText("Name", new_name_input_, sizeof new_name_input_);
-    const double min_size = 1.0, max_size = 100000.0;
+    const double min_size = 1.0, max_size = schema::kTerrainSizeRangeM.max;
     ImGui::SetNextItemWidth(300.0f);
     ImGui::DragScalarN("Size x, z (m)", ImGuiDataType_Double, new_size_m_, 2, 1.0f, &min_size,
                        &max_size, "%.0f");

@@ -12,8 +12,11 @@ double Terrain::sample_height_m(int i, int j) const {
 double Terrain::height_at_m(double x_m, double z_m) const {
   const int w = heightmap.width;
   const int h = heightmap.height;
-  const double u = std::clamp(x_m / size_m.x, 0.0, 1.0) * (w - 1);
-  const double v = std::clamp(z_m / size_m.y, 0.0, 1.0) * (h - 1);
+  // NaN compares false with both bounds and would pass std::clamp, then index anywhere: it
+  // reads as the terrain's first edge (infinities clamp to the edges like any far point).
+  auto unit = [](double t) { return std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0); };
+  const double u = unit(x_m / size_m.x) * (w - 1);
+  const double v = unit(z_m / size_m.y) * (h - 1);
   const int i0 = std::min(static_cast<int>(u), w - 2);
   const int j0 = std::min(static_cast<int>(v), h - 2);
   const double fu = u - i0;

@@ -5,11 +5,14 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
+#include <vector>
 #include <optional>
 
 #include <OpenImageIO/imageio.h>
 
 #include "level/level_io.h"
+#include "level/level_schema.h"
 
 namespace tarn {
 
@@ -74,19 +77,86 @@ OIIO::TypeDesc type_of(SampleFormat format) {
   return OIIO::TypeDesc::FLOAT;
 }
 
-// Opens the image and checks its header; nothing is allocated for pixels yet.
-Result<std::unique_ptr<OIIO::ImageInput>> open_checked(const fs::path& path,
-                                                       const std::string& shown) {
+// The first bytes each accepted format starts with.
+bool has_magic(schema::ImageFormat format, const unsigned char* head, size_t size) {
+  auto starts = [&](std::initializer_list<unsigned char> magic) {
+    return size >= magic.size() && std::equal(magic.begin(), magic.end(), head);
+  };
+  switch (format) {
+    case schema::ImageFormat::kPng:
+      return starts({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+    case schema::ImageFormat::kTiff:  // classic and BigTIFF, either byte order
+      return starts({'I', 'I', 42, 0}) || starts({'M', 'M', 0, 42}) || starts({'I', 'I', 43, 0}) ||
+             starts({'M', 'M', 0, 43});
+    case schema::ImageFormat::kOpenExr:
+      return starts({0x76, 0x2f, 0x31, 0x01});
+  }
+  return false;
+}
+
+// The file's first bytes, read without following a FIFO's open into a block (the caller has
+// checked that it is a regular file).
+std::vector<unsigned char> read_head(const fs::path& path, size_t count) {
+  std::vector<unsigned char> head(count);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return {};
+  const ssize_t got = ::read(fd, head.data(), count);
+  ::close(fd);
+  head.resize(got > 0 ? static_cast<size_t>(got) : 0);
+  return head;
+}
+
+std::string format_names(const std::vector<schema::ImageFormat>& formats) {
+  std::string names;
+  for (const schema::ImageFormat f : formats)
+    names += (names.empty() ? "" : ", ") + std::string(schema::to_string(f));
+  return names;
+}
+
+// Opens the image and checks its header; nothing is allocated for pixels yet. Only the
+// formats the level format documents are opened, each by its own OpenImageIO reader after
+// its extension and first bytes agree: a file that is something else (a video, a playlist)
+// never reaches a reader that might take it.
+Result<std::unique_ptr<OIIO::ImageInput>> open_checked(
+    const fs::path& path, const std::string& shown,
+    const std::vector<schema::ImageFormat>& allowed) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Error{shown, "file", "not found"};
   if (fs::is_directory(path, ec)) return Error{shown, "file", "is a folder, not an image"};
   // A FIFO or device would block the reader: only plain files are opened.
   if (!fs::is_regular_file(path, ec)) return Error{shown, "file", "is not a regular file"};
   if (fs::file_size(path, ec) == 0) return Error{shown, "file", "is empty"};
+  const auto format = schema::image_format_for(path.filename().string(), allowed);
+  if (!format) {
+    return Error{
+        shown, "file",
+        "is not one of the accepted image formats (" + format_names(allowed) + ", by extension)"};
+  }
+  const std::vector<unsigned char> head = read_head(path, 8);
+  if (!has_magic(*format, head.data(), head.size())) {
+    return Error{shown, "image",
+                 std::string("does not start like a ") + schema::to_string(*format) +
+                     " file (its first bytes do not match the extension)"};
+  }
+  // A PNG's colour type is byte 25 (in IHDR, the first chunk). A palette has no heights or
+  // ids to read, and an index past its PLTE would be decoded as something: refused.
+  if (*format == schema::ImageFormat::kPng) {
+    const std::vector<unsigned char> ihdr = read_head(path, 26);
+    if (ihdr.size() < 26 || ihdr[12] != 'I' || ihdr[13] != 'H' || ihdr[14] != 'D' ||
+        ihdr[15] != 'R') {
+      return Error{shown, "image", "PNG without a valid IHDR header"};
+    }
+    if (ihdr[25] == 3) return Error{shown, "image", "palette PNGs are not supported (use grey)"};
+  }
   std::unique_ptr<OIIO::ImageInput> in;
   {
     QuietStderr quiet;
-    in = OIIO::ImageInput::open(path.string());
+    in = OIIO::ImageInput::create(schema::to_string(*format));
+    OIIO::ImageSpec header;
+    if (in && !in->open(path.string(), header)) {
+      const std::string error = one_line(in->geterror());
+      return Error{shown, "image", error};
+    }
   }
   if (!in) return Error{shown, "image", one_line(OIIO::geterror())};
   const OIIO::ImageSpec& spec = in->spec();
@@ -125,7 +195,7 @@ Status write_image(const fs::path& temp, const std::string& final_name, OIIO::Im
 }  // namespace
 
 Result<Heightmap> read_heightmap(const fs::path& path, const std::string& shown) {
-  auto opened = open_checked(path, shown);
+  auto opened = open_checked(path, shown, schema::heightmap_formats());
   if (!opened) return opened.error();
   auto& in = *opened;
   const OIIO::ImageSpec spec = in->spec();
@@ -145,14 +215,16 @@ Result<Heightmap> read_heightmap(const fs::path& path, const std::string& shown)
     QuietStderr quiet;
     read = in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, map.values.data());
   }
-  if (!read) {
+  // Some readers fill what a cut-short file lacks and still return true, leaving only the
+  // error state set (an LZW TIFF cut short reads as zeros).
+  if (!read || in->has_error()) {
     return Error{shown, "pixels", one_line(in->geterror())};
   }
   return map;
 }
 
 Result<WaterMask> read_water_mask(const fs::path& path, const std::string& shown) {
-  auto opened = open_checked(path, shown);
+  auto opened = open_checked(path, shown, schema::mask_formats());
   if (!opened) return opened.error();
   auto& in = *opened;
   const OIIO::ImageSpec spec = in->spec();
@@ -170,7 +242,7 @@ Result<WaterMask> read_water_mask(const fs::path& path, const std::string& shown
     QuietStderr quiet;
     read = in->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT16, mask.ids.data());
   }
-  if (!read) {
+  if (!read || in->has_error()) {
     return Error{shown, "pixels", one_line(in->geterror())};
   }
   return mask;

@@ -1,6 +1,8 @@
 #include "level/level_io.h"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -8,6 +10,8 @@
 
 #include "level/atomic_file.h"
 #include "level/level_images.h"
+#include "level/level_schema.h"
+#include "level/water_bounds.h"
 
 namespace tarn {
 
@@ -18,7 +22,6 @@ using nlohmann::ordered_json;
 namespace {
 
 constexpr const char* kFormatName = "tarn-level";
-constexpr double kMaxExtentM = 100000.0;
 
 // Parsing throws this internally and load_level turns it into an Error; nothing escapes.
 struct ParseFailure {
@@ -26,7 +29,7 @@ struct ParseFailure {
 };
 
 std::string join(const std::string& place, const std::string& key) {
-  return place.empty() ? key : place + "." + key;
+  return schema::field_place(place, key);
 }
 std::string index(const std::string& place, size_t i) {
   return place + "[" + std::to_string(i) + "]";
@@ -268,7 +271,9 @@ CameraPath parse_camera(const json& j, const std::string& at, const std::string&
 Level parse_level(const json& root, const std::string& file) {
   ObjectReader r(root, "", file);
   const std::string format = r.string("format");
-  if (format != kFormatName) r.fail("format", "must be \"tarn-level\", is \"" + format + "\"");
+  if (format != kFormatName) {
+    r.fail("format", "must be \"tarn-level\", is " + schema::json_literal(format));
+  }
   const int version = r.integer("version");
   if (version > kLevelFormatVersion) {
     r.fail("version", "version " + std::to_string(version) +
@@ -307,212 +312,11 @@ Level parse_level(const json& root, const std::string& file) {
     const json& cameras = r.required("cameras");
     if (!cameras.is_object()) r.fail("cameras", "must be an object of named camera paths");
     for (const auto& [name, value] : cameras.items()) {
-      level.cameras[name] = parse_camera(value, "cameras." + name, file);
+      level.cameras[name] = parse_camera(value, join("cameras", name), file);
     }
   }
   r.finish();
   return level;
-}
-
-// ---- validation -------------------------------------------------------------------------
-
-class Validator {
- public:
-  explicit Validator(const std::string& file) : file_(file) {}
-
-  [[noreturn]] void fail(const std::string& place, const std::string& reason) const {
-    throw ParseFailure{Error{file_, place, reason}};
-  }
-  void finite(double v, const std::string& at) const {
-    if (!std::isfinite(v)) fail(at, "must be a finite number");
-  }
-  void positive(double v, const std::string& at) const {
-    finite(v, at);
-    if (v <= 0.0) fail(at, "must be greater than 0, is " + format(v));
-  }
-  void non_negative(double v, const std::string& at) const {
-    finite(v, at);
-    if (v < 0.0) fail(at, "must not be negative, is " + format(v));
-  }
-  void in_range(double v, double lo, double hi, const std::string& at) const {
-    finite(v, at);
-    if (v < lo || v > hi)
-      fail(at, "must be in [" + format(lo) + ", " + format(hi) + "], is " + format(v));
-  }
-  template <int N>
-  void finite(const glm::vec<N, double>& v, const std::string& at) const {
-    for (int i = 0; i < N; ++i)
-      finite(v[i], index(at, static_cast<size_t>(i)));
-  }
-  void relative_path(const std::string& path, const std::string& at) const {
-    if (path.empty()) fail(at, "must not be empty");
-    const fs::path p(path);
-    if (p.is_absolute()) fail(at, "must be a path relative to the level folder");
-    for (const auto& part : p) {
-      if (part == "..") fail(at, "must stay inside the level folder (no \"..\")");
-    }
-  }
-
-  static std::string format(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-  }
-
- private:
-  const std::string& file_;
-};
-
-void validate_fields(const Level& level, const Validator& v) {
-  const Terrain& t = level.terrain;
-  v.relative_path(t.heightmap_file, "terrain.heightmap");
-  v.positive(t.size_m.x, "terrain.size_m[0]");
-  v.positive(t.size_m.y, "terrain.size_m[1]");
-  if (t.size_m.x > kMaxExtentM || t.size_m.y > kMaxExtentM) {
-    v.fail("terrain.size_m", "must be at most " + Validator::format(kMaxExtentM) + " m per side");
-  }
-  v.finite(t.height_m, "terrain.height_m");
-  if (t.height_m.y <= t.height_m.x)
-    v.fail("terrain.height_m", "the maximum must be above the minimum");
-
-  v.relative_path(level.water.mask_file, "water.mask");
-  // Each file of the folder is written once per save: two fields naming the same file would
-  // overwrite one with the other.
-  auto same_file = [](const std::string& a, const std::string& b) {
-    return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
-  };
-  if (same_file(t.heightmap_file, "level.json"))
-    v.fail("terrain.heightmap", "must not be level.json");
-  if (same_file(level.water.mask_file, "level.json"))
-    v.fail("water.mask", "must not be level.json");
-  if (same_file(t.heightmap_file, level.water.mask_file)) {
-    v.fail("water.mask", "must be a different file from terrain.heightmap");
-  }
-  std::map<int, size_t> seen;
-  for (size_t i = 0; i < level.water.surfaces.size(); ++i) {
-    const WaterSurface& s = level.water.surfaces[i];
-    const std::string at = index("water.surfaces", i);
-    if (s.id < 1 || s.id > 65535)
-      v.fail(at + ".id", "must be in [1, 65535], is " + std::to_string(s.id));
-    if (auto [it, inserted] = seen.emplace(s.id, i); !inserted) {
-      v.fail(at + ".id", "id " + std::to_string(s.id) + " is already used by " +
-                             index("water.surfaces", it->second));
-    }
-    v.finite(s.level_m, at + ".level_m");
-    for (int c = 0; c < 3; ++c)
-      v.in_range(s.fog.color[c], 0.0, 1.0, index(at + ".fog.color", static_cast<size_t>(c)));
-    v.non_negative(s.fog.density, at + ".fog.density");
-    v.positive(s.sim.cell_m, at + ".sim.cell_m");
-    v.positive(s.sim.wave_speed, at + ".sim.wave_speed");
-    v.positive(s.sim.damping, at + ".sim.damping");
-    if (s.sim.damping > 1.0)
-      v.fail(at + ".sim.damping", "must be in (0, 1], is " + Validator::format(s.sim.damping));
-    v.positive(s.reflection.scale, at + ".reflection.scale");
-    if (s.reflection.scale > 1.0) v.fail(at + ".reflection.scale", "must be in (0, 1]");
-    v.non_negative(s.reflection.importance, at + ".reflection.importance");
-  }
-
-  for (size_t i = 0; i < level.props.size(); ++i) {
-    const Prop& p = level.props[i];
-    const std::string at = index("props", i);
-    v.relative_path(p.asset, at + ".asset");
-    v.finite(p.position_m, at + ".position");
-    v.finite(p.yaw_deg, at + ".yaw_deg");
-    v.positive(p.scale, at + ".scale");
-    v.in_range(p.density_kg_m3, 1.0, 20000.0, at + ".density");
-    const std::vector<PropPathKey>& keys = p.path.keys;
-    for (size_t k = 0; k < keys.size(); ++k) {
-      const std::string key_at = index(at + ".path.keys", k);
-      v.finite(keys[k].t_s, key_at + ".t");
-      v.finite(keys[k].position_m, key_at + ".pos");
-      if (k > 0 && keys[k].t_s <= keys[k - 1].t_s) {
-        v.fail(key_at + ".t", "times must increase strictly from key to key");
-      }
-    }
-    if (p.path.loop && keys.size() > 1 && keys.front().position_m != keys.back().position_m) {
-      v.fail(at + ".path.keys", "a looping path must end where it starts");
-    }
-  }
-
-  const ScheduleSettings& s = level.schedule;
-  if (s.captures_per_frame < 0 || s.captures_per_frame > 64) {
-    v.fail("schedule.captures_per_frame", "must be in [0, 64]");
-  }
-  v.non_negative(s.budget_ms, "schedule.budget_ms");
-  v.non_negative(s.weights.distance, "schedule.weights.distance");
-  v.non_negative(s.weights.angle, "schedule.weights.angle");
-  v.non_negative(s.weights.area, "schedule.weights.area");
-  v.non_negative(s.weights.staleness, "schedule.weights.staleness");
-
-  v.in_range(level.render.fresnel_exponent, 0.5, 16.0, "render.fresnel_exponent");
-  v.in_range(level.render.distortion, 0.0, 0.25, "render.distortion");
-
-  for (const auto& [name, path] : level.cameras) {
-    const std::string at = "cameras." + name;
-    if (name.empty()) v.fail("cameras", "a camera path needs a name");
-    if (path.keys.empty()) v.fail(at + ".keys", "needs at least one key");
-    v.in_range(path.fov_deg, 1.0, 179.0, at + ".fov_deg");
-    for (size_t i = 0; i < path.keys.size(); ++i) {
-      const CameraKey& k = path.keys[i];
-      const std::string key_at = index(at + ".keys", i);
-      v.finite(k.t_s, key_at + ".t");
-      v.finite(k.position_m, key_at + ".pos");
-      v.finite(k.look_at_m, key_at + ".look_at");
-      if (glm::length(k.look_at_m - k.position_m) < 1e-6) {
-        v.fail(key_at + ".look_at", "must differ from pos");
-      }
-      if (i > 0 && k.t_s <= path.keys[i - 1].t_s) {
-        v.fail(key_at + ".t", "times must increase strictly from key to key");
-      }
-    }
-    if (path.loop && path.keys.size() > 1 &&
-        (path.keys.front().position_m != path.keys.back().position_m ||
-         path.keys.front().look_at_m != path.keys.back().look_at_m)) {
-      v.fail(at + ".keys", "a looping path must end on the pose it starts with");
-    }
-  }
-}
-
-void validate_images(const Level& level, const std::string& folder_shown) {
-  const Heightmap& map = level.terrain.heightmap;
-  const std::string height_file = (fs::path(folder_shown) / level.terrain.heightmap_file).string();
-  const std::string mask_file = (fs::path(folder_shown) / level.water.mask_file).string();
-  Validator heights(height_file);
-  if (map.width < kMinImageSide || map.height < kMinImageSide || map.width > kMaxImageSide ||
-      map.height > kMaxImageSide ||
-      map.values.size() != static_cast<size_t>(map.width) * map.height) {
-    heights.fail("image size", "must be between " + std::to_string(kMinImageSide) + " and " +
-                                   std::to_string(kMaxImageSide) + " samples per side");
-  }
-  for (int j = 0; j < map.height; ++j) {
-    for (int i = 0; i < map.width; ++i) {
-      if (!std::isfinite(map.at(i, j))) {
-        heights.fail("pixel (" + std::to_string(i) + ", " + std::to_string(j) + ")",
-                     "is not a finite number");
-      }
-    }
-  }
-
-  const WaterMask& mask = level.water.mask;
-  Validator masks(mask_file);
-  if (mask.width != map.width || mask.height != map.height ||
-      mask.ids.size() != static_cast<size_t>(mask.width) * mask.height) {
-    masks.fail("image size", std::to_string(mask.width) + "x" + std::to_string(mask.height) +
-                                 " does not match the heightmap's " + std::to_string(map.width) +
-                                 "x" + std::to_string(map.height));
-  }
-  std::set<int> known;
-  for (const WaterSurface& s : level.water.surfaces)
-    known.insert(s.id);
-  for (int j = 0; j < mask.height; ++j) {
-    for (int i = 0; i < mask.width; ++i) {
-      const int id = mask.at(i, j);
-      if (id != 0 && !known.count(id)) {
-        masks.fail("pixel (" + std::to_string(i) + ", " + std::to_string(j) + ")",
-                   "value " + std::to_string(id) + " names no surface in level.json");
-      }
-    }
-  }
 }
 
 std::string parse_error_place(const std::string& what, std::string& reason) {
@@ -533,6 +337,101 @@ std::string parse_error_place(const std::string& what, std::string& reason) {
   return rest.substr(0, colon);
 }
 
+constexpr const char* kSymlinkRefused =
+    "is a symbolic link; only files inside the level folder are read";
+
+// "line L, column C" of byte `offset`, as nlohmann places its parse errors.
+std::string line_column(const std::string& text, size_t offset) {
+  size_t line = 1, column = 1;
+  for (size_t k = 0; k < offset && k < text.size(); ++k) {
+    if (text[k] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// nlohmann keeps the last of two equal keys in an object; a level file that says
+// "version" twice must not be read as whichever came last. This parser callback tracks the
+// place of every open object and array and refuses a key its object already has.
+class DuplicateKeyCheck {
+ public:
+  explicit DuplicateKeyCheck(const std::string& file) : file_(file) {}
+
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    using Event = json::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        containers_->push_back({child_place(), event == Event::array_start, 0, {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        containers_->pop_back();
+        break;
+      case Event::key: {
+        Container& object = containers_->back();
+        const std::string key = parsed.get<std::string>();
+        if (!object.keys.insert(key).second) {
+          throw ParseFailure{Error{file_, join(object.place, key),
+                                   "is given twice; a key may appear only once in an object"}};
+        }
+        last_key_ = key;
+        break;
+      }
+      case Event::value:
+        if (!containers_->empty() && containers_->back().is_array) ++containers_->back().count;
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Container {
+    std::string place;
+    bool is_array = false;
+    size_t count = 0;  // elements so far, for arrays
+    std::set<std::string> keys;
+  };
+
+  // The place of the value that starts now, from its parent.
+  std::string child_place() {
+    if (containers_->empty()) return "";
+    Container& parent = containers_->back();
+    if (!parent.is_array) return join(parent.place, last_key_);
+    return index(parent.place, parent.count++);
+  }
+
+  const std::string& file_;
+  // Shared: nlohmann copies the callback.
+  std::shared_ptr<std::vector<Container>> containers_ = std::make_shared<std::vector<Container>>();
+  std::string last_key_;
+};
+
+// Refuses a path inside the level that is, or passes through, a symbolic link or leaves the
+// folder once resolved: nothing outside the level folder is read. (Plain "not found" and
+// "not a regular file" are the readers' messages.)
+Status check_inside(const fs::path& folder, const std::string& relative) {
+  std::error_code ec;
+  fs::path at = folder;
+  for (const fs::path& part : fs::path(relative)) {
+    at /= part;
+    const fs::file_status status = fs::symlink_status(at, ec);
+    if (ec || status.type() == fs::file_type::not_found) return Ok{};
+    if (status.type() == fs::file_type::symlink) return Error{at.string(), "file", kSymlinkRefused};
+  }
+  const fs::path root = fs::weakly_canonical(folder.empty() ? fs::path(".") : folder, ec);
+  const fs::path resolved = fs::weakly_canonical(at, ec);
+  const auto [root_end, _] =
+      std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
+  if (ec || root_end != root.end())
+    return Error{at.string(), "file", "lies outside the level folder"};
+  return Ok{};
+}
+
 ordered_json vec_json(const auto& v) {
   ordered_json out = ordered_json::array();
   for (int i = 0; i < v.length(); ++i)
@@ -549,13 +448,13 @@ fs::path level_json_path(const fs::path& path) {
 }
 
 Status validate_level(const Level& level, const std::string& file) {
-  try {
-    validate_fields(level, Validator(file));
-    validate_images(level, fs::path(file).parent_path().string());
-  } catch (const ParseFailure& failure) {
-    return failure.error;
+  if (Status fields = schema::validate_fields(level, file); !fields) return fields;
+  if (Status images = schema::validate_images(level, fs::path(file).parent_path().string());
+      !images) {
+    return images;
   }
-  return Ok{};
+  return schema::validate_simulation_budget(level.terrain, level.water.surfaces,
+                                            painted_bounds(level.water), file);
 }
 
 Result<LoadedLevel> load_level(const fs::path& path) {
@@ -568,17 +467,22 @@ Result<LoadedLevel> load_level(const fs::path& path) {
                      ? "not found"
                      : "not found (no such folder)"};
   }
+  if (fs::is_symlink(json_path, ec)) return Error{file, "file", kSymlinkRefused};
   if (!fs::is_regular_file(json_path, ec)) return Error{file, "file", "is not a regular file"};
   auto text = read_file(json_path);
   if (!text) return text.error();
   if (text->empty()) return Error{file, "file", "is empty"};
+  // nlohmann's lexer ends the input at a NUL byte, so text after one would be dropped unseen.
+  if (const size_t nul = text->find('\0'); nul != std::string::npos) {
+    return Error{file, line_column(*text, nul), "a NUL byte; JSON text cannot contain one"};
+  }
 
   LoadedLevel loaded;
   loaded.folder = json_path.parent_path();
   try {
     json root;
     try {
-      root = json::parse(*text);
+      root = json::parse(*text, DuplicateKeyCheck(file));
     } catch (const json::parse_error& e) {
       std::string reason;
       const std::string place = parse_error_place(e.what(), reason);
@@ -590,30 +494,41 @@ Result<LoadedLevel> load_level(const fs::path& path) {
       return Error{file, "JSON", "invalid JSON: " + what};
     }
     loaded.level = parse_level(root, file);
-    validate_fields(loaded.level, Validator(file));
   } catch (const ParseFailure& failure) {
     return failure.error;
   }
+  if (Status fields = schema::validate_fields(loaded.level, file); !fields) return fields.error();
 
   const std::string folder_shown = loaded.folder.string();
   const fs::path height_path = loaded.folder / loaded.level.terrain.heightmap_file;
+  if (Status inside = check_inside(loaded.folder, loaded.level.terrain.heightmap_file); !inside)
+    return inside.error();
   auto heightmap = read_heightmap(height_path, height_path.string());
   if (!heightmap) return heightmap.error();
   loaded.level.terrain.heightmap = std::move(*heightmap);
 
   const fs::path mask_path = loaded.folder / loaded.level.water.mask_file;
+  if (Status inside = check_inside(loaded.folder, loaded.level.water.mask_file); !inside)
+    return inside.error();
   auto mask = read_water_mask(mask_path, mask_path.string());
   if (!mask) return mask.error();
   loaded.level.water.mask = std::move(*mask);
 
-  try {
-    validate_images(loaded.level, folder_shown);
-  } catch (const ParseFailure& failure) {
-    return failure.error;
+  if (Status images = schema::validate_images(loaded.level, folder_shown); !images)
+    return images.error();
+  const Level& level = loaded.level;
+  if (Status budget = schema::validate_simulation_budget(level.terrain, level.water.surfaces,
+                                                         painted_bounds(level.water), file);
+      !budget) {
+    return budget.error();
   }
 
   for (size_t i = 0; i < loaded.level.props.size(); ++i) {
     const fs::path asset = loaded.folder / loaded.level.props[i].asset;
+    // A link could point anywhere: refused like a link for an image, not followed.
+    if (Status inside = check_inside(loaded.folder, loaded.level.props[i].asset); !inside)
+      return Error{inside.error().file, "props[" + std::to_string(i) + "].asset",
+                   inside.error().reason};
     if (!fs::is_regular_file(asset, ec)) {
       loaded.warnings.push_back(asset.string() + ": props[" + std::to_string(i) +
                                 "]: asset not found; the prop is left out");

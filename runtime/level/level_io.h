@@ -9,13 +9,14 @@
 
 #include "core/error.h"
 #include "level/level.h"
+#include "level/level_schema.h"
 
 namespace tarn {
 
 inline constexpr int kLevelFormatVersion = 1;
-// Largest heightmap/mask side accepted, checked from the image header before allocating.
-inline constexpr int kMaxImageSide = 8192;
-inline constexpr int kMinImageSide = 2;
+// Largest and smallest heightmap/mask side accepted (the schema's limits).
+using schema::kMaxImageSide;
+using schema::kMinImageSide;
 
 struct LoadedLevel {
   Level level;

@@ -1,22 +1,20 @@
 #include "level/water_bounds.h"
 
 #include <algorithm>
-#include <map>
 
 namespace tarn {
 
 std::vector<MaskBounds> painted_bounds(const Water& water) {
-  std::map<int, MaskBounds> by_id;
-  for (const WaterSurface& s : water.surfaces)
-    by_id[s.id] = MaskBounds{s.id, 0, 0, -1, -1};
+  // One pass over the mask for every surface at once, indexed by id (65536 entries): a level
+  // of many surfaces costs no more than one of a few.
+  std::vector<MaskBounds> by_id(65536);
   const WaterMask& mask = water.mask;
   for (int j = 0; j < mask.height; ++j) {
+    const uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
     for (int i = 0; i < mask.width; ++i) {
-      const int id = mask.at(i, j);
+      const uint16_t id = row[i];
       if (id == 0) continue;
-      auto it = by_id.find(id);
-      if (it == by_id.end()) continue;
-      MaskBounds& b = it->second;
+      MaskBounds& b = by_id[id];
       if (b.empty()) {
         b.min_i = b.max_i = i;
         b.min_j = b.max_j = j;
@@ -29,8 +27,12 @@ std::vector<MaskBounds> painted_bounds(const Water& water) {
     }
   }
   std::vector<MaskBounds> out;
-  for (const WaterSurface& s : water.surfaces)
-    out.push_back(by_id[s.id]);
+  out.reserve(water.surfaces.size());
+  for (const WaterSurface& s : water.surfaces) {
+    MaskBounds b = s.id >= 1 && s.id <= 65535 ? by_id[static_cast<size_t>(s.id)] : MaskBounds{};
+    b.id = s.id;
+    out.push_back(b);
+  }
   return out;
 }
 

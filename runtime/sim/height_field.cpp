@@ -94,9 +94,16 @@ HeightField::HeightField(int width, int height, const SimParams& params, glm::ve
 Result<HeightField> HeightField::create(int width, int height, const SimParams& params,
                                         glm::vec2 origin_m) {
   if (Status valid = validate(params); !valid) return valid.error();
-  if (width < 3 || height < 3) return Error{"", "grid", "needs at least 3x3 cells"};
+  if (width < 3 || height < 3) {
+    return Error{
+        "", "grid",
+        std::to_string(width) + "x" + std::to_string(height) + " cells: needs at least 3x3 cells"};
+  }
+  // One grid alone (tarn-sim); a level's grids together have the smaller budget of
+  // schema::kMaxSimulationCells, checked when the level loads.
   if (static_cast<long long>(width) * height > 64ll * 1024 * 1024) {
-    return Error{"", "grid", "over 64 Mcells"};
+    return Error{"", "grid",
+                 std::to_string(width) + "x" + std::to_string(height) + " cells is over 64 Mcells"};
   }
   return HeightField(width, height, params, origin_m);
 }

@@ -182,6 +182,9 @@ void PropMotion::follow_path(MovingProp& p, double t_s, float dt_s) const {
 
 void PropMotion::rest_on_terrain(MovingProp& p) const {
   if (terrain_->heightmap.width < 2 || terrain_->heightmap.height < 2) return;
+  // A body that has left the numbers (a diverged step) has no ground under it to rest on.
+  const glm::vec3& at = p.body.position_m;
+  if (!std::isfinite(at.x) || !std::isfinite(at.y) || !std::isfinite(at.z)) return;
   const float ground =
       static_cast<float>(terrain_->height_at_m(p.body.position_m.x, p.body.position_m.z));
   const float bottom = vertical_extent_m(static_cast<size_t>(&p - props_.data())).x;

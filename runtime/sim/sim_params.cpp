@@ -1,6 +1,9 @@
 #include "sim/sim_params.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "level/level_schema.h"
 
 namespace tarn::sim {
 
@@ -8,13 +11,20 @@ Status validate(const SimParams& p, const std::string& place) {
   auto bad = [&](const char* field, const std::string& reason) {
     return Error{"", place + "." + field, reason};
   };
-  if (!std::isfinite(p.wave_speed) || p.wave_speed <= 0.0f) {
-    return bad("wave_speed", "must be a finite speed above 0 m/s");
+  // The level schema's ranges, compared in float (the level's doubles arrive rounded).
+  auto in = [](float v, const schema::Range& r) {
+    const auto lo = static_cast<float>(r.min), hi = static_cast<float>(r.max);
+    return std::isfinite(v) && (r.min_exclusive ? v > lo : v >= lo) && v <= hi;
+  };
+  if (!in(p.wave_speed, schema::kWaveSpeedRangeMPerS)) {
+    return bad("wave_speed",
+               "must be a finite speed above 0 m/s, in " + schema::kWaveSpeedRangeMPerS.text());
   }
-  if (!std::isfinite(p.cell_m) || p.cell_m <= 0.0f) {
-    return bad("cell_m", "must be a finite cell size above 0 m");
+  if (!in(p.cell_m, schema::kCellSizeRangeM)) {
+    return bad("cell_m",
+               "must be a finite cell size above 0 m, in " + schema::kCellSizeRangeM.text());
   }
-  if (!std::isfinite(p.damping) || p.damping <= 0.0f || p.damping > 1.0f) {
+  if (!in(p.damping, schema::kDampingRange)) {
     return bad("damping", "must be in (0, 1]: above 1 every step adds energy");
   }
   if (!std::isfinite(p.smoothing_per_s) || p.smoothing_per_s < 0.0f) {
@@ -25,7 +35,10 @@ Status validate(const SimParams& p, const std::string& place) {
 
 int substeps_for(const SimParams& p, double dt_s) {
   const double courant = p.wave_speed * dt_s / p.cell_m;
-  return std::max(1, static_cast<int>(std::ceil(courant / kMaxCourant - 1e-9)));
+  const double needed = std::ceil(courant / kMaxCourant - 1e-9);
+  // Capped before the conversion (which would overflow for absurd inputs: NaN counts as 1).
+  if (!(needed > 1.0)) return 1;
+  return static_cast<int>(std::min(needed, static_cast<double>(kMaxSubsteps)));
 }
 
 const char* to_string(Model model) {

@@ -27,11 +27,17 @@ inline constexpr float kReferenceDtS = 0.016f;
 // model up to ~0.8. Steps beyond 0.7 are split into equal sub-steps (docs/simulation.md).
 inline constexpr float kMaxCourant = 0.7f;
 
-// Refuses parameters that can never be stable or are not numbers: c <= 0, h <= 0, damping
-// outside (0, 1], NaN or Inf anywhere. `place` prefixes the field names in the Error.
+// Refuses parameters outside the level schema's ranges (level_schema.h: wave speed, cell size,
+// damping in (0, 1]) and NaN or Inf anywhere. `place` prefixes the field names in the Error.
 Status validate(const SimParams& params, const std::string& place = "sim");
 
-// How many equal sub-steps a step of dt_s needs so each stays within kMaxCourant.
+// Most sub-steps one step takes. Parameters in the schema's ranges need at most 48 for a
+// 1/60 s frame and 2858 for a 1 s one, so only a step longer than that is capped (and then
+// exceeds kMaxCourant); the cap keeps a huge dt from overflowing the count or hanging.
+inline constexpr int kMaxSubsteps = 4096;
+
+// How many equal sub-steps a step of dt_s needs so each stays within kMaxCourant, at most
+// kMaxSubsteps.
 int substeps_for(const SimParams& params, double dt_s);
 
 const char* to_string(Model model);

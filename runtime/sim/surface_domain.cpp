@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "level/level_schema.h"
 #include "level/water_bounds.h"
 
 namespace tarn::sim {
@@ -17,26 +18,38 @@ SimParams sim_params_of(const WaterSurface& surface) {
 }
 
 Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface) {
+  // Only this surface's bounds; callers building every surface use the overload below with
+  // one painted_bounds() pass for all of them.
+  for (const MaskBounds& b : painted_bounds(level.water)) {
+    if (b.id == surface.id) return make_surface_field(level, surface, b);
+  }
+  return make_surface_field(level, surface, MaskBounds{surface.id});
+}
+
+Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface,
+                                       const MaskBounds& bounds) {
   const std::string place = "water.surfaces[id " + std::to_string(surface.id) + "].sim";
   const SimParams params = sim_params_of(surface);
   if (Status valid = validate(params, place); !valid) return valid.error();
+  if (bounds.empty()) return Error{"", place, "the surface has no painted water to simulate"};
 
   const WaterMask& mask = level.water.mask;
   const Terrain& terrain = level.terrain;
   const double sample_dx = terrain.size_m.x / (mask.width - 1);
   const double sample_dz = terrain.size_m.y / (mask.height - 1);
-  MaskBounds bounds;
-  for (const MaskBounds& b : painted_bounds(level.water)) {
-    if (b.id == surface.id) bounds = b;
-  }
-  if (bounds.empty()) return Error{"", place, "the surface has no painted water to simulate"};
-
-  // Painted extent in metres, widened by one cell each side for the pinned ring.
+  // The grid the level schema budgets for (validate_simulation_budget), sized in doubles so a
+  // tiny cell is reported as too many cells rather than overflowing.
   const double h = params.cell_m;
-  const glm::dvec2 lo(bounds.min_i * sample_dx - h, bounds.min_j * sample_dz - h);
-  const glm::dvec2 hi(bounds.max_i * sample_dx + h, bounds.max_j * sample_dz + h);
-  const int width = static_cast<int>(std::ceil((hi.x - lo.x) / h)) + 1;
-  const int height = static_cast<int>(std::ceil((hi.y - lo.y) / h)) + 1;
+  const schema::SimulationGrid grid = schema::simulation_grid(terrain, bounds, h);
+  if (grid.cells() > static_cast<double>(schema::kMaxSimulationCells)) {
+    return Error{"", place,
+                 "a grid of " + std::to_string(grid.width) + "x" + std::to_string(grid.height) +
+                     " cells is over the budget of " + std::to_string(schema::kMaxSimulationCells) +
+                     " cells"};
+  }
+  const glm::dvec2 lo = grid.origin_m;
+  const int width = static_cast<int>(grid.width);
+  const int height = static_cast<int>(grid.height);
   auto field = HeightField::create(width, height, params, glm::vec2(lo));
   if (!field) return Error{"", place, field.error().reason};
 

@@ -95,6 +95,29 @@ expect mask-value-names-no-surface ".*/water.png: pixel \(5, 6\): value 100 name
 d=$(fresh newer); edit_json "$d" 's/"version": 1,/"version": 7,/'
 expect newer-version ".*/level.json: version: version 7 is newer than this program reads" -- "$bin" "$d" --headless
 
+# Hostile inputs (issue 14): refused at load with one line, never a hang or a crash.
+d=$(fresh duplicate-key); edit_json "$d" 's/"version": 1,/"version": 7, "version": 1,/'
+expect duplicate-key ".*/level.json: version: is given twice" -- "$bin" "$d" --headless
+
+d=$(fresh nul-garbage); printf '\0garbage' >>"$d/level.json"
+expect nul-after-json ".*/level.json: line [0-9]+, column 1: a NUL byte" -- "$bin" "$d" --headless
+
+d=$(fresh huge-wave-speed); edit_json "$d" 's/"level_m": 4.25/"level_m": 4.25, "sim": {"wave_speed": 1e9}/'
+expect huge-wave-speed ".*/level.json: water.surfaces\[0\].sim.wave_speed: must be in \[0.01, 100\]" -- "$bin" "$d" --headless
+
+d=$(fresh hls-playlist); printf '#EXTM3U\n#EXT-X-TARGETDURATION:1\n#EXTINF:1,\n/dev/zero\n' >"$d/terrain.mp4"
+edit_json "$d" 's/"terrain.png"/"terrain.mp4"/'
+expect hls-heightmap ".*/level.json: terrain.heightmap: must be a .png, .tif, .tiff or .exr image" -- "$bin" "$d" --headless
+
+d=$(fresh playlist-as-png); printf '#EXTM3U\n#EXTINF:1,\n/etc/passwd\n' >"$d/terrain.png"
+expect playlist-as-png ".*/terrain.png: image: does not start like a png file" -- "$bin" "$d" --headless
+
+d=$(fresh symlink-image); mv "$d/water.png" "$d/real-water.png"; ln -s real-water.png "$d/water.png"
+expect symlink-image ".*/water.png: file: is a symbolic link" -- "$bin" "$d" --headless
+
+d=$(fresh escape-in-key); edit_json "$d" 's/"version": 1,/"version": 1, "x\\u001b[31m": 0,/'
+expect escaped-key '.*/level.json: "x\\u001b\[31m": is not a known field' -- "$bin" "$d" --headless
+
 d=$(fresh cli)
 expect bad-size "--size: expected WxH" -- "$bin" "$d" --headless --size big
 expect unknown-option "--fast: unknown option" -- "$bin" "$d" --headless --fast

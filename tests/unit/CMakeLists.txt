@@ -1,6 +1,7 @@
 add_executable(tarn_unit_tests
   buoyancy_test.cpp
   camera_path_test.cpp
+  editor_edits_save_test.cpp
   editor_model_test.cpp
   gltf_asset_test.cpp
   level_fixture.cpp

@@ -11,7 +11,10 @@
 #include <nlohmann/json.hpp>
 #include <OpenImageIO/imageio.h>
 
+#include "level/level_images.h"
 #include "level/level_io.h"
+#include "level/level_schema.h"
+#include "level/water_bounds.h"
 #include "level_fixture.h"
 
 namespace tarn {
@@ -416,6 +419,236 @@ TEST_F(LevelValidation, MissingAssetIsOnlyAWarning) {
   ASSERT_TRUE(loaded.ok());
   ASSERT_EQ(loaded->warnings.size(), 1u);
   EXPECT_NE(loaded->warnings[0].find("props/rock.glb"), std::string::npos);
+}
+
+// --- issue 14: hostile inputs, each refused with one line by the level schema ---
+
+// Sets one field of the saved level.json (a JSON pointer) and expects the load refused there.
+class HostileLevel : public LevelValidation {
+ protected:
+  void set(const std::string& pointer, const json& value) const {
+    json j = read_json();
+    j[json::json_pointer(pointer)] = value;
+    write_json(j);
+  }
+};
+
+TEST_F(HostileLevel, FloatingPropScaledAMillionfoldIsRefused) {
+  set("/props/0/floating", true);
+  set("/props/0/scale", 1e9);
+  expect_refused("level.json", "props[0].scale", "must be in [0.01, 100]");
+}
+
+TEST_F(HostileLevel, PropYawOutOfRangeIsRefused) {
+  set("/props/0/yaw_deg", 1e39);
+  expect_refused("level.json", "props[0].yaw_deg", "must be in [-360, 360]");
+}
+
+TEST_F(HostileLevel, LoopedPathWithKeyTimesAtTheEdgesOfDoubleIsRefused) {
+  set("/props/0/floating", true);
+  set("/props/0/path", json{{"loop", true},
+                            {"keys",
+                             {{{"t", -1.7e308}, {"pos", {3.0, 1.0, 4.0}}},
+                              {{"t", 1.7e308}, {"pos", {3.0, 1.0, 4.0}}}}}});
+  expect_refused("level.json", "props[0].path.keys[0].t", "must be in [-1e+06, 1e+06]");
+}
+
+TEST_F(HostileLevel, PathKeysCloserThanAMillisecondAreRefused) {
+  set("/props/0/path",
+      json{{"loop", false},
+           {"keys",
+            {{{"t", 0.0}, {"pos", {3.0, 1.0, 4.0}}}, {{"t", 1e-300}, {"pos", {5.0, 1.0, 4.0}}}}}});
+  expect_refused("level.json", "props[0].path.keys[1].t", "at least 0.001 s after");
+}
+
+TEST_F(HostileLevel, WaveSpeedOfAMillionKilometresASecondIsRefused) {
+  set("/water/surfaces/0/sim/wave_speed", 1e9);
+  expect_refused("level.json", "water.surfaces[0].sim.wave_speed", "must be in [0.01, 100]");
+}
+
+TEST_F(HostileLevel, CellSizeBelowTheRangeIsRefused) {
+  set("/water/surfaces/0/sim/cell_m", 0.0034);
+  expect_refused("level.json", "water.surfaces[0].sim.cell_m", "must be in [0.05, 1000]");
+}
+
+TEST_F(HostileLevel, HeightRangeAtTheEdgesOfDoubleIsRefused) {
+  set("/terrain/height_m", {-1.7e308, 1.7e308});
+  expect_refused("level.json", "terrain.height_m[0]", "must be in [-20000, 20000]");
+}
+
+TEST_F(HostileLevel, MoreSurfacesThanTheLimitAreRefused) {
+  json j = read_json();
+  json surfaces = json::array();
+  for (int id = 1; id <= schema::kMaxSurfaces + 1; ++id)
+    surfaces.push_back({{"id", id}, {"name", "s"}, {"level_m", 1.0}});
+  j["water"]["surfaces"] = surfaces;
+  write_json(j);
+  expect_refused("level.json", "water.surfaces", "more than the limit of 256");
+}
+
+TEST_F(HostileLevel, SimulationOverTheCellBudgetIsRefusedNamingTheFile) {
+  // 100 km of terrain at 1 m cells: the upper pond's painted bounds alone need ~2e9 cells.
+  set("/terrain/size_m", {100000.0, 100000.0});
+  const Error e = expect_refused("level.json", "water.surfaces[0].sim.cell_m", "over the budget");
+  EXPECT_NE(e.reason.find(std::to_string(schema::kMaxSimulationCells)), std::string::npos);
+}
+
+TEST_F(HostileLevel, DuplicateKeysAreRefusedNotLastWins) {
+  std::string text = read_text(json_file());
+  const std::string from = "\"version\": 1";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "\"version\": 7, \"version\": 1");
+  write_text(json_file(), text);
+  expect_refused("level.json", "version", "is given twice");
+}
+
+TEST_F(HostileLevel, DuplicateKeysDeepInsideArePlacedExactly) {
+  std::string text = read_text(json_file());
+  const std::string from = "\"level_m\": 1.1";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "\"level_m\": 1.1, \"level_m\": 2.0");
+  write_text(json_file(), text);
+  expect_refused("level.json", "water.surfaces[1].level_m", "is given twice");
+}
+
+TEST_F(HostileLevel, JsonFollowedByANulAndGarbageIsRefused) {
+  std::string text = read_text(json_file());
+  text += std::string(1, '\0') + "garbage";
+  write_text(json_file(), text);
+  expect_refused(
+      "level.json",
+      "line " + std::to_string(std::count(text.begin(), text.end(), '\n') + 1) + ", column 1",
+      "NUL byte");
+}
+
+TEST_F(HostileLevel, PathWithAnEmbeddedNulIsRefused) {
+  set("/terrain/heightmap", std::string("terrain.png\0junk", 16));
+  const Error e = expect_refused("level.json", "terrain.heightmap", "control characters");
+  EXPECT_NE(e.reason.find("\\u0000"), std::string::npos) << e.reason;
+}
+
+TEST_F(HostileLevel, ControlCharactersInEchoedKeysAndNamesAreEscaped) {
+  json j = read_json();
+  j["bad\nkey\x1b[31m"] = 1;
+  write_json(j);
+  const Error e = expect_refused("level.json", "\"bad\\nkey\\u001b[31m\"", "not a known field");
+  EXPECT_EQ(e.message().find('\x1b'), std::string::npos) << e.message();
+
+  j.erase("bad\nkey\x1b[31m");
+  j["cameras"]["evil\x1b]0;x\x07"] = j["cameras"]["overview"];
+  j["cameras"]["evil\x1b]0;x\x07"]["fov_deg"] = 500.0;
+  write_json(j);
+  const Error camera =
+      expect_refused("level.json", "cameras.\"evil\\u001b]0;x\\u0007\".fov_deg", "must be in");
+  EXPECT_EQ(camera.message().find('\x1b'), std::string::npos) << camera.message();
+}
+
+TEST_F(HostileLevel, NonFiniteHeightQueriesStayOnTheTerrain) {
+  // PropMotion::rest_on_terrain asks for the ground under a body that a diverged step left at
+  // NaN; the query must not index outside the heightmap (ASan catches it when it does).
+  const Level level = testing::make_small_level();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(level.terrain.height_at_m(nan, nan), level.terrain.sample_height_m(0, 0));
+  EXPECT_TRUE(std::isfinite(level.terrain.height_at_m(inf, -inf)));
+  EXPECT_TRUE(std::isfinite(level.terrain.height_at_m(nan, 1e300)));
+}
+
+TEST_F(HostileLevel, ATinyCellCountsAsTooManyCellsNotTooFew) {
+  // The grid's sides are computed in doubles and capped: a cell of 1e-9 m over the pond once
+  // overflowed int and read as "needs at least 3x3 cells".
+  const Level level = testing::make_small_level();
+  const std::vector<MaskBounds> bounds = painted_bounds(level.water);
+  const schema::SimulationGrid grid = schema::simulation_grid(level.terrain, bounds[0], 1e-9);
+  EXPECT_GT(grid.width, 3);
+  EXPECT_GT(grid.height, 3);
+  EXPECT_GT(grid.cells(), static_cast<double>(schema::kMaxSimulationCells));
+  std::vector<WaterSurface> surfaces = level.water.surfaces;
+  surfaces[0].sim.cell_m = 1e-9;
+  const Status budget =
+      schema::validate_simulation_budget(level.terrain, surfaces, bounds, "level.json");
+  ASSERT_FALSE(budget.ok());
+  EXPECT_NE(budget.error().reason.find("over the budget"), std::string::npos);
+}
+
+// --- issue 14: images and paths ---
+
+TEST_F(HostileLevel, HeightmapThatIsAnHlsPlaylistIsNeverOpened) {
+  // OpenImageIO hands a .mp4 to its FFmpeg reader, and FFmpeg follows a playlist's entries
+  // (and hangs on this one); only the documented formats get as far as a reader.
+  const std::string playlist = "#EXTM3U\n#EXT-X-TARGETDURATION:1\n#EXTINF:1,\n/dev/zero\n";
+  write_text(dir / "terrain.mp4", playlist);
+  set("/terrain/heightmap", "terrain.mp4");
+  expect_refused("level.json", "terrain.heightmap", "must be a .png, .tif, .tiff or .exr image");
+  // The same bytes under an accepted name: the first bytes are checked before any reader.
+  set("/terrain/heightmap", "terrain.png");
+  write_text(dir / "terrain.png", playlist);
+  expect_refused("terrain.png", "image", "does not start like a png file");
+}
+
+TEST_F(HostileLevel, MaskThatIsAMovieIsRefusedByName) {
+  set("/water/mask", "water.mov");
+  expect_refused("level.json", "water.mask", "must be a .png image");
+}
+
+TEST_F(HostileLevel, SymlinkedLevelJsonIsRefused) {
+  fs::rename(json_file(), dir / "real.json");
+  fs::create_symlink(dir / "real.json", json_file());
+  expect_refused("level.json", "file", "is a symbolic link");
+}
+
+TEST_F(HostileLevel, SymlinkedImagesAreRefused) {
+  fs::rename(dir / "terrain.png", dir / "elsewhere.png");
+  fs::create_symlink("elsewhere.png", dir / "terrain.png");
+  expect_refused("terrain.png", "file", "is a symbolic link");
+}
+
+TEST_F(HostileLevel, ImagesInASymlinkedSubFolderAreRefused) {
+  ScratchDir outside;
+  fs::copy_file(dir / "water.png", outside / "water.png");
+  fs::create_directory_symlink(outside.path(), dir / "images");
+  set("/water/mask", "images/water.png");
+  expect_refused("images", "file", "is a symbolic link");
+}
+
+TEST_F(HostileLevel, SymlinkedPropAssetIsRefused) {
+  fs::create_directories(dir / "props");
+  fs::create_symlink("/etc/passwd", dir / "props/rock.glb");
+  expect_refused("rock.glb", "props[0].asset", "is a symbolic link");
+}
+
+TEST_F(HostileLevel, PalettePngHeightmapIsRefused) {
+  std::string bytes = read_text(dir / "terrain.png");
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  bytes[24] = 8;  // bit depth 8, colour type 3: palette (with no PLTE at all)
+  bytes[25] = 3;
+  const uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(bytes.data() + 12), 17);
+  for (int k = 0; k < 4; ++k)
+    bytes[29 + k] = static_cast<char>((crc >> (24 - 8 * k)) & 0xff);
+  write_text(dir / "terrain.png", bytes);
+  expect_refused("terrain.png", "image", "palette");
+}
+
+TEST_F(HostileLevel, LzwTiffHeightmapCutShortIsRefused) {
+  // A TIFF reader that meets the end of the file inside a strip fills the rest with zeros
+  // and returns success; only the reader's error state tells.
+  const int side = 512;
+  std::vector<float> values(static_cast<size_t>(side) * side);
+  for (size_t k = 0; k < values.size(); ++k)
+    values[k] = static_cast<float>((k * 2654435761u) % 65536) / 65535.0f;
+  auto out = OIIO::ImageOutput::create("tif");
+  OIIO::ImageSpec spec(side, side, 1, OIIO::TypeDesc::UINT16);
+  spec.attribute("compression", "lzw");
+  ASSERT_TRUE(out->open((dir / "terrain.tif").string(), spec));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+  ASSERT_TRUE(out->close());
+  const std::string whole = read_text(dir / "terrain.tif");
+  ASSERT_GT(whole.size(), 3000u);
+  write_text(dir / "terrain.tif", whole.substr(0, 3000));
+  auto read = read_heightmap(dir / "terrain.tif", "terrain.tif");
+  ASSERT_FALSE(read.ok()) << "a cut-short TIFF was read";
+  EXPECT_EQ(read.error().place, "pixels") << read.error().message();
+  EXPECT_EQ(read.error().message().find('\n'), std::string::npos);
 }
 
 }  // namespace

@@ -36,4 +36,43 @@ std::vector<MaskBounds> painted_bounds(const Water& water) {
   return out;
 }
 
+MaskBounds painted_bounds_of(const WaterMask& mask, int id) {
+  MaskBounds b{id};
+  if (id < 1 || id > 65535) return b;
+  const auto wanted = static_cast<uint16_t>(id);
+  const int width = mask.width;
+  for (int j = 0; j < mask.height; ++j) {
+    const uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * width;
+    // Branch-free over the row in blocks of a fixed length, which GCC vectorises at -O2 (its
+    // cheap cost model refuses loops that need a remainder); most rows hold no such sample.
+    constexpr int kBlock = 64;
+    unsigned hits = 0;
+    int i = 0;
+    for (; i + kBlock <= width; i += kBlock) {
+      unsigned block_hits = 0;
+      for (int k = 0; k < kBlock; ++k)
+        block_hits += row[i + k] == wanted;
+      hits += block_hits;
+    }
+    for (; i < width; ++i)
+      hits += row[i] == wanted;
+    if (hits == 0) continue;
+    int first = 0, last = width - 1;
+    while (row[first] != wanted)
+      ++first;
+    while (row[last] != wanted)
+      --last;
+    if (b.empty()) {
+      b.min_i = first;
+      b.max_i = last;
+      b.min_j = b.max_j = j;
+    } else {
+      b.min_i = std::min(b.min_i, first);
+      b.max_i = std::max(b.max_i, last);
+      b.max_j = j;
+    }
+  }
+  return b;
+}
+
 }  // namespace tarn

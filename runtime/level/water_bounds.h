@@ -16,6 +16,10 @@ struct MaskBounds {
 };
 
 // One entry per surface in `water.surfaces` order; empty for surfaces with nothing painted.
+// One pass over the mask for all surfaces.
 std::vector<MaskBounds> painted_bounds(const Water& water);
+// The bounds of the samples holding `id` alone: also a pass over the whole mask, but a tight
+// one (a row without the id costs a vectorised compare). Prefer painted_bounds() for many.
+MaskBounds painted_bounds_of(const WaterMask& mask, int id);
 
 }  // namespace tarn

@@ -20,10 +20,7 @@ SimParams sim_params_of(const WaterSurface& surface) {
 Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface) {
   // Only this surface's bounds; callers building every surface use the overload below with
   // one painted_bounds() pass for all of them.
-  for (const MaskBounds& b : painted_bounds(level.water)) {
-    if (b.id == surface.id) return make_surface_field(level, surface, b);
-  }
-  return make_surface_field(level, surface, MaskBounds{surface.id});
+  return make_surface_field(level, surface, painted_bounds_of(level.water.mask, surface.id));
 }
 
 Result<HeightField> make_surface_field(const Level& level, const WaterSurface& surface,

@@ -571,6 +571,39 @@ TEST_F(HostileLevel, ATinyCellCountsAsTooManyCellsNotTooFew) {
   EXPECT_NE(budget.error().reason.find("over the budget"), std::string::npos);
 }
 
+TEST_F(HostileLevel, OneSurfacesBoundsMatchTheOnePassBoundsOfAll) {
+  // make_surface_field for one surface scans for its id alone; the one-pass painted_bounds
+  // serves callers that build every surface. Both must agree, on a mask wider than a block.
+  Level level = testing::make_small_level();
+  WaterMask& mask = level.water.mask;
+  mask.width = 203;
+  mask.height = 37;
+  mask.ids.assign(static_cast<size_t>(mask.width) * mask.height, 0);
+  level.water.surfaces.clear();
+  for (int id = 1; id <= 40; ++id) {
+    WaterSurface s;
+    s.id = id;
+    level.water.surfaces.push_back(s);
+  }
+  for (size_t k = 0; k < mask.ids.size(); k += 7)
+    mask.ids[k] = static_cast<uint16_t>((k * 2654435761u) % 41);  // 0..40, 40 only now and then
+  mask.ids.back() = 40;
+  const std::vector<MaskBounds> all = painted_bounds(level.water);
+  ASSERT_EQ(all.size(), level.water.surfaces.size());
+  for (const MaskBounds& b : all) {
+    const MaskBounds one = painted_bounds_of(mask, b.id);
+    EXPECT_EQ(one.id, b.id);
+    EXPECT_EQ(one.empty(), b.empty()) << b.id;
+    if (b.empty()) continue;
+    EXPECT_EQ(one.min_i, b.min_i) << b.id;
+    EXPECT_EQ(one.max_i, b.max_i) << b.id;
+    EXPECT_EQ(one.min_j, b.min_j) << b.id;
+    EXPECT_EQ(one.max_j, b.max_j) << b.id;
+  }
+  EXPECT_EQ(all.back().max_i, mask.width - 1);
+  EXPECT_EQ(all.back().max_j, mask.height - 1);
+}
+
 // --- issue 14: images and paths ---
 
 TEST_F(HostileLevel, HeightmapThatIsAnHlsPlaylistIsNeverOpened) {

@@ -106,7 +106,7 @@ std::vector<unsigned char> read_head(const fs::path& path, size_t count) {
   return head;
 }
 
-std::string format_names(const std::vector<schema::ImageFormat>& formats) {
+std::string format_names(std::span<const schema::ImageFormat> formats) {
   std::string names;
   for (const schema::ImageFormat f : formats)
     names += (names.empty() ? "" : ", ") + std::string(schema::to_string(f));
@@ -118,8 +118,7 @@ std::string format_names(const std::vector<schema::ImageFormat>& formats) {
 // its extension and first bytes agree: a file that is something else (a video, a playlist)
 // never reaches a reader that might take it.
 Result<std::unique_ptr<OIIO::ImageInput>> open_checked(
-    const fs::path& path, const std::string& shown,
-    const std::vector<schema::ImageFormat>& allowed) {
+    const fs::path& path, const std::string& shown, std::span<const schema::ImageFormat> allowed) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Error{shown, "file", "not found"};
   if (fs::is_directory(path, ec)) return Error{shown, "file", "is a folder, not an image"};
@@ -195,7 +194,7 @@ Status write_image(const fs::path& temp, const std::string& final_name, OIIO::Im
 }  // namespace
 
 Result<Heightmap> read_heightmap(const fs::path& path, const std::string& shown) {
-  auto opened = open_checked(path, shown, schema::heightmap_formats());
+  auto opened = open_checked(path, shown, schema::kHeightmapFormats);
   if (!opened) return opened.error();
   auto& in = *opened;
   const OIIO::ImageSpec spec = in->spec();
@@ -224,7 +223,7 @@ Result<Heightmap> read_heightmap(const fs::path& path, const std::string& shown)
 }
 
 Result<WaterMask> read_water_mask(const fs::path& path, const std::string& shown) {
-  auto opened = open_checked(path, shown, schema::mask_formats());
+  auto opened = open_checked(path, shown, schema::kMaskFormats);
   if (!opened) return opened.error();
   auto& in = *opened;
   const OIIO::ImageSpec spec = in->spec();

@@ -124,7 +124,7 @@ void check_prop(const Checker& c, const Prop& p, const std::string& at) {
 
 void check_terrain(const Checker& c, const Terrain& t) {
   c.path(t.heightmap_file, "terrain.heightmap");
-  if (!image_format_for(t.heightmap_file, heightmap_formats())) {
+  if (!image_format_for(t.heightmap_file, kHeightmapFormats)) {
     c.fail("terrain.heightmap",
            "must be a .png, .tif, .tiff or .exr image, is " + printable(t.heightmap_file));
   }
@@ -220,7 +220,7 @@ const char* to_string(ImageFormat format) {
 }
 
 std::optional<ImageFormat> image_format_for(const std::string& file_name,
-                                            const std::vector<ImageFormat>& allowed) {
+                                            std::span<const ImageFormat> allowed) {
   std::string extension = fs::path(file_name).extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
@@ -230,17 +230,6 @@ std::optional<ImageFormat> image_format_for(const std::string& file_name,
   if (extension == ".exr") format = ImageFormat::kOpenExr;
   if (!format || std::find(allowed.begin(), allowed.end(), *format) == allowed.end()) return {};
   return format;
-}
-
-const std::vector<ImageFormat>& heightmap_formats() {
-  static const std::vector<ImageFormat> formats = {ImageFormat::kPng, ImageFormat::kTiff,
-                                                   ImageFormat::kOpenExr};
-  return formats;
-}
-
-const std::vector<ImageFormat>& mask_formats() {
-  static const std::vector<ImageFormat> formats = {ImageFormat::kPng};
-  return formats;
 }
 
 std::string printable(std::string_view text) {
@@ -298,7 +287,7 @@ Status validate_fields(const Level& level, const std::string& file) {
     const Terrain& t = level.terrain;
     check_terrain(c, t);
     c.path(level.water.mask_file, "water.mask");
-    if (!image_format_for(level.water.mask_file, mask_formats())) {
+    if (!image_format_for(level.water.mask_file, kMaskFormats)) {
       c.fail("water.mask", "must be a .png image, is " + printable(level.water.mask_file));
     }
     // Each file of the folder is written once per save: two fields naming the same file would

@@ -8,7 +8,9 @@
 // level.json as messages show it (may be empty), `place` the field path.
 
 #include <cmath>
+#include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -89,9 +91,10 @@ enum class ImageFormat { kPng, kTiff, kOpenExr };
 const char* to_string(ImageFormat format);  // "png", "tiff", "openexr": OpenImageIO's names
 // The format a file name's extension names, if it is one of `allowed`.
 std::optional<ImageFormat> image_format_for(const std::string& file_name,
-                                            const std::vector<ImageFormat>& allowed);
-const std::vector<ImageFormat>& heightmap_formats();
-const std::vector<ImageFormat>& mask_formats();
+                                            std::span<const ImageFormat> allowed);
+inline constexpr std::array<ImageFormat, 3> kHeightmapFormats = {
+    ImageFormat::kPng, ImageFormat::kTiff, ImageFormat::kOpenExr};
+inline constexpr std::array<ImageFormat, 1> kMaskFormats = {ImageFormat::kPng};
 
 // --- echoing user text in messages ---
 // `text` as messages may show it: unchanged when it is plain printable ASCII without quotes,

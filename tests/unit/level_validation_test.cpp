@@ -8,6 +8,8 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <tuple>
+
 #include <nlohmann/json.hpp>
 #include <OpenImageIO/imageio.h>
 
@@ -662,26 +664,38 @@ TEST_F(HostileLevel, PalettePngHeightmapIsRefused) {
   expect_refused("terrain.png", "image", "palette");
 }
 
-TEST_F(HostileLevel, LzwTiffHeightmapCutShortIsRefused) {
-  // A TIFF reader that meets the end of the file inside a strip fills the rest with zeros
-  // and returns success; only the reader's error state tells.
+TEST_F(HostileLevel, HeightmapsCutShortAreRefused) {
+  // A TIFF reader that meets the end of the file inside an LZW strip fills the rest with
+  // zeros and returns success; only the reader's error state tells. Every accepted format,
+  // cut to 3000 bytes (or half, if smaller), must be refused.
   const int side = 512;
   std::vector<float> values(static_cast<size_t>(side) * side);
   for (size_t k = 0; k < values.size(); ++k)
     values[k] = static_cast<float>((k * 2654435761u) % 65536) / 65535.0f;
-  auto out = OIIO::ImageOutput::create("tif");
-  OIIO::ImageSpec spec(side, side, 1, OIIO::TypeDesc::UINT16);
-  spec.attribute("compression", "lzw");
-  ASSERT_TRUE(out->open((dir / "terrain.tif").string(), spec));
-  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
-  ASSERT_TRUE(out->close());
-  const std::string whole = read_text(dir / "terrain.tif");
-  ASSERT_GT(whole.size(), 3000u);
-  write_text(dir / "terrain.tif", whole.substr(0, 3000));
-  auto read = read_heightmap(dir / "terrain.tif", "terrain.tif");
-  ASSERT_FALSE(read.ok()) << "a cut-short TIFF was read";
-  EXPECT_EQ(read.error().place, "pixels") << read.error().message();
-  EXPECT_EQ(read.error().message().find('\n'), std::string::npos);
+  const std::vector<std::tuple<std::string, OIIO::TypeDesc, std::string>> files = {
+      {"terrain-lzw.tif", OIIO::TypeDesc::UINT16, "lzw"},
+      {"terrain-plain.tif", OIIO::TypeDesc::UINT16, "none"},
+      {"terrain-float.tif", OIIO::TypeDesc::FLOAT, "lzw"},
+      {"terrain.exr", OIIO::TypeDesc::HALF, "zip"},
+      {"terrain16.png", OIIO::TypeDesc::UINT16, ""},
+      {"terrain8.png", OIIO::TypeDesc::UINT8, ""}};
+  for (const auto& [file, type, compression] : files) {
+    SCOPED_TRACE(file);
+    auto out = OIIO::ImageOutput::create(file);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(side, side, 1, type);
+    if (!compression.empty()) spec.attribute("compression", compression);
+    ASSERT_TRUE(out->open((dir / file).string(), spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+    ASSERT_TRUE(out->close());
+    ASSERT_TRUE(read_heightmap(dir / file, file).ok());
+    const std::string whole = read_text(dir / file);
+    ASSERT_GT(whole.size(), 1000u);
+    write_text(dir / file, whole.substr(0, std::min<size_t>(3000, whole.size() / 2)));
+    auto read = read_heightmap(dir / file, file);
+    ASSERT_FALSE(read.ok()) << "a cut-short heightmap was read";
+    EXPECT_EQ(read.error().message().find('\n'), std::string::npos);
+  }
 }
 
 }  // namespace

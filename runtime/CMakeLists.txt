@@ -12,6 +12,7 @@ add_library(tarn_level STATIC
   level/level.cpp
   level/level_images.cpp
   level/level_io.cpp
+  level/level_schema.cpp
   level/terrain_grid.cpp
   level/terrain_mesh.cpp
   level/water_bounds.cpp)

@@ -118,7 +118,7 @@ Status WaterSimulation::rebuild_surfaces(const Level& level, std::span<const int
       domains.push_back(std::move(state_->domains[*old]));
       continue;
     }
-    auto field = sim::make_surface_field(level, s);
+    auto field = sim::make_surface_field(level, s, bounds[n]);
     if (!field) return field.error();
     const bool on_gpu =
         state_->options.wave_surfaces_on_gpu && field->params().model == sim::Model::kWave;

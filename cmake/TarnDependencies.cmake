@@ -8,6 +8,8 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(GTest REQUIRED)
 # glTF assets are loaded by a pure library (tarn_assets), so the unit-test-only build needs it too.
 find_package(TinyGLTF REQUIRED)
+# stb_image, the decoder tinygltf uses: the loader reads an image's header with it first.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 if(NOT TARN_UNIT_TESTS_ONLY)
   find_package(benchmark REQUIRED)

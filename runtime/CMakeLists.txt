@@ -40,7 +40,8 @@ endif()
 
 # glTF 2.0 assets flattened into triangle lists, validated so malformed files fail cleanly.
 add_library(tarn_assets STATIC assets/gltf_asset.cpp)
-target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE tarn_warnings TinyGLTF::TinyGLTF)
+target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE tarn_warnings TinyGLTF::TinyGLTF
+  nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # The reflection scheduler: grading, priorities, budgets, coplanar groups and blend states.
 add_library(tarn_reflect STATIC

@@ -2,19 +2,26 @@
 // own JSON declares (read here with nlohmann, independently of the loader), and malformed or
 // truncated files are refused with a one-line error, never a crash.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
 #include <iterator>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "assets/gltf_asset.h"
+#include "level_fixture.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -313,6 +320,25 @@ std::string transformed_triangle_gltf(const std::string& extra_node_fields) {
   return gltf.dump();
 }
 
+// Replaces the triangle's buffer with its 36 bytes of positions followed by `extra`.
+void set_buffer_after_positions(json& gltf, const std::vector<uint8_t>& extra) {
+  std::vector<uint8_t> bytes(36 + extra.size());
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 0, -1};
+  std::memcpy(bytes.data(), positions, sizeof positions);
+  std::memcpy(bytes.data() + 36, extra.data(), extra.size());
+  gltf["buffers"][0] = {{"byteLength", bytes.size()},
+                        {"uri", "data:application/octet-stream;base64," + base64(bytes)}};
+}
+
+// Gives the triangle indices: `data` as 3 SCALARs of `component_type` after the positions.
+void add_indices(json& gltf, int component_type, const std::vector<uint8_t>& data) {
+  set_buffer_after_positions(gltf, data);
+  gltf["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 36}, {"byteLength", data.size()}});
+  gltf["accessors"].push_back(
+      {{"bufferView", 1}, {"componentType", component_type}, {"count", 3}, {"type", "SCALAR"}});
+  gltf["meshes"][0]["primitives"][0]["indices"] = 1;
+}
+
 tarn::Result<Asset> load_text(const std::string& text) {
   const std::vector<uint8_t> bytes(text.begin(), text.end());
   return load_gltf_asset_from_memory(bytes, kData, "memory.gltf");
@@ -354,7 +380,8 @@ TEST(GltfAsset, BadNodeMeshReferenceIsRefused) {
   json gltf = json::parse(transformed_triangle_gltf(""));
   gltf["nodes"][1]["mesh"] = 7;
   const auto result = load_text(gltf.dump());
-  EXPECT_NE(refusal(result).find("mesh 7 does not exist"), std::string::npos) << refusal(result);
+  EXPECT_NE(refusal(result).find("nodes[1].mesh: meshes[7] does not exist"), std::string::npos)
+      << refusal(result);
 }
 
 TEST(GltfAsset, AccessorPastItsBufferViewIsRefused) {
@@ -366,19 +393,7 @@ TEST(GltfAsset, AccessorPastItsBufferViewIsRefused) {
 
 TEST(GltfAsset, OutOfRangeIndexIsRefused) {
   json gltf = json::parse(transformed_triangle_gltf(""));
-  // Indices 0, 1, 5 as unsigned bytes, appended after the positions.
-  std::vector<uint8_t> bytes(40, 0);
-  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 0, -1};
-  std::memcpy(bytes.data(), positions, sizeof positions);
-  bytes[36] = 0;
-  bytes[37] = 1;
-  bytes[38] = 5;
-  gltf["buffers"][0] = {{"byteLength", 40},
-                        {"uri", "data:application/octet-stream;base64," + base64(bytes)}};
-  gltf["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 3}});
-  gltf["accessors"].push_back(
-      {{"bufferView", 1}, {"componentType", 5121}, {"count", 3}, {"type", "SCALAR"}});
-  gltf["meshes"][0]["primitives"][0]["indices"] = 1;
+  add_indices(gltf, 5121, {0, 1, 5});
   const auto result = load_text(gltf.dump());
   EXPECT_NE(refusal(result).find("index 5 at 2 is out of range"), std::string::npos)
       << refusal(result);
@@ -390,4 +405,579 @@ TEST(GltfAsset, SummaryNamesTrianglesBoundsAndMaterials) {
   EXPECT_EQ(tarn::assets::summarize_asset(*asset),
             "triangles 12, vertices 32, parts 1, bounds (-0.5, -0.5, -0.5) .. (0.5, 0.5, 0.5) m, "
             "materials 1: #0 base colour (0.5, 0.5, 0.5, 1)");
+}
+
+// ---------------------------------------------------------------------------------------
+// Hostile input (issue 14): each case once crashed, hung, took gigabytes, read outside the
+// asset's folder or accepted a value outside the glTF 2.0 spec.
+
+namespace {
+
+using tarn::assets::kMaxAssetReadBytes;
+using tarn::assets::kMaxGeometryVertices;
+using tarn::assets::kMaxJsonDepth;
+using tarn::assets::kMaxTextureSide;
+using tarn::testing::ScratchDir;
+using tarn::testing::write_text;
+
+// The triangle of transformed_triangle_gltf with its 36 bytes in an external file `uri`.
+json external_buffer_gltf(const std::string& uri) {
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  gltf["buffers"][0]["uri"] = uri;
+  return gltf;
+}
+
+void write_triangle_bin(const fs::path& path) {
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 0, -1};
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(positions), sizeof positions);
+}
+
+// A GLB holding `json_text` as its JSON chunk and no BIN chunk.
+std::vector<uint8_t> glb_of(std::string json_text) {
+  while (json_text.size() % 4 != 0)
+    json_text += ' ';
+  std::vector<uint8_t> bytes(20 + json_text.size());
+  set_u32(bytes, 0, 0x46546C67);
+  set_u32(bytes, 4, 2);
+  set_u32(bytes, 8, static_cast<uint32_t>(bytes.size()));
+  set_u32(bytes, 12, static_cast<uint32_t>(json_text.size()));
+  set_u32(bytes, 16, 0x4E4F534A);
+  std::memcpy(bytes.data() + 20, json_text.data(), json_text.size());
+  return bytes;
+}
+
+// Loads `path` on another thread and gives up after `seconds`: a loader that blocks on a
+// FIFO fails the test instead of hanging it. `unblock` then releases the stuck thread.
+std::string refusal_within(const fs::path& path, int seconds,
+                           const std::function<void()>& unblock) {
+  auto future = std::async(std::launch::async, [path] { return refusal(load_gltf_asset(path)); });
+  if (future.wait_for(std::chrono::seconds(seconds)) != std::future_status::ready) {
+    unblock();
+    future.wait();
+    return "(hung)";
+  }
+  return future.get();
+}
+
+// Opening the write end of a FIFO and closing it gives a blocked reader end-of-file.
+void release_fifo_reader(const fs::path& fifo) {
+  for (int tries = 0; tries < 100; ++tries) {
+    const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) {
+      ::close(fd);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+// A PNG signature and IHDR chunk for a `width` x `height` RGB image with no pixel data: its
+// header is all the loader may look at before it decides the size is too large.
+std::vector<uint8_t> png_header_only(uint32_t width, uint32_t height) {
+  std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n',
+                              0,    0,   0,   13,  'I',  'H',  'D',  'R'};
+  for (uint32_t v : {width, height}) {
+    for (int shift = 24; shift >= 0; shift -= 8)
+      png.push_back(static_cast<uint8_t>(v >> shift));
+  }
+  png.insert(png.end(), {8, 2, 0, 0, 0});  // 8 bits, RGB, deflate, no filter, no interlace
+  png.insert(png.end(), {0, 0, 0, 0});     // CRC (not checked by decoders' headers)
+  png.insert(png.end(), {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82});
+  return png;
+}
+
+// The triangle with a material whose base colour texture is `image` (an image object).
+json textured_triangle_gltf(const json& image) {
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  gltf["images"] = {image};
+  gltf["textures"] = {{{"source", 0}}};
+  gltf["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+  gltf["meshes"][0]["primitives"][0]["material"] = 0;
+  return gltf;
+}
+
+std::string data_uri(const std::string& mime, const std::vector<uint8_t>& bytes) {
+  return "data:" + mime + ";base64," + base64(bytes);
+}
+
+}  // namespace
+
+TEST(GltfAssetHostile, NodeChainOf100000NodesLoadsWithoutRecursion) {
+  // Each node the only child of the one before, the last holding the mesh: a recursive walk
+  // overflowed the stack.
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  constexpr int kNodes = 100000;
+  json nodes = json::array();
+  for (int n = 0; n < kNodes; ++n) {
+    json node = n + 1 < kNodes ? json{{"children", {n + 1}}} : json{{"mesh", 0}};
+    nodes.push_back(std::move(node));
+  }
+  gltf["nodes"] = std::move(nodes);
+  const auto asset = load_text(gltf.dump());
+  ASSERT_TRUE(asset.ok()) << asset.error().message();
+  EXPECT_EQ(asset->triangle_count(), 1u);
+}
+
+TEST(GltfAssetHostile, NodeWithTwoParentsIsRefused) {
+  // The spec's node hierarchy is a set of disjoint trees; a shared child would be drawn twice
+  // (and a file could multiply its meshes that way).
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  gltf["nodes"].push_back({{"children", {1}}});
+  gltf["scenes"][0]["nodes"] = {0, 2};
+  const std::string message = refusal(load_text(gltf.dump()));
+  EXPECT_NE(message.find("nodes[1]: is a child of both nodes[0] and nodes[2]"), std::string::npos)
+      << message;
+}
+
+TEST(GltfAssetHostile, ExtrasNested20000DeepAreRefusedBeforeParsing) {
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  gltf["extras"] = "DEEP";
+  std::string text = gltf.dump();
+  const std::string deep = std::string(20000, '[') + std::string(20000, ']');
+  text.replace(text.find("\"DEEP\""), 6, deep);
+  const std::string message = refusal(load_text(text));
+  EXPECT_NE(message.find("nests deeper than " + std::to_string(kMaxJsonDepth)), std::string::npos)
+      << message;
+  // The same in a GLB's JSON chunk.
+  const std::vector<uint8_t> glb = glb_of(text);
+  const std::string glb_message = refusal(load_gltf_asset_from_memory(glb, kData, "deep.glb"));
+  EXPECT_NE(glb_message.find("nests deeper than"), std::string::npos) << glb_message;
+  // Nesting within the limit is fine.
+  gltf["extras"] =
+      json::parse(std::string(kMaxJsonDepth - 2, '[') + std::string(kMaxJsonDepth - 2, ']'));
+  EXPECT_TRUE(load_text(gltf.dump()).ok()) << refusal(load_text(gltf.dump()));
+}
+
+TEST(GltfAssetHostile, FifoAsBufferOrImageOrAssetIsRefusedWithoutBlocking) {
+  ScratchDir dir;
+  const fs::path fifo = dir / "pipe.bin";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  write_text(dir / "buffer.gltf", external_buffer_gltf("pipe.bin").dump());
+  std::string message = refusal_within(dir / "buffer.gltf", 10, [&] { release_fifo_reader(fifo); });
+  EXPECT_NE(message.find("buffers[0].uri \"pipe.bin\": is a FIFO"), std::string::npos) << message;
+
+  write_text(dir / "image.gltf", textured_triangle_gltf({{"uri", "pipe.bin"}}).dump());
+  message = refusal_within(dir / "image.gltf", 10, [&] { release_fifo_reader(fifo); });
+  EXPECT_NE(message.find("images[0].uri \"pipe.bin\": is a FIFO"), std::string::npos) << message;
+
+  const fs::path fifo_asset = dir / "pipe.glb";
+  ASSERT_EQ(::mkfifo(fifo_asset.c_str(), 0600), 0);
+  message = refusal_within(fifo_asset, 10, [&] { release_fifo_reader(fifo_asset); });
+  EXPECT_EQ(message, fifo_asset.string() + ": is a FIFO (named pipe), not a file");
+}
+
+TEST(GltfAssetHostile, FolderAsBufferOrAssetSaysItIsAFolder) {
+  ScratchDir dir;
+  fs::create_directory(dir / "sub.bin");
+  write_text(dir / "a.gltf", external_buffer_gltf("sub.bin").dump());
+  const std::string message = refusal(load_gltf_asset(dir / "a.gltf"));
+  EXPECT_NE(message.find("buffers[0].uri \"sub.bin\": is a folder, not a file"), std::string::npos)
+      << message;
+  EXPECT_EQ(refusal(load_gltf_asset(dir / "sub.bin")),
+            (dir / "sub.bin").string() + ": is a folder, not a file");
+}
+
+TEST(GltfAssetHostile, UrisLeadingOutsideTheAssetFolderAreRefused) {
+  // Every one of these names a real file (outside.bin beside the asset's folder, or an
+  // absolute path to it), so only the containment rule stops the read.
+  ScratchDir dir;
+  fs::create_directories(dir / "level" / "props" / "sub");
+  write_triangle_bin(dir / "outside.bin");
+  write_triangle_bin(dir / "level" / "props" / "inside.bin");
+  const fs::path asset = dir / "level" / "props" / "a.gltf";
+  const std::string dotdot = "contains \"..\", which leads outside the asset's folder";
+  const std::vector<std::pair<std::string, std::string>> uris = {
+      {"../../outside.bin", dotdot},
+      {"%2e%2e/%2E%2E/outside.bin", dotdot},
+      {"..%2F..%2Foutside.bin", dotdot},
+      {"sub/../../../outside.bin", dotdot},
+      {(dir / "outside.bin").string(), "is an absolute path"},
+      {"%2F" + (dir / "outside.bin").string().substr(1), "is an absolute path"},
+      {"file://" + (dir / "outside.bin").string(), "has a URI scheme"},
+  };
+  for (const auto& [uri, reason] : uris) {
+    write_text(asset, external_buffer_gltf(uri).dump());
+    const std::string message = refusal(load_gltf_asset(asset));
+    EXPECT_NE(message.find("buffers[0].uri \"" + uri + "\": " + reason), std::string::npos)
+        << uri << ": " << message;
+    // From memory with no folder given, the current directory is the asset's folder.
+    const std::string text = external_buffer_gltf(uri).dump();
+    const std::vector<uint8_t> bytes(text.begin(), text.end());
+    EXPECT_NE(refusal(load_gltf_asset_from_memory(bytes, "", "memory.gltf")).find(reason),
+              std::string::npos)
+        << uri;
+  }
+  write_text(asset, textured_triangle_gltf({{"uri", "../../outside.png"}}).dump());
+  EXPECT_NE(refusal(load_gltf_asset(asset)).find("images[0].uri"), std::string::npos);
+  // A plain relative path inside the folder still loads.
+  write_text(asset, external_buffer_gltf("inside.bin").dump());
+  EXPECT_TRUE(load_gltf_asset(asset).ok()) << refusal(load_gltf_asset(asset));
+  write_text(asset, external_buffer_gltf("sub/./../inside.bin").dump());
+  EXPECT_NE(refusal(load_gltf_asset(asset)).find("\"..\""), std::string::npos);
+}
+
+TEST(GltfAssetHostile, SymbolicLinksAreNotFollowed) {
+  ScratchDir dir;
+  fs::create_directories(dir / "level" / "props");
+  fs::create_directories(dir / "elsewhere");
+  write_triangle_bin(dir / "elsewhere" / "t.bin");
+  const fs::path props = dir / "level" / "props";
+  // A buffer that is a link, and one in a linked sub-folder.
+  fs::create_symlink(dir / "elsewhere" / "t.bin", props / "link.bin");
+  fs::create_directory_symlink(dir / "elsewhere", props / "linked");
+  write_text(props / "a.gltf", external_buffer_gltf("link.bin").dump());
+  std::string message = refusal(load_gltf_asset(props / "a.gltf"));
+  EXPECT_NE(message.find("buffers[0].uri \"link.bin\": is a symbolic link"), std::string::npos)
+      << message;
+  write_text(props / "b.gltf", external_buffer_gltf("linked/t.bin").dump());
+  message = refusal(load_gltf_asset(props / "b.gltf"));
+  EXPECT_NE(message.find("\"linked\" is a symbolic link"), std::string::npos) << message;
+  // The asset file itself as a link.
+  fs::copy_file(kData / "gltf" / "box01.glb", dir / "elsewhere" / "box.glb");
+  fs::create_symlink(dir / "elsewhere" / "box.glb", props / "box.glb");
+  EXPECT_EQ(refusal(load_gltf_asset(props / "box.glb")),
+            (props / "box.glb").string() + ": is a symbolic link (not followed)");
+  // With the level folder as the root, an asset under a linked sub-folder is refused too.
+  fs::create_directory_symlink(dir / "elsewhere", dir / "level" / "more");
+  message = refusal(load_gltf_asset(dir / "level" / "more" / "box.glb", dir / "level"));
+  EXPECT_NE(message.find("\"more\" is a symbolic link"), std::string::npos) << message;
+  EXPECT_FALSE(load_gltf_asset(props / "box.glb", dir / "level").ok());
+  fs::copy_file(kData / "gltf" / "box01.glb", props / "real.glb");
+  EXPECT_TRUE(load_gltf_asset(props / "real.glb", dir / "level").ok());
+  message = refusal(load_gltf_asset(dir / "elsewhere" / "box.glb", dir / "level"));
+  EXPECT_NE(message.find("outside"), std::string::npos) << message;
+}
+
+TEST(GltfAssetHostile, AccessorWithoutBufferViewCannotAllocateGigabytes) {
+  // No bufferView means zeros (spec); 99,999,999 of them took 5.6 GB.
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  gltf["accessors"][0].erase("bufferView");
+  gltf["accessors"][0]["count"] = 99999999;
+  std::string message = refusal(load_text(gltf.dump()));
+  EXPECT_NE(message.find("accessors[0]"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::to_string(kMaxGeometryVertices) + " vertices"), std::string::npos)
+      << message;
+  // Just past the budget is refused as well (the old cap, 2^28 elements, let this through).
+  gltf["accessors"][0]["count"] = kMaxGeometryVertices + 3;
+  message = refusal(load_text(gltf.dump()));
+  EXPECT_NE(message.find(std::to_string(kMaxGeometryVertices) + " vertices"), std::string::npos)
+      << message;
+}
+
+TEST(GltfAssetHostile, MeshPlacedByManyNodesCountsAgainstTheBudget) {
+  // The 3-vertex triangle read once and placed by 8 nodes, under a budget of 10 vertices:
+  // the second node's copy (3 + 3 + 3 = 9) fits, the third's does not.
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  json nodes = json::array();
+  json roots = json::array();
+  for (int n = 0; n < 8; ++n) {
+    nodes.push_back({{"mesh", 0}});
+    roots.push_back(n);
+  }
+  gltf["nodes"] = nodes;
+  gltf["scenes"][0]["nodes"] = roots;
+  const std::string text = gltf.dump();
+  const std::vector<uint8_t> bytes(text.begin(), text.end());
+  tarn::assets::AssetLimits limits;
+  limits.geometry_vertices = 10;
+  const std::string message =
+      refusal(load_gltf_asset_from_memory(bytes, kData, "memory.gltf", limits));
+  EXPECT_NE(message.find("nodes[2]: placing meshes[0]: 3 vertices would take the asset past its "
+                         "limit of 10 vertices"),
+            std::string::npos)
+      << message;
+  limits.geometry_vertices = 3 + 8 * 3;
+  EXPECT_TRUE(load_gltf_asset_from_memory(bytes, kData, "memory.gltf", limits).ok());
+}
+
+TEST(GltfAssetHostile, OversizedTexturesAreRefusedFromTheirHeader) {
+  // The PNGs hold a header and no pixels: the size is refused before any decoding starts.
+  const auto refused_with = [](const std::vector<uint8_t>& png) {
+    return refusal(load_text(textured_triangle_gltf({{"uri", data_uri("image/png", png)}}).dump()));
+  };
+  std::string message = refused_with(png_header_only(16000, 16000));
+  EXPECT_NE(message.find("images[0]: 16000x16000 pixels, more than " +
+                         std::to_string(kMaxTextureSide) + " per side"),
+            std::string::npos)
+      << message;
+  message = refused_with(png_header_only(kMaxTextureSide + 1, 4));
+  EXPECT_NE(message.find("per side"), std::string::npos) << message;
+  // Two real 2x2 images under a budget of 6 pixels: the first fits, the second does not.
+  const std::vector<uint8_t> png = read_bytes(kData / "gltf-extra" / "2x2 image has spaces.png");
+  json gltf = textured_triangle_gltf({{"uri", data_uri("image/png", png)}});
+  gltf["images"].push_back({{"uri", data_uri("image/png", png)}});
+  const std::string text = gltf.dump();
+  const std::vector<uint8_t> bytes(text.begin(), text.end());
+  tarn::assets::AssetLimits limits;
+  limits.texture_pixels = 6;
+  message = refusal(load_gltf_asset_from_memory(bytes, kData, "memory.gltf", limits));
+  EXPECT_NE(message.find("images[1]: 2x2 pixels would take the asset's textures past 6 pixels"),
+            std::string::npos)
+      << message;
+  limits.texture_pixels = 8;
+  EXPECT_TRUE(load_gltf_asset_from_memory(bytes, kData, "memory.gltf", limits).ok());
+  limits.texture_side = 1;
+  message = refusal(load_gltf_asset_from_memory(bytes, kData, "memory.gltf", limits));
+  EXPECT_NE(message.find("images[0]: 2x2 pixels, more than 1 per side"), std::string::npos)
+      << message;
+}
+
+TEST(GltfAssetHostile, FilesPastTheSizeLimitsAreRefusedBeforeReading) {
+  // Sparse files: their size is all the loader may look at; nothing needs writing. A .gltf's
+  // data: URIs live in its text, so one holding a 400 MB data: URI is refused by its size.
+  ScratchDir dir;
+  const fs::path big = dir / "big.gltf";
+  { std::ofstream(big).put(' '); }
+  fs::resize_file(big, 400'000'000);
+  std::string message = refusal(load_gltf_asset(big));
+  EXPECT_EQ(message, big.string() + ": is larger than the " +
+                         std::to_string(kMaxAssetReadBytes >> 20) + " MiB an asset may read");
+  // An external buffer past what is left of the budget.
+  write_text(dir / "a.gltf", external_buffer_gltf("huge.bin").dump());
+  { std::ofstream(dir / "huge.bin").put(' '); }
+  fs::resize_file(dir / "huge.bin", kMaxAssetReadBytes);
+  message = refusal(load_gltf_asset(dir / "a.gltf"));
+  EXPECT_NE(message.find("buffers[0].uri \"huge.bin\": would take the asset past the 256 MiB"),
+            std::string::npos)
+      << message;
+  // JSON text past its own limit (lowered here), in a .gltf and in a GLB's JSON chunk.
+  tarn::assets::AssetLimits limits;
+  limits.json_bytes = 100;
+  const std::string text = transformed_triangle_gltf("");
+  const std::vector<uint8_t> bytes(text.begin(), text.end());
+  const std::string expected = "its JSON is larger than the 100 bytes a glTF's JSON may be";
+  EXPECT_NE(refusal(load_gltf_asset_from_memory(bytes, kData, "a.gltf", limits)).find(expected),
+            std::string::npos);
+  EXPECT_NE(
+      refusal(load_gltf_asset_from_memory(glb_of(text), kData, "a.glb", limits)).find(expected),
+      std::string::npos);
+  limits.json_bytes = text.size() + 3;  // the GLB pads its chunk to 4 bytes
+  EXPECT_TRUE(load_gltf_asset_from_memory(bytes, kData, "a.gltf", limits).ok());
+  EXPECT_TRUE(load_gltf_asset_from_memory(glb_of(text), kData, "a.glb", limits).ok());
+}
+
+// Strict glTF: each value outside the spec's range is refused, naming its field.
+struct SpecCase {
+  std::string name;
+  std::function<void(json&)> edit;
+  std::string expected;  // in the message
+};
+
+TEST(GltfAssetStrict, OutOfSpecValuesAreRefusedNamingTheField) {
+  // A sparse accessor (3 substitutions) over the positions, its indices as unsigned bytes.
+  const auto with_sparse = [](json& g, std::vector<uint8_t> indices, int component_type) {
+    // 4 bytes of indices (3 used), then 3 new positions.
+    std::vector<uint8_t> extra(4 + 36, 0);
+    std::memcpy(extra.data(), indices.data(), std::min<size_t>(indices.size(), 4));
+    set_buffer_after_positions(g, extra);
+    g["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 4}});
+    g["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 40}, {"byteLength", 36}});
+    g["accessors"].push_back({{"componentType", 5126},
+                              {"count", 3},
+                              {"type", "VEC3"},
+                              {"sparse",
+                               {{"count", 3},
+                                {"indices", {{"bufferView", 1}, {"componentType", component_type}}},
+                                {"values", {{"bufferView", 2}}}}}});
+  };
+  const std::vector<SpecCase> cases = {
+      {"byteStride -12", [](json& g) { g["bufferViews"][0]["byteStride"] = -12; },
+       "bufferViews[0].byteStride: -12 is outside 4..252"},
+      {"byteStride 2", [](json& g) { g["bufferViews"][0]["byteStride"] = 2; },
+       "bufferViews[0].byteStride: 2 is outside 4..252"},
+      {"byteStride 14", [](json& g) { g["bufferViews"][0]["byteStride"] = 14; },
+       "bufferViews[0].byteStride: 14 is not a multiple of 4"},
+      {"byteStride 256", [](json& g) { g["bufferViews"][0]["byteStride"] = 256; },
+       "bufferViews[0].byteStride: 256 is outside 4..252"},
+      {"byteStride 12.5", [](json& g) { g["bufferViews"][0]["byteStride"] = 12.5; },
+       "bufferViews[0].byteStride: must be an integer"},
+      {"bufferView byteOffset -4", [](json& g) { g["bufferViews"][0]["byteOffset"] = -4; },
+       "bufferViews[0].byteOffset: -4 is below 0"},
+      {"bufferView byteLength 0", [](json& g) { g["bufferViews"][0]["byteLength"] = 0; },
+       "bufferViews[0].byteLength: 0 is below 1"},
+      {"buffer byteLength 0", [](json& g) { g["buffers"][0]["byteLength"] = 0; },
+       "buffers[0].byteLength: 0 is below 1"},
+      {"componentType INT", [](json& g) { g["accessors"][0]["componentType"] = 5124; },
+       "accessors[0].componentType: 5124 is not a glTF 2.0 component type"},
+      {"componentType DOUBLE", [](json& g) { g["accessors"][0]["componentType"] = 5130; },
+       "accessors[0].componentType: 5130 is not a glTF 2.0 component type"},
+      {"componentType 5127", [](json& g) { g["accessors"][0]["componentType"] = 5127; },
+       "accessors[0].componentType: 5127"},
+      {"POSITION as bytes", [](json& g) { g["accessors"][0]["componentType"] = 5121; },
+       "meshes[0].primitives[0].attributes.POSITION: accessors[0] is UNSIGNED_BYTE VEC3, "
+       "POSITION must be FLOAT VEC3"},
+      {"POSITION as VEC4",
+       [](json& g) {
+         g["accessors"][0]["type"] = "VEC4";
+         g["accessors"][0]["min"] = {0, 0, -1, 0};
+         g["accessors"][0]["max"] = {1, 0, 0, 0};
+         g["accessors"][0]["count"] = 2;
+       },
+       "POSITION must be FLOAT VEC3"},
+      {"accessor type VEC5", [](json& g) { g["accessors"][0]["type"] = "VEC5"; },
+       "accessors[0].type: \"VEC5\" is not a glTF 2.0 accessor type"},
+      {"count 0", [](json& g) { g["accessors"][0]["count"] = 0; },
+       "accessors[0].count: 0 is below 1"},
+      {"count -3", [](json& g) { g["accessors"][0]["count"] = -3; },
+       "accessors[0].count: -3 is below 1"},
+      {"accessor byteOffset misaligned",
+       [](json& g) {
+         g["accessors"][0]["byteOffset"] = 2;
+         g["bufferViews"][0]["byteLength"] = 36;
+       },
+       "accessors[0].byteOffset: 2 is not a multiple of the component size (4 bytes)"},
+      {"bufferView offset misaligned for the accessor",
+       [](json& g) {
+         g["buffers"][0]["byteLength"] = 36;
+         g["bufferViews"][0]["byteOffset"] = 2;
+         g["bufferViews"][0]["byteLength"] = 34;
+       },
+       "accessors[0]: starts at byte 2 of its buffer, not a multiple of the component size"},
+      {"byteOffset without bufferView",
+       [](json& g) {
+         g["accessors"][0].erase("bufferView");
+         g["accessors"][0]["byteOffset"] = 4;
+       },
+       "accessors[0].byteOffset: must not be given without a bufferView"},
+      {"normalized float", [](json& g) { g["accessors"][0]["normalized"] = true; },
+       "accessors[0].normalized: a FLOAT accessor cannot be normalized"},
+      {"POSITION without min/max",
+       [](json& g) {
+         g["accessors"][0].erase("min");
+         g["accessors"][0].erase("max");
+       },
+       "accessors[0]: a POSITION accessor needs min and max"},
+      {"min of 2 numbers",
+       [](json& g) {
+         g["accessors"][0]["min"] = {0, 0};
+       },
+       "accessors[0].min: needs 3 numbers (VEC3)"},
+      {"positions outside max",
+       [](json& g) {
+         g["accessors"][0]["max"] = {0.5, 0, 0};
+       },
+       "POSITION: element 1 (1, 0, 0) lies outside accessors[0].min/max"},
+      {"indices as FLOAT", [&](json& g) { add_indices(g, 5126, std::vector<uint8_t>(12, 0)); },
+       "meshes[0].primitives[0].indices: accessors[1] is FLOAT SCALAR, indices must be "
+       "UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT SCALAR"},
+      {"indices as SHORT", [&](json& g) { add_indices(g, 5122, std::vector<uint8_t>(6, 0)); },
+       "indices must be UNSIGNED_BYTE"},
+      {"index 255 (primitive restart)",
+       [&](json& g) {
+         add_indices(g, 5121, {0, 1, 255});
+       },
+       "index 255 at 2 is the primitive restart value"},
+      {"mode 7", [](json& g) { g["meshes"][0]["primitives"][0]["mode"] = 7; },
+       "meshes[0].primitives[0].mode: 7 is outside 0..6"},
+      {"no primitives", [](json& g) { g["meshes"][0]["primitives"] = json::array(); },
+       "meshes[0].primitives: needs at least one primitive"},
+      {"sparse indices not increasing",
+       [&](json& g) {
+         with_sparse(g, {0, 2, 1, 0}, 5121);
+       },
+       "accessors[1].sparse.indices: index 1 at 2 is not above the one before it (2)"},
+      {"sparse index out of range",
+       [&](json& g) {
+         with_sparse(g, {0, 1, 3, 0}, 5121);
+       },
+       "accessors[1].sparse.indices: index 3 at 2 is not below the accessor's count (3)"},
+      {"sparse indices as FLOAT",
+       [&](json& g) {
+         with_sparse(g, {0, 1, 2, 0}, 5126);
+       },
+       "accessors[1].sparse.indices.componentType: 5126 is not UNSIGNED_BYTE, UNSIGNED_SHORT or "
+       "UNSIGNED_INT"},
+      {"sparse count past the accessor's",
+       [&](json& g) {
+         with_sparse(g, {0, 1, 2, 0}, 5121);
+         g["accessors"][1]["sparse"]["count"] = 4;
+       },
+       "accessors[1].sparse.count: 4 is more than the accessor's count (3)"},
+      {"texture.source out of range",
+       [](json& g) {
+         g["images"] = {{{"uri", "data:image/png;base64,AAAA"}}};
+         g["textures"] = {{{"source", 3}}};
+       },
+       "textures[0].source: images[3] does not exist (the file has 1)"},
+      {"image bufferView without mimeType",
+       [](json& g) {
+         g["images"] = {{{"bufferView", 0}}};
+       },
+       "images[0].mimeType: needed with a bufferView"},
+      {"image mimeType gif",
+       [](json& g) {
+         g["images"] = {{{"bufferView", 0}, {"mimeType", "image/gif"}}};
+       },
+       "images[0].mimeType: \"image/gif\" is neither image/png nor image/jpeg"},
+      {"image with uri and bufferView",
+       [](json& g) {
+         g["images"] = {{{"bufferView", 0}, {"mimeType", "image/png"}, {"uri", "a.png"}}};
+       },
+       "images[0]: needs exactly one of uri and bufferView"},
+      {"image bufferView past its buffer",
+       [](json& g) {
+         g["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 30}, {"byteLength", 60}});
+         g["images"] = {{{"bufferView", 1}, {"mimeType", "image/png"}}};
+       },
+       "bufferViews[1]: bytes 30+60 lie outside buffers[0] (36 bytes)"},
+      {"baseColorFactor above 1",
+       [](json& g) {
+         g["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 2, 1, 1}}}}}};
+       },
+       "materials[0].pbrMetallicRoughness.baseColorFactor: 2 is outside 0..1"},
+      {"rotation outside -1..1",
+       [](json& g) {
+         g["nodes"][1]["rotation"] = {0, 0, 0, 2};
+       },
+       "nodes[1].rotation: 2 is outside -1..1"},
+      {"matrix and TRS",
+       [](json& g) { g["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; },
+       "nodes[0]: has both matrix and translation/rotation/scale"},
+      {"child listed twice",
+       [](json& g) {
+         g["nodes"][0]["children"] = {1, 1};
+       },
+       "nodes[0].children: nodes[1] is listed twice"},
+      {"scene root listed twice",
+       [](json& g) {
+         g["scenes"][0]["nodes"] = {0, 0};
+       },
+       "scenes[0].nodes: nodes[0] is listed twice"},
+      {"scene root with a parent",
+       [](json& g) {
+         g["scenes"][0]["nodes"] = {0, 1};
+       },
+       "scenes[0].nodes: nodes[1] is a child of nodes[0], not a root"},
+      {"scene index", [](json& g) { g["scene"] = 4; },
+       "scene: scenes[4] does not exist (the file has 1)"},
+  };
+  for (const SpecCase& c : cases) {
+    json gltf = json::parse(transformed_triangle_gltf(""));
+    c.edit(gltf);
+    const std::string message = refusal(load_text(gltf.dump()));
+    EXPECT_NE(message.find(c.expected), std::string::npos)
+        << c.name << "\n  expected: " << c.expected << "\n  got:      " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << c.name;
+  }
+}
+
+TEST(GltfAssetStrict, InSpecValuesStillLoad) {
+  const std::vector<std::pair<std::string, std::function<void(json&)>>> cases = {
+      {"byteStride 12", [](json& g) { g["bufferViews"][0]["byteStride"] = 12; }},
+      {"explicit scene 0 and mode 4",
+       [](json& g) {
+         g["scene"] = 0;
+         g["meshes"][0]["primitives"][0]["mode"] = 4;
+       }},
+      {"a unit rotation",
+       [](json& g) {
+         g["nodes"][1]["rotation"] = {0, 0.7071068, 0, 0.7071068};
+       }},
+  };
+  for (const auto& [name, edit] : cases) {
+    json gltf = json::parse(transformed_triangle_gltf(""));
+    edit(gltf);
+    EXPECT_TRUE(load_text(gltf.dump()).ok()) << name << ": " << refusal(load_text(gltf.dump()));
+  }
 }

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # tarn-viewer --check-asset FILE: one summary line with the triangle count, bounds and
 # materials and exit 0 for good glTF/GLB files; exit 1 and exactly one line
-# `error: FILE: reason` on stderr for malformed ones, truncated GLBs included.
+# `error: FILE: reason` on stderr for malformed ones, truncated GLBs included, and for hostile
+# ones (issue 14): a FIFO or folder named as the asset or as a buffer, symbolic links, URIs
+# leading outside the asset's folder, out-of-spec values. Each runs under a timeout, so a
+# loader that blocks on a FIFO fails the check instead of hanging it.
 # usage: viewer_check_asset.sh BIN_DIR SOURCE_DIR
 set -uo pipefail
 bin=$1/tarn-viewer
@@ -35,6 +38,14 @@ bad() {
   fi
 }
 
+# bad_because FILE REASON: as bad, and the error line ends with REASON
+bad_because() {
+  bad "$1"
+  if ! grep -Fq -- "$2" "$scratch/err"; then
+    echo "FAIL $1: the error does not say '$2'"; failures=$((failures + 1))
+  fi
+}
+
 good "$data/gltf/box01.glb" \
   '^.*box01.glb: triangles 12, .*bounds \(-0.5, -0.5, -0.5\) \.\. \(0.5, 0.5, 0.5\) m, materials 1: '
 good "$data/gltf/Cube/Cube.gltf" '^.*: triangles 12, .*bounds \(-1, -1, -1\) \.\. \(1, 1, 1\) m, materials 1: "Cube" .* texture [0-9]+x[0-9]+$'
@@ -59,6 +70,36 @@ bin_header=$((20 + json_length))
 { head -c "$bin_header" "$src_glb"; le32 0; printf 'BIN\0'; } >"$scratch/zero-bin.glb"
 le32 $((bin_header + 8)) | dd of="$scratch/zero-bin.glb" bs=1 seek=8 conv=notrunc status=none
 bad "$scratch/zero-bin.glb"
+# Hostile files. The folder holds a copy of the Cube, each variant a sed edit of its JSON.
+props=$scratch/hostile/props
+mkdir -p "$props"
+cp "$data"/gltf/Cube/* "$props/"
+cp "$data/gltf/Cube/Cube.bin" "$scratch/hostile/outside.bin"
+variant() { sed "$2" "$props/Cube.gltf" >"$props/$1"; }
+mkfifo "$props/pipe.glb" "$props/pipe.bin"
+bad_because "$props/pipe.glb" "is a FIFO (named pipe), not a file"
+mkdir "$props/folder.glb" "$props/folder.bin"
+bad_because "$props/folder.glb" "is a folder, not a file"
+bad_because "$props/" "is a folder, not a file"
+ln -s "$data/gltf/box01.glb" "$props/link.glb"
+bad_because "$props/link.glb" "is a symbolic link (not followed)"
+variant fifo-buffer.gltf 's|"Cube.bin"|"pipe.bin"|'
+bad_because "$props/fifo-buffer.gltf" 'buffers[0].uri "pipe.bin": is a FIFO'
+variant folder-buffer.gltf 's|"Cube.bin"|"folder.bin"|'
+bad_because "$props/folder-buffer.gltf" 'buffers[0].uri "folder.bin": is a folder, not a file'
+variant parent-buffer.gltf 's|"Cube.bin"|"../outside.bin"|'
+bad_because "$props/parent-buffer.gltf" 'buffers[0].uri "../outside.bin": contains ".."'
+variant percent-buffer.gltf 's|"Cube.bin"|"%2e%2e/outside.bin"|'
+bad_because "$props/percent-buffer.gltf" 'buffers[0].uri "%2e%2e/outside.bin": contains ".."'
+variant absolute-image.gltf "s|\"Cube_BaseColor.png\"|\"$props/Cube_BaseColor.png\"|"
+bad_because "$props/absolute-image.gltf" 'images[0].uri'
+variant negative-stride.gltf '0,/"buffer" : 0,/s|"buffer" : 0,|"buffer" : 0, "byteStride" : -12,|'
+bad_because "$props/negative-stride.gltf" 'bufferViews[0].byteStride: -12 is outside 4..252'
+variant int-component.gltf '0,/"componentType" : 5126/s|"componentType" : 5126|"componentType" : 5124|'
+bad_because "$props/int-component.gltf" 'componentType: 5124 is not a glTF 2.0 component type'
+# The unedited copy still loads.
+good "$props/Cube.gltf" 'triangles 12, '
+
 "$bin" --check-asset >/dev/null 2>&1
 if [[ $? -ne 1 ]]; then
   echo "FAIL --check-asset without FILE is not refused"; failures=$((failures + 1))

@@ -7,6 +7,12 @@ add_test(NAME viewer.check_asset
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_check_asset.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})
 
+# The Khronos validator over every asset the loader accepts; skipped unless installed.
+add_test(NAME viewer.accepted_gltf_is_valid
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.accepted_gltf_is_valid PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 add_test(NAME viewer.help_and_headless_smoke
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})

@@ -44,15 +44,20 @@ std::string at(const char* array, size_t index) {
   return std::string(array) + "[" + std::to_string(index) + "]";
 }
 
-// tinygltf's messages may span several lines; an Error is one line.
+// tinygltf's messages may span several lines and echo the file's text (a whole data: URI
+// among it); an Error is one short line with no control characters.
 std::string one_line(std::string text) {
+  constexpr size_t kMaxChars = 300;
   while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
     text.pop_back();
   std::string out;
   for (char c : text) {
+    if (out.size() >= kMaxChars) return out + "...";
     if (c == '\n') {
       out += "; ";
-    } else if (c != '\r') {
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+      out += '?';
+    } else {
       out += c;
     }
   }
@@ -141,8 +146,21 @@ std::string not_a_file(mode_t mode) {
   return "is not a regular file";
 }
 
+// Text from the file, quoted for an error line: control characters (a newline, an ANSI
+// escape) and the quote itself are written as escapes, so the error stays one inert line.
 std::string in_quotes(const std::string& text) {
-  return "\"" + text + "\"";
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7F || c == '"' || c == '\\') {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02X", u);
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
 }
 
 std::string size_text(size_t bytes) {

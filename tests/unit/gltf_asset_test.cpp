@@ -617,6 +617,22 @@ TEST(GltfAssetHostile, UrisLeadingOutsideTheAssetFolderAreRefused) {
   EXPECT_NE(refusal(load_gltf_asset(asset)).find("\"..\""), std::string::npos);
 }
 
+TEST(GltfAssetHostile, UriTextIsEscapedInTheError) {
+  // A newline or an ANSI escape from the file must neither split the error line nor reach
+  // the terminal raw.
+  ScratchDir dir;
+  write_text(dir / "a.gltf", external_buffer_gltf("../a\nb\x1b[31m.bin").dump());
+  const std::string message = refusal(load_gltf_asset(dir / "a.gltf"));
+  EXPECT_NE(message.find("buffers[0].uri \"../a\\x0Ab\\x1B[31m.bin\": contains"), std::string::npos)
+      << message;
+  EXPECT_EQ(message.find_first_of("\n\x1b"), std::string::npos);
+  // tinygltf's own messages echo a data: URI whole; they are cut short.
+  json gltf = json::parse(transformed_triangle_gltf(""));
+  gltf["buffers"][0]["uri"] = "data:application/octet-stream;base64," + std::string(5000, '*');
+  const std::string cut = refusal(load_text(gltf.dump()));
+  EXPECT_LT(cut.size(), 400u) << cut;
+}
+
 TEST(GltfAssetHostile, SymbolicLinksAreNotFollowed) {
   ScratchDir dir;
   fs::create_directories(dir / "level" / "props");

@@ -11,6 +11,8 @@ find_package(TinyGLTF REQUIRED)
 # The tools' command lines (runtime/apps/common); header-only, and the option parsers are linked
 # into the unit tests, so the unit-test-only build needs it too.
 find_package(CLI11 2.1 REQUIRED CONFIG)
+# stb_image, the decoder tinygltf uses: the loader reads an image's header with it first.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 if(NOT TARN_UNIT_TESTS_ONLY)
   find_package(benchmark REQUIRED)

@@ -19,7 +19,25 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
-((${#missing[@]} == 0)) && exit 0
+# The Khronos glTF validator (npm package gltf-validator, the version tests/tools/gltf-validator
+# pins) into build-gltf-validator/, where the glTF test (tests/cli/gltf_validator.sh) looks.
+install_gltf_validator() {
+  local root dir
+  root=$(cd "$(dirname "$0")/.." && pwd)
+  dir=$root/build-gltf-validator
+  [[ -d $dir/node_modules/gltf-validator ]] && return 0
+  command -v npm >/dev/null || { echo "error: install-deps: npm is needed for the glTF validator" >&2; exit 1; }
+  echo "install-deps: installing the glTF validator (npm) into build-gltf-validator/"
+  mkdir -p "$dir"
+  cp "$root/tests/tools/gltf-validator/package.json" "$root/tests/tools/gltf-validator/package-lock.json" "$dir/"
+  (cd "$dir" && npm ci --silent --no-audit --no-fund >/dev/null) ||
+    { echo "error: install-deps: npm could not install gltf-validator into $dir" >&2; exit 1; }
+}
+
+if ((${#missing[@]} == 0)); then
+  install_gltf_validator
+  exit 0
+fi
 
 echo "install-deps: installing ${missing[*]}"
 sudo=()
@@ -30,4 +48,5 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update -qq
 "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+install_gltf_validator
 echo "install-deps: done"

@@ -12,7 +12,8 @@ void PropAssets::load_for(const Level& level, const std::filesystem::path& level
     std::error_code ec;
     // A missing file was reported by the level loader already.
     if (!std::filesystem::is_regular_file(path, ec)) continue;
-    auto asset = assets::load_gltf_asset(path);
+    // Nothing it reads may lie outside the level folder or be reached through a link.
+    auto asset = assets::load_gltf_asset(path, level_folder);
     if (!asset) {
       std::fprintf(stderr, "warning: %s; props[%zu] is left out\n", asset.error().message().c_str(),
                    i);

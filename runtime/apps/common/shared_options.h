@@ -8,13 +8,15 @@
 
 #include "common/command_line.h"
 #include "level/level.h"
+#include "level/level_schema.h"
 #include "reflect/reflection_scheduler.h"
 
 namespace tarn::apps {
 
 // Reflection captures per frame a command line may ask for (the level format's own limit of
 // schedule.captures_per_frame, docs/level-format.md).
-inline constexpr NumberRange kCapturesPerFrameRange{0.0, 64.0};
+inline constexpr NumberRange kCapturesPerFrameRange{double{schema::kMinCapturesPerFrame},
+                                                   double{schema::kMaxCapturesPerFrame}};
 
 // --policy P, --captures K, --budget-ms X, --no-interp: each overrides the level's schedule
 // setting of that name. The policy names come from kSchedulePolicies.

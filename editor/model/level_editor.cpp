@@ -16,7 +16,6 @@ namespace {
 enum CoalesceKind : int {
   kNoCoalescing = 0,
   kLevelEdit,
-  kSurfaceEdit,
   kFogEdit,
   kSimEdit,
   kReflectionEdit,
@@ -412,10 +411,6 @@ bool LevelEditor::set_surface_level(int id, double level_m, bool coalesce) {
   WaterSurface changed = *current;
   changed.level_m = level_m;
   return set_surface_kind(id, changed, coalesce, kLevelEdit);
-}
-
-bool LevelEditor::set_surface(int id, const WaterSurface& settings, bool coalesce) {
-  return set_surface_kind(id, settings, coalesce, kSurfaceEdit);
 }
 
 bool LevelEditor::set_fog(int id, const FogSettings& fog, bool coalesce) {

@@ -102,7 +102,6 @@ class LevelEditor {
   // `coalesce`: while a slider is being dragged, pass true on every change after the first:
   // consecutive coalescing edits of the same surface merge into one undo step (until another
   // kind of edit, an undo, or mark_saved() comes between).
-  bool set_surface(int id, const WaterSurface& settings, bool coalesce = false);
   bool set_fog(int id, const FogSettings& fog, bool coalesce = false);
   bool set_sim(int id, const SimSettings& sim, bool coalesce = false);
   bool set_reflection(int id, const ReflectionSettings& reflection, bool coalesce = false);

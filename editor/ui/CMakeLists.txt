@@ -24,23 +24,18 @@ target_compile_definitions(tarn_editor_ui_tests PRIVATE TARN_SOURCE_DIR="${PROJE
 include(GoogleTest)
 gtest_discover_tests(tarn_editor_ui_tests TEST_PREFIX "editor_ui." DISCOVERY_TIMEOUT 60)
 
-# The application. It needs the editor model (editor/model); until that library exists, only
-# the options above build.
-if(TARGET tarn_editor_model)
-  add_executable(tarn-editor
-    editor_app.cpp
-    editor_panels.cpp
-    editor_session.cpp
-    mask_overlay.cpp
-    tarn_editor_main.cpp
-    viewport_camera.cpp)
-  target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_shortcuts
-    tarn_editor_launcher tarn_editor_model tarn_render
-    tarn_reflect imgui_backends tarn_warnings)
-endif()
+# The application.
+add_executable(tarn-editor
+  editor_app.cpp
+  editor_panels.cpp
+  editor_session.cpp
+  mask_overlay.cpp
+  tarn_editor_main.cpp
+  viewport_camera.cpp)
+target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_shortcuts
+  tarn_editor_launcher tarn_editor_model tarn_render
+  tarn_reflect imgui_backends tarn_warnings)
 
-if(TARGET tarn-editor)
-  add_test(NAME editor.cli_interface
-    COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/editor_cli.sh $<TARGET_FILE_DIR:tarn-editor>
-            ${PROJECT_SOURCE_DIR})
-endif()
+add_test(NAME editor.cli_interface
+  COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/editor_cli.sh $<TARGET_FILE_DIR:tarn-editor>
+          ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 // tarn-bench <suite> [options]: the project's benchmarks, one suite per subcommand. Timings are
-// reported, never asserted (DESIGN.md, Testing).
+// reported (docs/benchmarks.md), never asserted by tests.
 
 #include <CLI/CLI.hpp>
 

@@ -1,4 +1,4 @@
-// tarn-editor's command line: the contract in DESIGN.md, and refusals that name the option.
+// tarn-editor's command line: the options the README documents, and refusals that name the option.
 
 #include <gtest/gtest.h>
 

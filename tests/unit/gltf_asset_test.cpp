@@ -31,7 +31,7 @@ using tarn::assets::load_gltf_asset_from_memory;
 
 namespace {
 
-// Copies of ../shared/testdata (see tests/data/README.md): CI clones the repository alone.
+// Real files nobody here wrote, kept in the repository (see tests/data/README.md).
 const fs::path kData = fs::path(TARN_SOURCE_DIR) / "tests" / "data";
 
 std::vector<uint8_t> read_bytes(const fs::path& path) {

@@ -98,8 +98,33 @@ FileTransaction::~FileTransaction() {
     fs::remove(s.temp, ignored);
 }
 
+namespace {
+
+// An output is a regular file or nothing yet: a device (/dev/null, /dev/full), a FIFO, a socket,
+// a folder or a symbolic link in its place is refused, never replaced by a rename (as root a
+// rename over /dev/null would replace the device node itself).
+Status check_replaceable(const fs::path& target) {
+  std::error_code ec;
+  const fs::file_status status = fs::symlink_status(target, ec);
+  if (ec || status.type() == fs::file_type::not_found || status.type() == fs::file_type::regular) {
+    return Ok{};
+  }
+  const char* what = status.type() == fs::file_type::directory   ? "a folder"
+                     : status.type() == fs::file_type::symlink   ? "a symbolic link"
+                     : status.type() == fs::file_type::fifo      ? "a FIFO"
+                     : status.type() == fs::file_type::socket    ? "a socket"
+                     : status.type() == fs::file_type::character ? "a character device"
+                     : status.type() == fs::file_type::block     ? "a block device"
+                                                                 : "not a regular file";
+  return Error{target.string(), "", std::string("is ") + what + ", not a file: it is not replaced"};
+}
+
+}  // namespace
+
 Status FileTransaction::stage(const std::string& name,
                               const std::function<Status(const fs::path& temp)>& write) {
+  // Before any temporary file is made beside it.
+  if (Status replaceable = check_replaceable(folder_ / name); !replaceable) return replaceable;
   const fs::path temp = temp_path_for(folder_, name);
   std::error_code ec;
   fs::create_directories(temp.parent_path(), ec);
@@ -125,6 +150,7 @@ Status FileTransaction::commit() {
     if (fs::is_directory(folder_ / s.name, ec)) {
       return Error{(folder_ / s.name).string(), "save", "a folder is in the way of the file"};
     }
+    if (Status replaceable = check_replaceable(folder_ / s.name); !replaceable) return replaceable;
   }
   for (const Staged& s : staged_) {
     const fs::path target = folder_ / s.name;

@@ -16,6 +16,9 @@ head -1 "$scratch/t.jsonl" | grep -Eq '^\{"frame":0,"t":0\.0,"captured":\[[0-9,]
 
 refused "unknown camera" ".*/level.json: --camera nowhere: no camera path of that name" "$src/levels/terraces" --camera nowhere --frames 3 --trace "$scratch/x.jsonl"
 refused "missing level" ".*/nope/level.json: file: not found" "$scratch/nope" --camera walk --frames 3 --trace "$scratch/x.jsonl"
+# An output that is a device is refused, never replaced (as root a rename would replace it).
+refused "a device as the trace" "/dev/null: is a character device, not a file: it is not replaced" "$src/levels/terraces" --camera walk --frames 3 --trace /dev/null
+[[ -c /dev/null ]] && ok "/dev/null is still a device" || bad "/dev/null was replaced"
 refused "bad policy" "--policy: must be" "$src/levels/terraces" --camera walk --frames 3 --policy best --trace "$scratch/x.jsonl"
 refused "trace folder missing" ".*/no/x.jsonl: --trace: the folder does not exist" "$src/levels/terraces" --camera walk --frames 3 --trace "$scratch/no/x.jsonl"
 refused "missing frames" "--frames: missing" "$src/levels/terraces" --camera walk --trace "$scratch/x.jsonl"

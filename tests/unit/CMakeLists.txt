@@ -1,4 +1,5 @@
 add_executable(tarn_unit_tests
+  atomic_file_test.cpp
   buoyancy_test.cpp
   camera_path_test.cpp
   document_recovery_test.cpp

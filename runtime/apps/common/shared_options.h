@@ -16,7 +16,7 @@ namespace tarn::apps {
 // Reflection captures per frame a command line may ask for (the level format's own limit of
 // schedule.captures_per_frame, docs/level-format.md).
 inline constexpr NumberRange kCapturesPerFrameRange{double{schema::kMinCapturesPerFrame},
-                                                   double{schema::kMaxCapturesPerFrame}};
+                                                    double{schema::kMaxCapturesPerFrame}};
 
 // --policy P, --captures K, --budget-ms X, --no-interp: each overrides the level's schedule
 // setting of that name. The policy names come from kSchedulePolicies.

@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "ui/editor_session.h"
-#include "ui/shortcuts.h"
+#include "ui/command_ui.h"
 
 namespace tarn::editor {
 
@@ -21,17 +21,10 @@ constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
 
-const char* tool_name(Tool tool) {
-  switch (tool) {
-    case Tool::kPaint:
-      return "Paint";
-    case Tool::kErase:
-      return "Erase";
-    case Tool::kFill:
-      return "Fill";
-    case Tool::kSelect:
-      return "Select";
-  }
+// "Paint": the label of the command that picks the tool.
+std::string_view tool_name(Tool tool) {
+  for (const auto& [id, each] : kToolCommands)
+    if (each == tool) return command(id).label;
   return "?";
 }
 
@@ -58,11 +51,8 @@ bool EditorSession::coalesce_with_previous_change() {
 void EditorSession::draw_menu_bar() {
   if (!ImGui::IsAnyItemActive()) edit_in_active_item_ = false;
   if (!ImGui::BeginMainMenuBar()) return;
-  const bool has_document = document_.has_value();
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("New from heightmap...", "Ctrl+N"))
-      modal_requests_.push_back("New level from heightmap");
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) modal_requests_.push_back("Open level");
+  auto open_recent_after_open = [this](CommandId id) {
+    if (id != CommandId::kOpenLevel) return;
     if (ImGui::BeginMenu("Open recent", !recent_.levels().empty())) {
       for (const std::filesystem::path& level : recent_.levels()) {
         if (ImGui::MenuItem(level.c_str())) {
@@ -72,59 +62,14 @@ void EditorSession::draw_menu_bar() {
       }
       ImGui::EndMenu();
     }
-    ImGui::Separator();
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, has_document)) save();
-    if (ImGui::MenuItem("Save as...", "Ctrl+Shift+S", false, has_document)) {
-      std::snprintf(path_input_, sizeof path_input_, "%s", document_->folder().c_str());
-      modal_requests_.push_back("Save level as");
-    }
-    ImGui::Separator();
-    if (ImGui::MenuItem("Play in tarn-viewer", "F5", false, has_document)) play();
-    ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request(Pending::kQuit);
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Edit")) {
-    const std::string undo_label = has_document && document_->editor().can_undo()
-                                       ? "Undo " + document_->editor().undo_label()
-                                       : std::string("Undo");
-    const std::string redo_label = has_document && document_->editor().can_redo()
-                                       ? "Redo " + document_->editor().redo_label()
-                                       : std::string("Redo");
-    if (ImGui::MenuItem(undo_label.c_str(), "Ctrl+Z", false,
-                        has_document && document_->editor().can_undo()))
-      undo();
-    if (ImGui::MenuItem(redo_label.c_str(), "Ctrl+Shift+Z", false,
-                        has_document && document_->editor().can_redo()))
-      redo();
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Tools")) {
-    const Tool tools[] = {Tool::kPaint, Tool::kErase, Tool::kFill, Tool::kSelect};
-    const char* keys[] = {"P", "E", "F", "S"};
-    for (size_t k = 0; k < 4; ++k) {
-      if (ImGui::MenuItem(tool_name(tools[k]), keys[k], tool_ == tools[k])) tool_ = tools[k];
-    }
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Top-down", "T", camera_.top_down()))
-      camera_.set_top_down(!camera_.top_down());
-    if (ImGui::MenuItem("Reset view", "R", false, has_document))
-      camera_.frame(document_->level().terrain, viewport_.width / viewport_.height);
-    ImGui::MenuItem("Mask tint", "M", &show_mask_);
-    if (ImGui::MenuItem("Heights view", "H", &show_heights_)) scene_needs_render_ = true;
-    ImGui::Separator();
-    ImGui::MenuItem("Help", "F1", &help_open_);
-    ImGui::EndMenu();
-  }
-  if (ImGui::BeginMenu("Simulation")) {
-    if (ImGui::MenuItem(sim_playing_ ? "Pause" : "Play", "Space")) sim_playing_ = !sim_playing_;
-    if (ImGui::MenuItem("Reset water", nullptr, false, has_document)) reset_water();
-    ImGui::EndMenu();
-  }
-  if (ImGui::SmallButton(sim_playing_ ? "Pause" : "Play water")) sim_playing_ = !sim_playing_;
-  if (ImGui::SmallButton("Play in viewer (F5)")) play();
+  };
+  for (Menu menu : kMenus)
+    draw_command_menu(menu, commands_, open_recent_after_open);
+  if (ImGui::SmallButton(sim_playing_ ? "Pause" : "Play water"))
+    commands_.run(CommandId::kPlayWater);
+  if (ImGui::SmallButton(
+          command_button_label(commands_, CommandId::kPlay, "Play in viewer").c_str()))
+    commands_.run(CommandId::kPlay);
   ImGui::EndMainMenuBar();
 }
 
@@ -133,14 +78,12 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
   ImGui::Begin("Tools and surfaces", nullptr, kPanelFlags);
 
-  const Tool tools[] = {Tool::kPaint, Tool::kErase, Tool::kFill, Tool::kSelect};
-  const char* labels[] = {"Paint (P)", "Erase (E)", "Fill (F)", "Select (S)"};
-  for (size_t k = 0; k < 4; ++k) {
-    if (k > 0) ImGui::SameLine();
-    const bool active = tool_ == tools[k];
+  for (const auto& [tool, unused] : kToolCommands) {
+    if (tool != kToolCommands[0].first) ImGui::SameLine();
+    const bool active = commands_.checked(tool).value_or(false);
     if (active)
       ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-    if (ImGui::Button(labels[k])) tool_ = tools[k];
+    if (ImGui::Button(command_button_label(commands_, tool).c_str())) commands_.run(tool);
     if (active) ImGui::PopStyleColor();
   }
   {
@@ -152,7 +95,7 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
       brush_radius_m_ = radius;
     }
   }
-  ImGui::Checkbox("Mask tint (M)", &show_mask_);
+  ImGui::Checkbox(command_button_label(commands_, CommandId::kMaskTint).c_str(), &show_mask_);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::SliderFloat("##opacity", &mask_opacity_, 0.1f, 0.9f, "opacity %.2f");
@@ -295,9 +238,10 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
   ImGui::Begin("Simulation and schedule", nullptr, kPanelFlags);
-  if (ImGui::Button(sim_playing_ ? "Pause (Space)" : "Play (Space)")) sim_playing_ = !sim_playing_;
+  if (ImGui::Button(command_button_label(commands_, CommandId::kPlayWater).c_str()))
+    commands_.run(CommandId::kPlayWater);
   ImGui::SameLine();
-  if (ImGui::Button("Reset water")) reset_water();
+  if (ImGui::Button("Reset water")) commands_.run(CommandId::kResetWater);
   ImGui::SameLine();
   ImGui::Text("t = %.1f s", sim_time_s_);
   ImGui::TextDisabled("last edit taken by the world in %.0f ms", scene_build_ms_);
@@ -556,7 +500,8 @@ void EditorSession::draw_status_bar(const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
   ImGui::Begin("##status", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
-  ImGui::Text("%s", tool_name(tool_));
+  const std::string_view tool = tool_name(tool_);
+  ImGui::TextUnformatted(tool.data(), tool.data() + tool.size());
   ImGui::SameLine(0.0f, 16.0f);
   ImGui::Text("brush %.1f m", brush_radius_m_);
   ImGui::SameLine(0.0f, 16.0f);
@@ -581,27 +526,6 @@ void EditorSession::draw_status_bar(const PixelRect& rect) {
       ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", status_message_.c_str());
     } else {
       ImGui::TextUnformatted(status_message_.c_str());
-    }
-  }
-  ImGui::End();
-}
-
-void EditorSession::draw_help_window() {
-  if (!help_open_) return;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing,
-                          ImVec2(0.5f, 0.5f));
-  if (ImGui::Begin("Help (F1)", &help_open_,
-                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-      for (const Shortcut& shortcut : editor_shortcuts()) {
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(shortcut.keys);
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(shortcut.action);
-      }
-      ImGui::EndTable();
     }
   }
   ImGui::End();

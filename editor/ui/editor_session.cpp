@@ -16,6 +16,7 @@
 #include <numeric>
 
 #include "level/level_io.h"
+#include "ui/command_ui.h"
 #include "world/picking.h"
 
 namespace tarn::editor {
@@ -95,6 +96,7 @@ EditorSession::EditorSession(const EditorOptions& options, std::unique_ptr<gl::W
   session_config_.autosave_interval_s = options_.autosave_interval_s;
   // Two editors at once must not share the recovery of their untitled levels.
   session_config_.untitled_recovery_name = "untitled-" + std::to_string(::getpid());
+  bind_commands();
 }
 
 EditorSession::~EditorSession() = default;
@@ -188,7 +190,7 @@ int EditorSession::run() {
     draw_simulation_and_schedule_panel({viewport_.x + viewport_.width, top,
                                         display.x - viewport_.x - viewport_.width, bottom - top});
     draw_status_bar({0.0f, bottom, display.x, display.y - bottom});
-    draw_help_window();
+    draw_help_window(help_open_);
     if (!document_) draw_no_level_hint();
     draw_modals();
 
@@ -303,95 +305,88 @@ void EditorSession::handle_events(const std::vector<InputEvent>& events) {
 
 void EditorSession::handle_key(const InputEvent& event) {
   if (any_popup_open()) return;  // modals take their keys through ImGui
-  const ImGuiIO& io = ImGui::GetIO();
-  const bool ctrl = (event.mods & GLFW_MOD_CONTROL) != 0;
-  const bool shift = (event.mods & GLFW_MOD_SHIFT) != 0;
-  const bool repeat = event.action == GLFW_REPEAT;
-  const int key = event.code;
-  if (ctrl) {
-    if (repeat && key != GLFW_KEY_Z && key != GLFW_KEY_Y) return;
-    switch (key) {
-      case GLFW_KEY_Q:
-        request(Pending::kQuit);
-        break;
-      case GLFW_KEY_S:
-        if (shift) {
-          if (document_) {
-            std::snprintf(path_input_, sizeof path_input_, "%s", document_->folder().c_str());
-            modal_requests_.push_back("Save level as");
-          }
-        } else {
-          save();
-        }
-        break;
-      case GLFW_KEY_O:
-        modal_requests_.push_back("Open level");
-        break;
-      case GLFW_KEY_N:
-        modal_requests_.push_back("New level from heightmap");
-        break;
-      case GLFW_KEY_Z:
-        if (!io.WantTextInput) shift ? redo() : undo();
-        break;
-      case GLFW_KEY_Y:
-        if (!io.WantTextInput) redo();
-        break;
-      default:
-        break;
-    }
-    return;
+  // Keys typed into a text field are the field's, except the commands that say otherwise.
+  commands_.press(chord_from_glfw(event.code, event.mods), event.action == GLFW_REPEAT,
+                  ImGui::GetIO().WantTextInput);
+}
+
+void EditorSession::bind_commands() {
+  auto has_document = [this] { return document_.has_value(); };
+  for (const auto& [id, tool] : kToolCommands) {
+    commands_.bind(id, {.run = [this, tool] { tool_ = tool; },
+                        .checked = [this, tool] { return tool_ == tool; }});
   }
-  if (key == GLFW_KEY_F1 && !repeat) help_open_ = !help_open_;
-  if (key == GLFW_KEY_F5 && !repeat) play();
-  if (io.WantTextInput) return;  // plain keys belong to the text field being edited
-  if (key == GLFW_KEY_LEFT_BRACKET || key == GLFW_KEY_RIGHT_BRACKET) {
-    const double factor = key == GLFW_KEY_RIGHT_BRACKET ? kBrushStep : 1.0 / kBrushStep;
+  auto scale_brush = [this](double factor) {
     brush_radius_m_ = std::clamp(brush_radius_m_ * factor, kMinBrushRadiusM, kMaxBrushRadiusM);
-    return;
-  }
-  if (repeat) return;
-  switch (key) {
-    case GLFW_KEY_P:
-      tool_ = Tool::kPaint;
-      break;
-    case GLFW_KEY_E:
-      tool_ = Tool::kErase;
-      break;
-    case GLFW_KEY_F:
-      tool_ = Tool::kFill;
-      break;
-    case GLFW_KEY_S:
-      tool_ = Tool::kSelect;
-      break;
-    case GLFW_KEY_T:
-      camera_.set_top_down(!camera_.top_down());
-      break;
-    case GLFW_KEY_R:
-      if (document_) camera_.frame(document_->level().terrain, viewport_.width / viewport_.height);
-      break;
-    case GLFW_KEY_M:
-      show_mask_ = !show_mask_;
-      break;
-    case GLFW_KEY_H:
-      show_heights_ = !show_heights_;
-      scene_needs_render_ = true;
-      break;
-    case GLFW_KEY_SPACE:
-      sim_playing_ = !sim_playing_;
-      break;
-    case GLFW_KEY_ESCAPE:
-      place_surface_armed_ = false;
-      place_prop_armed_ = false;
-      move_prop_armed_ = false;
-      if (document_ && document_->editor().stroke_active()) {
-        document_->editor().cancel_stroke();
-        drag_ = Drag::kNone;
-        set_status("stroke cancelled");
-      }
-      break;
-    default:
-      break;
-  }
+  };
+  commands_.bind(CommandId::kBrushSmaller,
+                 {.run = [scale_brush] { scale_brush(1.0 / kBrushStep); }});
+  commands_.bind(CommandId::kBrushLarger, {.run = [scale_brush] { scale_brush(kBrushStep); }});
+  commands_.bind(CommandId::kTopDown, {.run = [this] { camera_.set_top_down(!camera_.top_down()); },
+                                       .checked = [this] { return camera_.top_down(); }});
+  commands_.bind(CommandId::kResetView, {.run =
+                                             [this] {
+                                               camera_.frame(document_->level().terrain,
+                                                             viewport_.width / viewport_.height);
+                                             },
+                                         .enabled = has_document});
+  commands_.bind(CommandId::kMaskTint, {.run = [this] { show_mask_ = !show_mask_; },
+                                        .checked = [this] { return show_mask_; }});
+  commands_.bind(CommandId::kHeightsView, {.run =
+                                               [this] {
+                                                 show_heights_ = !show_heights_;
+                                                 scene_needs_render_ = true;
+                                               },
+                                           .checked = [this] { return show_heights_; }});
+  commands_.bind(CommandId::kPlayWater,
+                 {.run = [this] { sim_playing_ = !sim_playing_; },
+                  .live_label = [this] { return std::string(sim_playing_ ? "Pause" : "Play"); }});
+  commands_.bind(CommandId::kCancel, {.run = [this] {
+                   place_surface_armed_ = false;
+                   place_prop_armed_ = false;
+                   move_prop_armed_ = false;
+                   if (document_ && document_->editor().stroke_active()) {
+                     document_->editor().cancel_stroke();
+                     drag_ = Drag::kNone;
+                     set_status("stroke cancelled");
+                   }
+                 }});
+  // Undo and redo: enabled while there is a step to take, labelled with what it is.
+  auto history_step = [this](bool is_undo) -> CommandBinding {
+    auto can_step = [this, is_undo] {
+      return document_ &&
+             (is_undo ? document_->editor().can_undo() : document_->editor().can_redo());
+    };
+    return {.run = [this, is_undo] { is_undo ? undo() : redo(); },
+            .enabled = can_step,
+            .live_label =
+                [this, is_undo, can_step] {
+                  const std::string verb = is_undo ? "Undo" : "Redo";
+                  if (!can_step()) return verb;
+                  const LevelEditor& editor = document_->editor();
+                  return verb + " " + (is_undo ? editor.undo_label() : editor.redo_label());
+                }};
+  };
+  commands_.bind(CommandId::kUndo, history_step(true));
+  commands_.bind(CommandId::kRedo, history_step(false));
+  commands_.bind(CommandId::kNewLevel,
+                 {.run = [this] { modal_requests_.push_back("New level from heightmap"); }});
+  commands_.bind(CommandId::kOpenLevel,
+                 {.run = [this] { modal_requests_.push_back("Open level"); }});
+  commands_.bind(CommandId::kSave, {.run = [this] { save(); }, .enabled = has_document});
+  commands_.bind(CommandId::kSaveAs, {.run =
+                                          [this] {
+                                            std::snprintf(path_input_, sizeof path_input_, "%s",
+                                                          document_->folder().c_str());
+                                            modal_requests_.push_back("Save level as");
+                                          },
+                                      .enabled = has_document});
+  commands_.bind(CommandId::kPlay, {.run = [this] { play(); }, .enabled = has_document});
+  commands_.bind(CommandId::kHelp, {.run = [this] { help_open_ = !help_open_; },
+                                    .checked = [this] { return help_open_; }});
+  commands_.bind(CommandId::kQuit, {.run = [this] { request(Pending::kQuit); }});
+  commands_.bind(CommandId::kResetWater,
+                 {.run = [this] { reset_water(); }, .enabled = has_document});
 }
 
 void EditorSession::handle_viewport_button(const InputEvent& event) {

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -28,6 +29,7 @@
 #include "render/scene_renderer.h"
 #include "world/fixed_step.h"
 #include "world/world.h"
+#include "ui/commands.h"
 #include "ui/editor_options.h"
 #include "ui/mask_overlay.h"
 #include "ui/viewer_launcher.h"
@@ -38,6 +40,12 @@ struct GLFWwindow;
 namespace tarn::editor {
 
 enum class Tool { kPaint, kErase, kFill, kSelect };
+// The command that picks each tool (its label names the tool), in the toolbar's order.
+inline constexpr std::pair<CommandId, Tool> kToolCommands[] = {
+    {CommandId::kPaintTool, Tool::kPaint},
+    {CommandId::kEraseTool, Tool::kErase},
+    {CommandId::kFillTool, Tool::kFill},
+    {CommandId::kSelectTool, Tool::kSelect}};
 
 // One GLFW input event, in the order it arrived. Positions are window pixels, y down.
 struct InputEvent {
@@ -88,7 +96,9 @@ class EditorSession {
   void install_callbacks();
   void hold_short_key_taps();
   void handle_events(const std::vector<InputEvent>& events);
-  void handle_key(const InputEvent& event);
+  void handle_key(const InputEvent& event);  // the pressed chord's command, if it takes it
+  // What each command of the table does and when it is enabled (commands.h).
+  void bind_commands();
   void handle_viewport_button(const InputEvent& event);
   void handle_viewport_move(glm::dvec2 cursor_px);
   void handle_scroll(const InputEvent& event);
@@ -131,7 +141,6 @@ class EditorSession {
   void draw_props_panel();
   void scan_assets();
   void draw_status_bar(const PixelRect& rect);
-  void draw_help_window();
   void draw_modals();
   // After the viewport's scene was drawn: its plan into the priority plot's history.
   void record_drawn_plan();
@@ -145,6 +154,7 @@ class EditorSession {
 
   // --- State ---
   const EditorOptions& options_;
+  CommandBindings commands_;  // bound once, by bind_commands
   std::unique_ptr<gl::Window> window_;
   GLFWwindow* handle_ = nullptr;
   SessionConfig session_config_;

@@ -1,20 +1,25 @@
-// The README's table of editor shortcuts is a copy of the Help window's (editor_shortcuts()):
-// the same keys, in the same order, so neither can gain or lose a shortcut alone.
+// The README's table of editor shortcuts is the command table (kEditorCommands): every command
+// with keys or a mouse gesture, in the table's order, with the same input and the same words,
+// so neither can gain, lose or reword a shortcut alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "ui/shortcuts.h"
+#include "ui/commands.h"
 
 namespace tarn::editor {
 namespace {
 
-std::string normalised(std::string text) {
+using Row = std::pair<std::string, std::string>;  // input, action
+
+// Case and backticks are the README's markup, not its content.
+std::string normalised(std::string_view cell) {
+  std::string text(cell);
   text.erase(std::remove(text.begin(), text.end(), '`'), text.end());
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -22,11 +27,11 @@ std::string normalised(std::string text) {
   return first == std::string::npos ? "" : text.substr(first, last - first + 1);
 }
 
-// The first cells of the table under "| input | action |" in the README's editor section.
-std::vector<std::string> readme_shortcut_keys() {
+// The rows of the table under "| input | action |" in the README's editor section.
+std::vector<Row> readme_shortcut_rows() {
   std::ifstream readme(std::string(TARN_SOURCE_DIR) + "/README.md");
   std::string line;
-  std::vector<std::string> keys;
+  std::vector<Row> rows;
   bool in_table = false;
   while (std::getline(readme, line)) {
     if (line == "| input | action |") {
@@ -36,19 +41,23 @@ std::vector<std::string> readme_shortcut_keys() {
     if (!in_table) continue;
     if (line.rfind("| ---", 0) == 0) continue;
     if (line.empty() || line[0] != '|') break;
-    const size_t end = line.find('|', 1);
-    keys.push_back(normalised(line.substr(1, end - 1)));
+    const size_t middle = line.find('|', 1);
+    const size_t end = line.find('|', middle + 1);
+    rows.emplace_back(normalised(line.substr(1, middle - 1)),
+                      normalised(line.substr(middle + 1, end - middle - 1)));
   }
-  return keys;
+  return rows;
 }
 
-TEST(EditorShortcuts, TheReadmeListsTheHelpWindowsShortcutsInOrder) {
-  const std::vector<std::string> readme = readme_shortcut_keys();
-  std::vector<std::string> help;
-  for (const Shortcut& shortcut : editor_shortcuts())
-    help.push_back(normalised(shortcut.keys));
+TEST(EditorShortcuts, TheReadmeListsExactlyTheCommandTablesInputsInOrder) {
+  const std::vector<Row> readme = readme_shortcut_rows();
+  std::vector<Row> table;
+  for (const Command& command : editor_commands()) {
+    if (input_text(command).empty()) continue;  // menu only: not a shortcut
+    table.emplace_back(normalised(input_text(command)), normalised(command.help));
+  }
   ASSERT_FALSE(readme.empty()) << "no '| input | action |' table in README.md";
-  EXPECT_EQ(readme, help);
+  EXPECT_EQ(readme, table);
 }
 
 }  // namespace

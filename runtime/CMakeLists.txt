@@ -95,5 +95,6 @@ if(TARN_UNIT_TESTS_ONLY)
 endif()
 
 add_subdirectory(gl)
+add_subdirectory(imgui_layer)
 add_subdirectory(render)
 add_subdirectory(apps)

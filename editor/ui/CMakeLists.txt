@@ -33,7 +33,7 @@ add_executable(tarn-editor
   viewport_camera.cpp)
 target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_commands
   tarn_editor_launcher tarn_editor_model tarn_render
-  tarn_reflect imgui_backends tarn_warnings)
+  tarn_reflect tarn_imgui_layer tarn_warnings)
 
 add_test(NAME editor.cli_interface
   COMMAND bash ${PROJECT_SOURCE_DIR}/tests/cli/editor_cli.sh $<TARGET_FILE_DIR:tarn-editor>

@@ -3,8 +3,6 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +13,7 @@
 #include <ctime>
 #include <numeric>
 
+#include "imgui_layer/imgui_layer.h"
 #include "level/level_io.h"
 #include "ui/command_ui.h"
 #include "world/picking.h"
@@ -123,14 +122,10 @@ void EditorSession::install_callbacks() {
 }
 
 int EditorSession::run() {
-  install_callbacks();
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::StyleColorsDark();
-  ImGui::GetStyle().WindowRounding = 0.0f;
-  ImGui_ImplGlfw_InitForOpenGL(handle_, true);
-  ImGui_ImplOpenGL3_Init("#version 450 core");
+  install_callbacks();  // before ImGui's backend, which chains to them
+  std::optional<imgui_layer::ImGuiLayer> imgui;
+  imgui.emplace(handle_);
+  ImGui::GetStyle().WindowRounding = 0.0f;  // the panels tile the window edge to edge
 
   if (Status loaded = recent_.load(); !loaded)
     set_status("recent files: " + loaded.error().message());
@@ -172,9 +167,7 @@ int EditorSession::run() {
 
     int fb_width = 0, fb_height = 0;
     window_->framebuffer_size(fb_width, fb_height);
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
+    imgui->begin_frame();
     viewport_ = layout_viewport();
 
     std::vector<InputEvent> events;
@@ -205,16 +198,13 @@ int EditorSession::run() {
     glClearColor(0.08f, 0.09f, 0.10f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     render_viewport(fb_width, fb_height);
-    ImGui::Render();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_width, fb_height);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    imgui->end_frame();
     window_->swap_buffers();
   }
 
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
+  imgui.reset();
   // A normal exit leaves no recovery copy of a clean document (a dirty one only reaches here
   // through the unsaved-changes question, whose every answer deals with its copy).
   if (document_) {

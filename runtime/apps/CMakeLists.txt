@@ -10,7 +10,7 @@ target_link_libraries(tarn-levelgen PRIVATE tarn_level tarn_warnings TinyGLTF::T
 add_executable(tarn-viewer
   viewer/tarn_viewer_main.cpp
   viewer/viewer_app.cpp)
-target_link_libraries(tarn-viewer PRIVATE tarn_assets tarn_viewer_options tarn_render imgui_backends tarn_warnings)
+target_link_libraries(tarn-viewer PRIVATE tarn_assets tarn_viewer_options tarn_render tarn_imgui_layer tarn_warnings)
 
 add_executable(tarn-sim
   simtool/sim_runs.cpp

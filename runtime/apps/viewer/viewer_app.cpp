@@ -3,8 +3,6 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
 
 #include <algorithm>
 #include <array>
@@ -21,6 +19,7 @@
 #include "common/shared_options.h"
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
+#include "imgui_layer/imgui_layer.h"
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "reflect/trace.h"
@@ -371,12 +370,8 @@ int Viewer::run_window() {
       state.press_px.reset();
     }
   });
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(handle, true);
-  ImGui_ImplOpenGL3_Init("#version 450 core");
+  std::optional<imgui_layer::ImGuiLayer> imgui;
+  imgui.emplace(handle);
 
   std::vector<std::string> path_names;
   for (const auto& [name, path] : level().cameras)
@@ -515,13 +510,10 @@ int Viewer::run_window() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_width, fb_height);
     target->blit_to(0, fb_width, fb_height);
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
+    imgui->begin_frame();
     draw_hud(view, frame_ms, fps, world->render_settings());
     if (view.overlay) draw_overlay(*world, *scene, history, sim_time_s);
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    imgui->end_frame();
     // A minimised window can have no pixels: that frame of the sequence is left out.
     if (const auto path = sequence_path(frame); path && fb_width > 0 && fb_height > 0) {
       // What the window shows, HUD and overlay included, read before the swap.
@@ -535,9 +527,7 @@ int Viewer::run_window() {
     (*window)->swap_buffers();
   }
 
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
+  imgui.reset();
   if (options_.trace_jsonl) {
     if (Status written = reflect::write_trace_file(*options_.trace_jsonl, trace.str()); !written) {
       return report(written.error());

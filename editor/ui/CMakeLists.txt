@@ -25,10 +25,15 @@ endif()
 # The application.
 add_executable(tarn-editor
   command_ui.cpp
+  edit_widgets.cpp
   editor_app.cpp
   editor_panels.cpp
   editor_session.cpp
+  editor_state.cpp
   mask_overlay.cpp
+  props_panel.cpp
+  schedule_panel.cpp
+  surface_panel.cpp
   tarn_editor_main.cpp
   viewport_camera.cpp)
 target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_commands

@@ -7,7 +7,7 @@
 //
 // This part is data and lookup only: no GL, no GLFW, no ImGui, unit-tested headless. What a
 // command does and when it is enabled are bound by the UI (CommandBindings, filled in
-// editor_session.cpp; the menus and the Help window are drawn by command_menus.cpp).
+// editor_session.cpp; the menus and the Help window are drawn by command_ui.cpp).
 
 #include <array>
 #include <cstddef>
@@ -21,7 +21,7 @@
 namespace tarn::editor {
 
 // Key codes use GLFW's numbering, so the UI passes GLFW's key through unchanged (a printable
-// key is its upper-case ASCII code; command_menus.cpp checks the named ones against GLFW's).
+// key is its upper-case ASCII code; command_ui.cpp checks the named ones against GLFW's).
 namespace key {
 inline constexpr int kSpace = 32;
 inline constexpr int kEscape = 256;

@@ -11,12 +11,15 @@
 
 #include "ui/editor_session.h"
 #include "ui/command_ui.h"
+#include "ui/edit_widgets.h"
+#include "ui/props_panel.h"
+#include "ui/schedule_panel.h"
+#include "ui/surface_panel.h"
 
 namespace tarn::editor {
 
 namespace {
 
-constexpr size_t kPriorityHistoryFrames = 300;
 constexpr ImGuiWindowFlags kPanelFlags =
     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
@@ -28,28 +31,10 @@ std::string_view tool_name(Tool tool) {
   return "?";
 }
 
-ImVec4 to_imvec(glm::vec3 rgb) {
-  return ImVec4(rgb.r, rgb.g, rgb.b, 1.0f);
-}
-
-bool drag_double(const char* label, double& value, float speed, double min, double max,
-                 const char* format) {
-  return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, &min, &max, format,
-                           ImGuiSliderFlags_AlwaysClamp);
-}
-
 }  // namespace
 
-bool EditorSession::coalesce_with_previous_change() {
-  // Called right after a widget reported a change: it continues the previous change when both
-  // happened during one activation of the same widget (one slider drag is one undo step).
-  const bool continues = edit_in_active_item_ && !ImGui::IsItemActivated();
-  edit_in_active_item_ = ImGui::IsItemActive();
-  return continues;
-}
-
 void EditorSession::draw_menu_bar() {
-  if (!ImGui::IsAnyItemActive()) edit_in_active_item_ = false;
+  slider_edits_.end_when_idle();
   if (!ImGui::BeginMainMenuBar()) return;
   auto open_recent_after_open = [this](CommandId id) {
     if (id != CommandId::kOpenLevel) return;
@@ -65,7 +50,7 @@ void EditorSession::draw_menu_bar() {
   };
   for (Menu menu : kMenus)
     draw_command_menu(menu, commands_, open_recent_after_open);
-  if (ImGui::SmallButton(sim_playing_ ? "Pause" : "Play water"))
+  if (ImGui::SmallButton(sim_.playing ? "Pause" : "Play water"))
     commands_.run(CommandId::kPlayWater);
   if (ImGui::SmallButton(
           command_button_label(commands_, CommandId::kPlay, "Play in viewer").c_str()))
@@ -88,17 +73,17 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
   }
   {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-    double radius = brush_radius_m_;
-    const double min = 0.5, max = 200.0;
+    double radius = tools_.brush_radius_m;
+    const double min = ToolState::kMinBrushRadiusM, max = ToolState::kMaxBrushRadiusM;
     if (ImGui::SliderScalar("Brush radius (m)", ImGuiDataType_Double, &radius, &min, &max, "%.1f",
                             ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
-      brush_radius_m_ = radius;
+      tools_.brush_radius_m = radius;
     }
   }
-  ImGui::Checkbox(command_button_label(commands_, CommandId::kMaskTint).c_str(), &show_mask_);
+  ImGui::Checkbox(command_button_label(commands_, CommandId::kMaskTint).c_str(), &view_.show_mask);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::SliderFloat("##opacity", &mask_opacity_, 0.1f, 0.9f, "opacity %.2f");
+  ImGui::SliderFloat("##opacity", &view_.mask_opacity, 0.1f, 0.9f, "opacity %.2f");
 
   ImGui::Separator();
   ImGui::TextUnformatted("Surfaces");
@@ -113,7 +98,7 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
                     true);
   for (const WaterSurface& surface : level.water.surfaces) {
     ImGui::PushID(surface.id);
-    ImGui::ColorButton("##tint", to_imvec(surface_tint(surface.id)),
+    ImGui::ColorButton("##tint", imgui_colour(surface_tint(surface.id)),
                        ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
                        ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
     ImGui::SameLine();
@@ -125,15 +110,15 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
     ImGui::PopID();
   }
   ImGui::EndChild();
-  if (ImGui::Button(place_surface_armed_ ? "Click the terrain..." : "New surface")) {
-    place_surface_armed_ = !place_surface_armed_;
-    if (place_surface_armed_) set_status("click the terrain where the new surface goes");
+  if (ImGui::Button(tools_.place_surface_armed ? "Click the terrain..." : "New surface")) {
+    tools_.place_surface_armed = !tools_.place_surface_armed;
+    if (tools_.place_surface_armed) set_status("click the terrain where the new surface goes");
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Adds a surface at the clicked ground height plus the offset");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(60.0f);
-  drag_double("offset (m)", new_surface_offset_m_, 0.05f, -20.0, 50.0, "%.2f");
+  drag_double("offset (m)", tools_.new_surface_offset_m, 0.05f, -20.0, 50.0, "%.2f");
   if (const WaterSurface* selected = editor.selected_surface()) {
     ImGui::SameLine();
     if (ImGui::Button("Delete")) {
@@ -145,93 +130,11 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
 
   ImGui::Separator();
   if (const WaterSurface* selected = editor.selected_surface()) {
-    draw_surface_properties(*selected);
+    draw_surface_properties(*selected, editor, surface_name_, slider_edits_);
   } else {
     ImGui::TextDisabled("No surface selected: add one to paint water.");
   }
   ImGui::End();
-}
-
-void EditorSession::draw_surface_properties(const WaterSurface& selected) {
-  LevelEditor& editor = document_->editor();
-  // A copy: an edit replaces the level's surface list, which `selected` points into.
-  WaterSurface surface = selected;
-  const int id = surface.id;
-  ImGui::PushID(id);
-  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-
-  if (rename_surface_id_ != id || !ImGui::IsAnyItemActive()) {
-    std::snprintf(rename_input_, sizeof rename_input_, "%s", surface.name.c_str());
-    rename_surface_id_ = id;
-  }
-  ImGui::InputText("Name", rename_input_, sizeof rename_input_);
-  if (ImGui::IsItemDeactivatedAfterEdit() && rename_input_[0] != '\0')
-    editor.rename_surface(id, rename_input_);
-
-  if (drag_double("Level (m)", surface.level_m, 0.05f, schema::kHeightRangeM.min,
-                  schema::kHeightRangeM.max, "%.2f"))
-    editor.set_surface_level(id, surface.level_m, coalesce_with_previous_change());
-
-  if (ImGui::CollapsingHeader("Fog", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float color[3] = {static_cast<float>(surface.fog.color.r),
-                      static_cast<float>(surface.fog.color.g),
-                      static_cast<float>(surface.fog.color.b)};
-    bool changed = false;
-    if (ImGui::ColorEdit3("Colour", color, ImGuiColorEditFlags_Float)) {
-      surface.fog.color = glm::dvec3(color[0], color[1], color[2]);
-      changed = true;
-    }
-    bool coalesce = changed && coalesce_with_previous_change();
-    if (drag_double("Density (/m)", surface.fog.density, 0.002f, schema::kFogDensityRangePerM.min,
-                    schema::kFogDensityRangePerM.max, "%.3f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (changed) editor.set_fog(id, surface.fog, coalesce);
-  }
-
-  if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
-    bool changed = false, coalesce = false;
-    int model = surface.sim.model == SimModel::kWave ? 0 : 1;
-    if (ImGui::Combo("Model", &model, "wave\0columns\0")) {
-      surface.sim.model = model == 0 ? SimModel::kWave : SimModel::kColumns;
-      changed = true;
-    }
-    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, schema::kCellSizeRangeM.min,
-                    schema::kCellSizeRangeM.max, "%.2f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f,
-                    schema::kWaveSpeedRangeMPerS.min, schema::kWaveSpeedRangeMPerS.max, "%.2f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (drag_double("Damping", surface.sim.damping, 0.0005f, schema::kDampingRange.min,
-                    schema::kDampingRange.max, "%.4f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (changed) editor.set_sim(id, surface.sim, coalesce);
-    ImGui::TextDisabled("stable while dt < cell / speed");
-  }
-
-  if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
-    bool changed = false, coalesce = false;
-    if (drag_double("Importance", surface.reflection.importance, 0.01f,
-                    schema::kImportanceRange.min, schema::kImportanceRange.max, "%.2f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (drag_double("Scale", surface.reflection.scale, 0.005f, schema::kReflectionScaleRange.min,
-                    schema::kReflectionScaleRange.max, "%.2f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (changed) editor.set_reflection(id, surface.reflection, coalesce);
-  }
-  ImGui::PopItemWidth();
-  ImGui::PopID();
 }
 
 void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
@@ -243,59 +146,23 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
   ImGui::SameLine();
   if (ImGui::Button("Reset water")) commands_.run(CommandId::kResetWater);
   ImGui::SameLine();
-  ImGui::Text("t = %.1f s", sim_time_s_);
+  ImGui::Text("t = %.1f s", sim_.time_s);
   ImGui::TextDisabled("last edit taken by the world in %.0f ms", scene_build_ms_);
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("after each stroke or edit; the tint shows strokes at once meanwhile");
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SliderFloat("Ripple radius (m)", &ripple_radius_m_, 0.5f, 20.0f, "%.1f");
-  ImGui::SliderFloat("Ripple height (m)", &ripple_amplitude_m_, 0.05f, 3.0f, "%.2f");
-  ImGui::TextWrapped("Select tool (S): click water to drop a ripple.");
+  ImGui::SliderFloat("Ripple radius (m)", &sim_.ripple_radius_m, 0.5f, 20.0f, "%.1f");
+  ImGui::SliderFloat("Ripple height (m)", &sim_.ripple_amplitude_m, 0.05f, 3.0f, "%.2f");
+  const std::string select_hint =
+      command_button_label(commands_, CommandId::kSelectTool, "Select tool") +
+      ": click water to drop a ripple.";
+  ImGui::TextWrapped("%s", select_hint.c_str());
 
-  draw_props_panel();
+  if (document_) draw_props_panel(props_, *document_, slider_edits_, status_message_);
 
   ImGui::Separator();
   ImGui::TextUnformatted("Reflection schedule");
-  if (document_) {
-    LevelEditor& editor = document_->editor();
-    ScheduleSettings schedule = editor.level().schedule;
-    bool changed = false, coalesce = false;
-    int policy = static_cast<int>(schedule.policy);
-    if (ImGui::Combo("Policy", &policy, "graded\0every-frame\0round-robin\0nearest\0")) {
-      schedule.policy = static_cast<SchedulePolicy>(policy);
-      changed = true;
-    }
-    if (ImGui::SliderInt("Captures/frame", &schedule.captures_per_frame,
-                         schema::kMinCapturesPerFrame, schema::kMaxCapturesPerFrame, "%d",
-                         ImGuiSliderFlags_AlwaysClamp)) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, schema::kBudgetRangeMs.min,
-                    schema::kBudgetRangeMs.max, "%.2f")) {
-      changed = true;
-      coalesce = coalesce_with_previous_change();
-    }
-    ImGui::TextDisabled("budget 0 = count only");
-    struct Weight {
-      const char* label;
-      double* value;
-    };
-    const Weight weights[] = {{"Distance weight", &schedule.weights.distance},
-                              {"Angle weight", &schedule.weights.angle},
-                              {"Area weight", &schedule.weights.area},
-                              {"Staleness weight", &schedule.weights.staleness}};
-    for (const Weight& weight : weights) {
-      if (drag_double(weight.label, *weight.value, 0.01f, schema::kScheduleWeightRange.min,
-                      schema::kScheduleWeightRange.max, "%.2f")) {
-        changed = true;
-        coalesce = coalesce_with_previous_change();
-      }
-    }
-    if (ImGui::Checkbox("Interpolate captures", &schedule.interpolate)) changed = true;
-    if (changed) editor.set_schedule(schedule, coalesce);
-    draw_priority_plot();
-  }
+  if (document_) draw_schedule_settings(document_->editor(), schedule_, slider_edits_);
   draw_water_rendering_settings();
   ImGui::PopItemWidth();
   ImGui::End();
@@ -317,12 +184,12 @@ void EditorSession::draw_water_rendering_settings() {
   if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f,
                   schema::kFresnelExponentRange.min, schema::kFresnelExponentRange.max, "%.2f")) {
     changed = true;
-    coalesce = coalesce_with_previous_change();
+    coalesce = slider_edits_.continues_previous();
   }
   if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange.min,
                   schema::kDistortionRange.max, "%.3f")) {
     changed = true;
-    coalesce = coalesce_with_previous_change();
+    coalesce = slider_edits_.continues_previous();
   }
   if (!changed) return;
   // The shader's switches need no new scene: applied to the one on screen, the water keeps
@@ -335,175 +202,14 @@ void EditorSession::draw_water_rendering_settings() {
   }
 }
 
-void EditorSession::record_drawn_plan() {
-  const reflect::CapturePlan* plan = world_ ? world_->last_plan(kViewportView) : nullptr;
-  if (!plan) return;
-  last_plan_ = *plan;
-  std::map<int, std::deque<float>> history;
-  for (const reflect::GroupPlan& group : last_plan_.groups) {
-    std::deque<float>& samples = history[group.id];
-    if (auto it = priority_history_.find(group.id); it != priority_history_.end())
-      samples = std::move(it->second);
-    samples.push_back(static_cast<float>(group.priority));
-    while (samples.size() > kPriorityHistoryFrames)
-      samples.pop_front();
-  }
-  priority_history_ = std::move(history);
-}
-
-void EditorSession::scan_assets() {
-  assets_scanned_ = true;
-  asset_files_.clear();
-  if (!document_ || !document_->has_folder()) return;
-  const std::filesystem::path folder = document_->folder();
-  std::error_code ec;
-  for (auto it = std::filesystem::recursive_directory_iterator(
-           folder, std::filesystem::directory_options::skip_permission_denied, ec);
-       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
-    if (!it->is_regular_file(ec)) continue;
-    std::string ext = it->path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (ext != ".gltf" && ext != ".glb") continue;
-    asset_files_.push_back(std::filesystem::relative(it->path(), folder, ec).generic_string());
-  }
-  std::sort(asset_files_.begin(), asset_files_.end());
-  if (selected_asset_ >= static_cast<int>(asset_files_.size())) selected_asset_ = -1;
-}
-
-void EditorSession::draw_props_panel() {
-  if (!document_) return;
-  ImGui::Separator();
-  if (!ImGui::CollapsingHeader("Props")) return;
-  LevelEditor& editor = document_->editor();
-  if (!assets_scanned_) scan_assets();
-  if (ImGui::Button("Rescan")) scan_assets();
-  ImGui::SameLine();
-  if (document_->has_folder()) {
-    ImGui::TextDisabled("%zu .gltf/.glb in the level folder", asset_files_.size());
-  } else {
-    ImGui::TextDisabled("save the level to list its assets");
-  }
-  ImGui::BeginChild("assets", ImVec2(0, 80), true);
-  for (size_t k = 0; k < asset_files_.size(); ++k) {
-    if (ImGui::Selectable(asset_files_[k].c_str(), selected_asset_ == static_cast<int>(k)))
-      selected_asset_ = static_cast<int>(k);
-  }
-  ImGui::EndChild();
-  const bool can_place = selected_asset_ >= 0;
-  if (!can_place) ImGui::BeginDisabled();
-  if (ImGui::Button(place_prop_armed_ ? "Click terrain or water..." : "Place prop")) {
-    place_prop_armed_ = !place_prop_armed_;
-    move_prop_armed_ = false;
-    if (place_prop_armed_) set_status("click the terrain or water where the prop goes");
-  }
-  if (!can_place) ImGui::EndDisabled();
-
-  std::vector<Prop> props = editor.level().props;
-  if (selected_prop_ >= static_cast<int>(props.size())) selected_prop_ = -1;
-  ImGui::BeginChild("props", ImVec2(0, 80), true);
-  for (size_t k = 0; k < props.size(); ++k) {
-    char label[320];
-    std::snprintf(label, sizeof label, "%zu: %s  (%.0f, %.0f)", k, props[k].asset.c_str(),
-                  props[k].position_m.x, props[k].position_m.z);
-    if (ImGui::Selectable(label, selected_prop_ == static_cast<int>(k)))
-      selected_prop_ = static_cast<int>(k);
-  }
-  ImGui::EndChild();
-  if (selected_prop_ < 0) return;
-  const auto index = static_cast<size_t>(selected_prop_);
-  Prop prop = props[index];
-  bool changed = false, coalesce = false;
-  const double lo = schema::kPositionRangeM.min, hi = schema::kPositionRangeM.max;
-  if (ImGui::DragScalarN("Position (m)", ImGuiDataType_Double, &prop.position_m.x, 3, 0.1f, &lo,
-                         &hi, "%.2f")) {
-    changed = true;
-    coalesce = coalesce_with_previous_change();
-  }
-  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, schema::kYawRangeDeg.min,
-                  schema::kYawRangeDeg.max, "%.1f")) {
-    changed = true;
-    coalesce = coalesce_with_previous_change();
-  }
-  if (drag_double("Scale", prop.scale, 0.01f, schema::kPropScaleRange.min,
-                  schema::kPropScaleRange.max, "%.2f")) {
-    changed = true;
-    coalesce = coalesce_with_previous_change();
-  }
-  changed |= ImGui::Checkbox("Floating", &prop.floating);
-  ImGui::SameLine();
-  changed |= ImGui::Checkbox("Obstacle", &prop.obstacle);
-  if (changed) editor.set_prop(index, prop, coalesce);
-  if (ImGui::Button(move_prop_armed_ ? "Drag it in the view..." : "Move with mouse")) {
-    move_prop_armed_ = !move_prop_armed_;
-    place_prop_armed_ = false;
-    if (move_prop_armed_)
-      set_status("left-drag in the view to move the prop over ground and water");
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Delete prop")) {
-    editor.delete_prop(index);
-    selected_prop_ = -1;
-    move_prop_armed_ = false;
-    set_status("deleted the prop (Ctrl+Z brings it back)");
-  }
-}
-
-void EditorSession::draw_priority_plot() {
-  ImGui::Separator();
-  ImGui::Text("Priorities, last %zu frames drawn", kPriorityHistoryFrames);
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const ImVec2 size(ImGui::GetContentRegionAvail().x, 110.0f);
-  ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
-                      IM_COL32(20, 22, 26, 255));
-  float top = 1e-3f;
-  for (const auto& [id, samples] : priority_history_)
-    for (float p : samples)
-      top = std::max(top, p);
-  for (const auto& [id, samples] : priority_history_) {
-    std::vector<ImVec2> points;
-    for (size_t k = 0; k < samples.size(); ++k) {
-      const float x = origin.x + size.x * static_cast<float>(k) / (kPriorityHistoryFrames - 1);
-      const float y = origin.y + size.y - 2.0f - (size.y - 4.0f) * samples[k] / top;
-      points.push_back(ImVec2(x, y));
-    }
-    const glm::vec3 tint = surface_tint(id);
-    draw->AddPolyline(points.data(), static_cast<int>(points.size()),
-                      IM_COL32(static_cast<int>(tint.r * 255), static_cast<int>(tint.g * 255),
-                               static_cast<int>(tint.b * 255), 255),
-                      0, 1.5f);
-  }
-  ImGui::Dummy(size);
-  if (ImGui::BeginTable("groups", 4, ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("group");
-    ImGui::TableSetupColumn("grade");
-    ImGui::TableSetupColumn("priority");
-    ImGui::TableSetupColumn("state");
-    ImGui::TableHeadersRow();
-    for (const reflect::GroupPlan& group : last_plan_.groups) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextColored(to_imvec(surface_tint(group.id)), "%d", group.id);
-      ImGui::TableNextColumn();
-      ImGui::Text("%.2f", group.grade);
-      ImGui::TableNextColumn();
-      ImGui::Text("%.2f", group.priority);
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(!group.visible ? "hidden" : group.captured ? "captured" : "waiting");
-    }
-    ImGui::EndTable();
-  }
-}
-
 void EditorSession::draw_status_bar(const PixelRect& rect) {
   ImGui::SetNextWindowPos(ImVec2(rect.x, rect.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
   ImGui::Begin("##status", nullptr, kPanelFlags | ImGuiWindowFlags_NoDecoration);
-  const std::string_view tool = tool_name(tool_);
+  const std::string_view tool = tool_name(tools_.tool);
   ImGui::TextUnformatted(tool.data(), tool.data() + tool.size());
   ImGui::SameLine(0.0f, 16.0f);
-  ImGui::Text("brush %.1f m", brush_radius_m_);
+  ImGui::Text("brush %.1f m", tools_.brush_radius_m);
   ImGui::SameLine(0.0f, 16.0f);
   if (document_) {
     const WaterSurface* surface = document_->editor().selected_surface();

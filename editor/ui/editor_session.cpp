@@ -31,10 +31,6 @@ using world::WaterHit;
 
 namespace {
 
-// Brush radius limits and the factor one [ or ] (or wheel step with Ctrl) changes it by.
-constexpr double kMinBrushRadiusM = 0.5;
-constexpr double kMaxBrushRadiusM = 200.0;
-constexpr double kBrushStep = 1.2;
 // While a slider is dragged, the water is rebuilt at most this often (a rebuild re-creates the
 // simulation, tens of milliseconds on llvmpipe).
 constexpr double kSliderRebuildIntervalS = 0.25;
@@ -134,7 +130,7 @@ int EditorSession::run() {
 
   double last_s = glfwGetTime();
   while (!quit_) {
-    const bool animating = sim_playing_ || drag_ != Drag::kNone || scene_needs_render_ ||
+    const bool animating = sim_.playing || drag_ != Drag::kNone || scene_needs_render_ ||
                            !modal_requests_.empty() ||
                            (document_ && document_->editor().change_count() != scene_change_count_);
     if (animating) {
@@ -183,7 +179,7 @@ int EditorSession::run() {
     draw_simulation_and_schedule_panel({viewport_.x + viewport_.width, top,
                                         display.x - viewport_.x - viewport_.width, bottom - top});
     draw_status_bar({0.0f, bottom, display.x, display.y - bottom});
-    draw_help_window(help_open_);
+    draw_help_window(view_.help_open);
     if (!document_) draw_no_level_hint();
     draw_modals();
 
@@ -303,15 +299,13 @@ void EditorSession::handle_key(const InputEvent& event) {
 void EditorSession::bind_commands() {
   auto has_document = [this] { return document_.has_value(); };
   for (const auto& [id, tool] : kToolCommands) {
-    commands_.bind(id, {.run = [this, tool] { tool_ = tool; },
-                        .checked = [this, tool] { return tool_ == tool; }});
+    commands_.bind(id, {.run = [this, tool] { tools_.tool = tool; },
+                        .checked = [this, tool] { return tools_.tool == tool; }});
   }
-  auto scale_brush = [this](double factor) {
-    brush_radius_m_ = std::clamp(brush_radius_m_ * factor, kMinBrushRadiusM, kMaxBrushRadiusM);
-  };
   commands_.bind(CommandId::kBrushSmaller,
-                 {.run = [scale_brush] { scale_brush(1.0 / kBrushStep); }});
-  commands_.bind(CommandId::kBrushLarger, {.run = [scale_brush] { scale_brush(kBrushStep); }});
+                 {.run = [this] { tools_.scale_brush(1.0 / ToolState::kBrushStep); }});
+  commands_.bind(CommandId::kBrushLarger,
+                 {.run = [this] { tools_.scale_brush(ToolState::kBrushStep); }});
   commands_.bind(CommandId::kTopDown, {.run = [this] { camera_.set_top_down(!camera_.top_down()); },
                                        .checked = [this] { return camera_.top_down(); }});
   commands_.bind(CommandId::kResetView, {.run =
@@ -320,21 +314,21 @@ void EditorSession::bind_commands() {
                                                              viewport_.width / viewport_.height);
                                              },
                                          .enabled = has_document});
-  commands_.bind(CommandId::kMaskTint, {.run = [this] { show_mask_ = !show_mask_; },
-                                        .checked = [this] { return show_mask_; }});
+  commands_.bind(CommandId::kMaskTint, {.run = [this] { view_.show_mask = !view_.show_mask; },
+                                        .checked = [this] { return view_.show_mask; }});
   commands_.bind(CommandId::kHeightsView, {.run =
                                                [this] {
-                                                 show_heights_ = !show_heights_;
+                                                 view_.show_heights = !view_.show_heights;
                                                  scene_needs_render_ = true;
                                                },
-                                           .checked = [this] { return show_heights_; }});
+                                           .checked = [this] { return view_.show_heights; }});
   commands_.bind(CommandId::kPlayWater,
-                 {.run = [this] { sim_playing_ = !sim_playing_; },
-                  .live_label = [this] { return std::string(sim_playing_ ? "Pause" : "Play"); }});
+                 {.run = [this] { sim_.playing = !sim_.playing; },
+                  .live_label = [this] { return std::string(sim_.playing ? "Pause" : "Play"); }});
   commands_.bind(CommandId::kCancel, {.run = [this] {
-                   place_surface_armed_ = false;
-                   place_prop_armed_ = false;
-                   move_prop_armed_ = false;
+                   tools_.place_surface_armed = false;
+                   props_.place_prop_armed = false;
+                   props_.move_prop_armed = false;
                    if (document_ && document_->editor().stroke_active()) {
                      document_->editor().cancel_stroke();
                      drag_ = Drag::kNone;
@@ -372,8 +366,8 @@ void EditorSession::bind_commands() {
                                           },
                                       .enabled = has_document});
   commands_.bind(CommandId::kPlay, {.run = [this] { play(); }, .enabled = has_document});
-  commands_.bind(CommandId::kHelp, {.run = [this] { help_open_ = !help_open_; },
-                                    .checked = [this] { return help_open_; }});
+  commands_.bind(CommandId::kHelp, {.run = [this] { view_.help_open = !view_.help_open; },
+                                    .checked = [this] { return view_.help_open; }});
   commands_.bind(CommandId::kQuit, {.run = [this] { request(Pending::kQuit); }});
   commands_.bind(CommandId::kResetWater,
                  {.run = [this] { reset_water(); }, .enabled = has_document});
@@ -387,7 +381,7 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
       drag_ = Drag::kNone;
     } else if (drag_ == Drag::kProp && event.code == GLFW_MOUSE_BUTTON_LEFT) {
       drag_ = Drag::kNone;
-      move_prop_armed_ = false;
+      props_.move_prop_armed = false;
       if (document_) document_->editor().break_coalescing();
     } else if ((drag_ == Drag::kRotate || drag_ == Drag::kPan) &&
                event.code != GLFW_MOUSE_BUTTON_LEFT) {
@@ -415,49 +409,50 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
   const Ray ray = ray_through_pixel(camera, pixel, {viewport_.width, viewport_.height});
   const std::optional<TerrainHit> ground = pick_terrain(editor.level().terrain, ray);
 
-  if (place_prop_armed_ && selected_asset_ >= 0 &&
-      selected_asset_ < static_cast<int>(asset_files_.size())) {
+  if (props_.place_prop_armed && props_.selected_asset >= 0 &&
+      props_.selected_asset < static_cast<int>(props_.asset_files.size())) {
     const std::optional<PlacementHit> at = pick_placement(editor.level(), ray);
     if (!at) return;
-    place_prop_armed_ = false;
+    props_.place_prop_armed = false;
     Prop prop;
-    prop.asset = asset_files_[static_cast<size_t>(selected_asset_)];
+    prop.asset = props_.asset_files[static_cast<size_t>(props_.selected_asset)];
     prop.position_m = at->point_m;
     prop.floating = at->on_water;
-    selected_prop_ = editor.add_prop(prop);
-    set_status(selected_prop_ < 0 ? "that asset path cannot be placed"
-                                  : "placed " + prop.asset + (prop.floating ? " (floating)" : ""));
+    props_.selected_prop = editor.add_prop(prop);
+    set_status(props_.selected_prop < 0
+                   ? "that asset path cannot be placed"
+                   : "placed " + prop.asset + (prop.floating ? " (floating)" : ""));
     return;
   }
-  if (move_prop_armed_ && selected_prop_ >= 0 &&
-      selected_prop_ < static_cast<int>(editor.level().props.size())) {
+  if (props_.move_prop_armed && props_.selected_prop >= 0 &&
+      props_.selected_prop < static_cast<int>(editor.level().props.size())) {
     drag_ = Drag::kProp;
-    prop_drag_started_ = false;
+    props_.prop_drag_started = false;
     return;
   }
-  if (place_surface_armed_) {
+  if (tools_.place_surface_armed) {
     if (!ground) return;
-    place_surface_armed_ = false;
+    tools_.place_surface_armed = false;
     const int id =
-        editor.add_surface_at({ground->point_m.x, ground->point_m.z}, new_surface_offset_m_);
+        editor.add_surface_at({ground->point_m.x, ground->point_m.z}, tools_.new_surface_offset_m);
     if (id == 0) {
       show_error("every surface id (1..65535) is in use");
     } else {
       // Ready to give it water: Fill stays Fill, anything else becomes Paint.
-      if (tool_ != Tool::kFill) tool_ = Tool::kPaint;
+      if (tools_.tool != Tool::kFill) tools_.tool = Tool::kPaint;
       set_status("added surface " + std::to_string(id) + ": paint or fill it now");
     }
     return;
   }
-  switch (tool_) {
+  switch (tools_.tool) {
     case Tool::kPaint:
     case Tool::kErase:
       if (!editor.selected_surface()) {
         set_status("select or add a surface first (Surfaces panel)");
         return;
       }
-      editor.begin_stroke(tool_ == Tool::kPaint ? BrushMode::kPaint : BrushMode::kErase,
-                          brush_radius_m_);
+      editor.begin_stroke(tools_.tool == Tool::kPaint ? BrushMode::kPaint : BrushMode::kErase,
+                          tools_.brush_radius_m);
       if (ground) editor.stroke_to({ground->point_m.x, ground->point_m.z});
       drag_ = Drag::kStroke;
       break;
@@ -474,8 +469,8 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
       const std::optional<WaterHit> water = pick_water(editor.level(), ray);
       if (!water) return;
       editor.select_surface(water->surface_id);
-      if (world_ && world_->drop(glm::vec2(water->point_m.x, water->point_m.z), ripple_radius_m_,
-                                 ripple_amplitude_m_)) {
+      if (world_ && world_->drop(glm::vec2(water->point_m.x, water->point_m.z),
+                                 sim_.ripple_radius_m, sim_.ripple_amplitude_m)) {
         scene_needs_render_ = true;
       }
       break;
@@ -499,18 +494,20 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
     case Drag::kProp: {
       if (!document_ || !viewport_.contains(cursor_px)) break;
       LevelEditor& editor = document_->editor();
-      if (selected_prop_ < 0 || selected_prop_ >= static_cast<int>(editor.level().props.size()))
+      if (props_.selected_prop < 0 ||
+          props_.selected_prop >= static_cast<int>(editor.level().props.size()))
         break;
       const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
       const Ray ray = ray_through_pixel(camera, cursor_px - glm::dvec2(viewport_.x, viewport_.y),
                                         {viewport_.width, viewport_.height});
       const std::optional<PlacementHit> at = pick_placement(editor.level(), ray);
       if (!at) break;
-      Prop moved = editor.level().props[static_cast<size_t>(selected_prop_)];
+      Prop moved = editor.level().props[static_cast<size_t>(props_.selected_prop)];
       moved.position_m = at->point_m;
       // The whole drag is one undo step.
-      if (editor.set_prop(static_cast<size_t>(selected_prop_), moved, prop_drag_started_))
-        prop_drag_started_ = true;
+      if (editor.set_prop(static_cast<size_t>(props_.selected_prop), moved,
+                          props_.prop_drag_started))
+        props_.prop_drag_started = true;
       break;
     }
     case Drag::kStroke: {
@@ -530,8 +527,7 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
 void EditorSession::handle_scroll(const InputEvent& event) {
   if (!viewport_.contains(event.cursor_px) || ImGui::GetIO().WantCaptureMouse) return;
   if (event.mods & GLFW_MOD_CONTROL) {
-    brush_radius_m_ = std::clamp(brush_radius_m_ * std::pow(kBrushStep, event.scroll_steps),
-                                 kMinBrushRadiusM, kMaxBrushRadiusM);
+    tools_.scale_brush(std::pow(ToolState::kBrushStep, event.scroll_steps));
   } else {
     camera_.zoom_steps(static_cast<float>(event.scroll_steps));
   }
@@ -590,11 +586,11 @@ void EditorSession::sync_scene(double now_s) {
     scene_build_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  if (sim_playing_ && world_) {
+  if (sim_.playing && world_) {
     const double frame_s = ImGui::GetIO().DeltaTime;
-    for (int steps = sim_clock_.advance(frame_s); steps > 0; --steps) {
-      world_->step(sim_clock_.step_s);
-      sim_time_s_ += sim_clock_.step_s;
+    for (int steps = sim_.clock.advance(frame_s); steps > 0; --steps) {
+      world_->step(sim_.clock.step_s);
+      sim_.time_s += sim_.clock.step_s;
       scene_needs_render_ = true;
     }
   }
@@ -604,7 +600,7 @@ void EditorSession::reset_water() {
   // A world made anew from the level: every surface still, every prop where the level puts it.
   world_.reset();
   scene_change_count_ = ~document_->editor().change_count();
-  sim_time_s_ = 0.0;
+  sim_.time_s = 0.0;
 }
 
 void EditorSession::render_viewport(int fb_width, int fb_height) {
@@ -630,13 +626,15 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   const CameraState camera = camera_.camera(aspect);
   if (!same_camera(camera, last_rendered_camera_)) scene_needs_render_ = true;
   if (scene_needs_render_) {
-    scene_->set_heights_view(show_heights_ ? render::WaterRenderer::kDefaultHeightsViewM : 0.0f);
-    if (Status drawn = render::render_view(*world_, kViewportView, camera, sim_time_s_, *scene_,
+    scene_->set_heights_view(view_.show_heights ? render::WaterRenderer::kDefaultHeightsViewM
+                                                : 0.0f);
+    if (Status drawn = render::render_view(*world_, kViewportView, camera, sim_.time_s, *scene_,
                                            *scene_target_);
         !drawn) {
       set_status("error: " + drawn.error().message());
     }
-    record_drawn_plan();
+    if (const reflect::CapturePlan* plan = world_->last_plan(kViewportView))
+      schedule_.record(*plan);
     if (!same_camera(camera, last_rendered_camera_) || !overlay_has_positions_) {
       overlay_->render_positions(camera, width, height);
       overlay_has_positions_ = true;
@@ -649,23 +647,23 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
                          width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   composite_target_->bind();
   OverlayStyle style;
-  style.show_mask = show_mask_;
+  style.show_mask = view_.show_mask;
   style.selected_surface_id = document_->editor().selected_surface_id();
-  style.mask_opacity = mask_opacity_;
+  style.mask_opacity = view_.mask_opacity;
   BrushOutline brush;
   if (brush_point_m_ && !any_popup_open()) {
     brush.visible = true;
     brush.center_m = {static_cast<float>(brush_point_m_->x), static_cast<float>(brush_point_m_->z)};
-    if (place_prop_armed_ || move_prop_armed_ || drag_ == Drag::kProp) {
+    if (props_.place_prop_armed || props_.move_prop_armed || drag_ == Drag::kProp) {
       brush.radius_m = 1.5f;
       brush.color = {1.0f, 0.4f, 1.0f};
-    } else if (place_surface_armed_) {
+    } else if (tools_.place_surface_armed) {
       brush.radius_m = 2.0f;
       brush.color = {0.3f, 0.9f, 1.0f};
-    } else if (tool_ == Tool::kPaint || tool_ == Tool::kErase) {
-      brush.radius_m = static_cast<float>(brush_radius_m_);
-      brush.color = tool_ == Tool::kPaint ? glm::vec3(1.0f) : glm::vec3(1.0f, 0.35f, 0.3f);
-    } else if (tool_ == Tool::kFill) {
+    } else if (tools_.tool == Tool::kPaint || tools_.tool == Tool::kErase) {
+      brush.radius_m = static_cast<float>(tools_.brush_radius_m);
+      brush.color = tools_.tool == Tool::kPaint ? glm::vec3(1.0f) : glm::vec3(1.0f, 0.35f, 0.3f);
+    } else if (tools_.tool == Tool::kFill) {
       brush.radius_m = 1.5f;
       brush.color = {1.0f, 0.85f, 0.2f};
     } else {
@@ -687,7 +685,10 @@ void EditorSession::draw_no_level_hint() const {
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
   ImGui::TextUnformatted("No level open.");
-  ImGui::TextUnformatted("File > New from heightmap (Ctrl+N) or File > Open (Ctrl+O).");
+  const std::string hint =
+      command_button_label(commands_, CommandId::kNewLevel, "File > New from heightmap") + " or " +
+      command_button_label(commands_, CommandId::kOpenLevel, "File > Open") + ".";
+  ImGui::TextUnformatted(hint.c_str());
   ImGui::End();
 }
 
@@ -724,12 +725,12 @@ void EditorSession::set_document(Document document) {
   document_->editor().take_changed_mask_region();  // the overlay has the whole mask already
   scene_change_count_ = ~document_->editor().change_count();  // forces a build
   camera_framed_ = false;
-  tool_ = Tool::kPaint;  // a drag over the terrain paints the first surface at once
-  place_surface_armed_ = false;
-  rename_surface_id_ = -1;
-  priority_history_.clear();
-  last_plan_ = {};
-  sim_time_s_ = 0.0;
+  tools_.tool = Tool::kPaint;  // a drag over the terrain paints the first surface at once
+  tools_.place_surface_armed = false;
+  surface_name_.surface_id = -1;
+  props_ = {};  // the new level's assets and props, scanned when the panel next shows
+  schedule_.clear();
+  sim_.time_s = 0.0;
 }
 
 void EditorSession::request(Pending pending) {
@@ -954,7 +955,6 @@ void EditorSession::show_error(const std::string& message) {
 
 void EditorSession::set_status(const std::string& message) {
   status_message_ = message;
-  status_time_s_ = glfwGetTime();
 }
 
 void EditorSession::update_title() {

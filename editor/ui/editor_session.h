@@ -31,6 +31,9 @@
 #include "world/world.h"
 #include "ui/commands.h"
 #include "ui/editor_options.h"
+#include "ui/editor_state.h"
+#include "ui/surface_panel.h"
+#include "ui/edit_widgets.h"
 #include "ui/mask_overlay.h"
 #include "ui/viewer_launcher.h"
 #include "ui/viewport_camera.h"
@@ -38,14 +41,6 @@
 struct GLFWwindow;
 
 namespace tarn::editor {
-
-enum class Tool { kPaint, kErase, kFill, kSelect };
-// The command that picks each tool (its label names the tool), in the toolbar's order.
-inline constexpr std::pair<CommandId, Tool> kToolCommands[] = {
-    {CommandId::kPaintTool, Tool::kPaint},
-    {CommandId::kEraseTool, Tool::kErase},
-    {CommandId::kFillTool, Tool::kFill},
-    {CommandId::kSelectTool, Tool::kSelect}};
 
 // One GLFW input event, in the order it arrived. Positions are window pixels, y down.
 struct InputEvent {
@@ -134,23 +129,14 @@ class EditorSession {
   // --- Panels and modals (editor_panels.cpp) ---
   void draw_menu_bar();
   void draw_tools_and_surfaces_panel(const PixelRect& rect);
-  void draw_surface_properties(const WaterSurface& surface);
   void draw_simulation_and_schedule_panel(const PixelRect& rect);
-  void draw_priority_plot();
   void draw_water_rendering_settings();
-  void draw_props_panel();
-  void scan_assets();
   void draw_status_bar(const PixelRect& rect);
   void draw_modals();
-  // After the viewport's scene was drawn: its plan into the priority plot's history.
-  void record_drawn_plan();
   // The water and props back to the level's start (the Reset water button).
   void reset_water();
   // The save questions: replace another level (Save As), folder not writable (editor_session.cpp).
   void draw_save_modals();
-  // For slider drags: true when this change continues the drag that the previous change
-  // started (so the model merges them into one undo step).
-  bool coalesce_with_previous_change();
 
   // --- State ---
   const EditorOptions& options_;
@@ -193,38 +179,15 @@ class EditorSession {
   glm::dvec2 drag_last_px_{0.0};
   std::optional<glm::dvec3> brush_point_m_;  // where the cursor meets the terrain
 
-  // Tools.
-  Tool tool_ = Tool::kPaint;
-  double brush_radius_m_ = 6.0;
-  bool place_surface_armed_ = false;  // the next viewport click adds a surface there
-  // Props: the .gltf/.glb files under the level folder (relative paths), the one chosen to
-  // place, the prop being edited, and whether the next click places / the next drag moves.
-  std::vector<std::string> asset_files_;
-  bool assets_scanned_ = false;
-  int selected_asset_ = -1;
-  int selected_prop_ = -1;
-  bool place_prop_armed_ = false;
-  bool move_prop_armed_ = false;
-  bool prop_drag_started_ = false;
-  double new_surface_offset_m_ = 1.0;
-  bool show_mask_ = true;
-  bool show_heights_ = false;  // the water coloured by its simulated height (H)
-  float mask_opacity_ = 0.45f;
-  bool edit_in_active_item_ = false;
-
-  // Simulation preview.
-  bool sim_playing_ = false;
-  world::FixedStep sim_clock_;
-  double sim_time_s_ = 0.0;
-  float ripple_radius_m_ = 3.0f;
-  float ripple_amplitude_m_ = 0.8f;
-
-  // Schedule preview: the plans the world made for the viewport, as drawn.
-  reflect::CapturePlan last_plan_;
-  std::map<int, std::deque<float>> priority_history_;  // per group id, oldest first
+  // The plain state the panels and tools share (editor_state.h).
+  ToolState tools_;
+  ViewToggles view_;
+  PropTools props_;
+  SimPreview sim_;
+  SchedulePreview schedule_;
+  EditCoalescing slider_edits_;  // one slider drag is one undo step
 
   // Modals and messages.
-  bool help_open_ = false;
   Pending pending_ = Pending::kNone;
   std::filesystem::path pending_open_path_;
   std::optional<Level> pending_new_level_;
@@ -232,14 +195,12 @@ class EditorSession {
   std::vector<std::string> modal_requests_;  // popups to open this frame
   std::string error_message_;
   std::string status_message_;
-  double status_time_s_ = 0.0;
   char path_input_[1024] = {};
   char heightmap_input_[1024] = {};
   char new_name_input_[128] = "Untitled";
   double new_size_m_[2] = {512.0, 512.0};
   double new_height_m_[2] = {0.0, 80.0};
-  char rename_input_[128] = {};
-  int rename_surface_id_ = -1;
+  SurfaceNameField surface_name_;
   std::vector<RecoveryOffer> recoveries_;
   std::filesystem::path replace_folder_;       // Save As target awaiting "Replace level?"
   std::filesystem::path not_writable_folder_;  // the folder a save was refused by

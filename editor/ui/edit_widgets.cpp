@@ -1,0 +1,23 @@
+#include "ui/edit_widgets.h"
+
+#include <imgui.h>
+
+namespace tarn::editor {
+
+bool EditCoalescing::continues_previous() {
+  const bool continues = edit_in_active_item_ && !ImGui::IsItemActivated();
+  edit_in_active_item_ = ImGui::IsItemActive();
+  return continues;
+}
+
+void EditCoalescing::end_when_idle() {
+  if (!ImGui::IsAnyItemActive()) edit_in_active_item_ = false;
+}
+
+bool drag_double(const char* label, double& value, float speed, double min, double max,
+                 const char* format) {
+  return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, &min, &max, format,
+                           ImGuiSliderFlags_AlwaysClamp);
+}
+
+}  // namespace tarn::editor

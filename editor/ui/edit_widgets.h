@@ -1,0 +1,32 @@
+#pragma once
+// The ImGui widgets the editor's panels edit a level with: a clamped double drag, the rule
+// that one slider drag is one undo step, and a surface tint as ImGui's colour.
+
+#include <imgui.h>
+
+#include <glm/glm.hpp>
+
+namespace tarn::editor {
+
+inline ImVec4 imgui_colour(glm::vec3 rgb) {
+  return ImVec4(rgb.r, rgb.g, rgb.b, 1.0f);
+}
+
+// Call right after a widget reported a change: true when this change continues the previous
+// one, both made during one activation of the same widget, so the model merges them into one
+// undo step.
+class EditCoalescing {
+ public:
+  bool continues_previous();
+  // Once a frame, before the panels: with no widget active, nothing continues.
+  void end_when_idle();
+
+ private:
+  bool edit_in_active_item_ = false;
+};
+
+// ImGui::DragScalar over a double, clamped to [min, max] also when typed.
+bool drag_double(const char* label, double& value, float speed, double min, double max,
+                 const char* format);
+
+}  // namespace tarn::editor

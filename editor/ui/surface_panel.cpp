@@ -1,0 +1,93 @@
+#include "ui/surface_panel.h"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "level/level_schema.h"
+
+namespace tarn::editor {
+
+void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
+                             SurfaceNameField& name_field, EditCoalescing& slider_edits) {
+  // A copy: an edit replaces the level's surface list, which `selected` points into.
+  WaterSurface surface = selected;
+  const int id = surface.id;
+  ImGui::PushID(id);
+  ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+
+  if (name_field.surface_id != id || !ImGui::IsAnyItemActive()) {
+    std::snprintf(name_field.text, sizeof name_field.text, "%s", surface.name.c_str());
+    name_field.surface_id = id;
+  }
+  ImGui::InputText("Name", name_field.text, sizeof name_field.text);
+  if (ImGui::IsItemDeactivatedAfterEdit() && name_field.text[0] != '\0')
+    editor.rename_surface(id, name_field.text);
+
+  if (drag_double("Level (m)", surface.level_m, 0.05f, schema::kHeightRangeM.min,
+                  schema::kHeightRangeM.max, "%.2f"))
+    editor.set_surface_level(id, surface.level_m, slider_edits.continues_previous());
+
+  if (ImGui::CollapsingHeader("Fog", ImGuiTreeNodeFlags_DefaultOpen)) {
+    float color[3] = {static_cast<float>(surface.fog.color.r),
+                      static_cast<float>(surface.fog.color.g),
+                      static_cast<float>(surface.fog.color.b)};
+    bool changed = false;
+    if (ImGui::ColorEdit3("Colour", color, ImGuiColorEditFlags_Float)) {
+      surface.fog.color = glm::dvec3(color[0], color[1], color[2]);
+      changed = true;
+    }
+    bool coalesce = changed && slider_edits.continues_previous();
+    if (drag_double("Density (/m)", surface.fog.density, 0.002f, schema::kFogDensityRangePerM.min,
+                    schema::kFogDensityRangePerM.max, "%.3f")) {
+      changed = true;
+      coalesce = slider_edits.continues_previous();
+    }
+    if (changed) editor.set_fog(id, surface.fog, coalesce);
+  }
+
+  if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool changed = false, coalesce = false;
+    int model = surface.sim.model == SimModel::kWave ? 0 : 1;
+    if (ImGui::Combo("Model", &model, "wave\0columns\0")) {
+      surface.sim.model = model == 0 ? SimModel::kWave : SimModel::kColumns;
+      changed = true;
+    }
+    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, schema::kCellSizeRangeM.min,
+                    schema::kCellSizeRangeM.max, "%.2f")) {
+      changed = true;
+      coalesce = slider_edits.continues_previous();
+    }
+    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f,
+                    schema::kWaveSpeedRangeMPerS.min, schema::kWaveSpeedRangeMPerS.max, "%.2f")) {
+      changed = true;
+      coalesce = slider_edits.continues_previous();
+    }
+    if (drag_double("Damping", surface.sim.damping, 0.0005f, schema::kDampingRange.min,
+                    schema::kDampingRange.max, "%.4f")) {
+      changed = true;
+      coalesce = slider_edits.continues_previous();
+    }
+    if (changed) editor.set_sim(id, surface.sim, coalesce);
+    ImGui::TextDisabled("stable while dt < cell / speed");
+  }
+
+  if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool changed = false, coalesce = false;
+    if (drag_double("Importance", surface.reflection.importance, 0.01f,
+                    schema::kImportanceRange.min, schema::kImportanceRange.max, "%.2f")) {
+      changed = true;
+      coalesce = slider_edits.continues_previous();
+    }
+    if (drag_double("Scale", surface.reflection.scale, 0.005f, schema::kReflectionScaleRange.min,
+                    schema::kReflectionScaleRange.max, "%.2f")) {
+      changed = true;
+      coalesce = slider_edits.continues_previous();
+    }
+    if (changed) editor.set_reflection(id, surface.reflection, coalesce);
+  }
+  ImGui::PopItemWidth();
+  ImGui::PopID();
+}
+
+}  // namespace tarn::editor

@@ -11,6 +11,13 @@ add_library(tarn_editor_commands STATIC commands.cpp)
 target_include_directories(tarn_editor_commands PUBLIC ${PROJECT_SOURCE_DIR}/editor)
 target_link_libraries(tarn_editor_commands PRIVATE tarn_warnings)
 
+# The plain state the panels and tools share (tool and brush, view toggles, props, the water and
+# schedule previews): no GL, no ImGui.
+add_library(tarn_editor_state STATIC editor_state.cpp)
+target_include_directories(tarn_editor_state PUBLIC ${PROJECT_SOURCE_DIR}/editor)
+target_link_libraries(tarn_editor_state PUBLIC tarn_reflect tarn_world tarn_editor_commands
+  PRIVATE tarn_warnings)
+
 # Starting tarn-viewer for Play and its scratch folders (processes and files, no GL).
 add_library(tarn_editor_launcher STATIC viewer_launcher.cpp)
 target_include_directories(tarn_editor_launcher PUBLIC ${PROJECT_SOURCE_DIR}/editor)
@@ -29,7 +36,6 @@ add_executable(tarn-editor
   editor_app.cpp
   editor_panels.cpp
   editor_session.cpp
-  editor_state.cpp
   mask_overlay.cpp
   props_panel.cpp
   schedule_panel.cpp
@@ -37,7 +43,7 @@ add_executable(tarn-editor
   tarn_editor_main.cpp
   viewport_camera.cpp)
 target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_commands
-  tarn_editor_launcher tarn_editor_model tarn_render
+  tarn_editor_state tarn_editor_launcher tarn_editor_model tarn_render
   tarn_reflect tarn_imgui_layer tarn_warnings)
 
 add_test(NAME editor.cli_interface

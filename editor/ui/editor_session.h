@@ -10,9 +10,7 @@
 // something it shows changed (the priority plot records the plan that was drawn), draw the overlay
 // over a copy of it, then ImGui on top.
 
-#include <deque>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>

@@ -3,8 +3,10 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <string>
 
 #include "level/level_schema.h"
+#include "ui/mask_overlay.h"
 
 namespace tarn::editor {
 
@@ -88,6 +90,51 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
   }
   ImGui::PopItemWidth();
   ImGui::PopID();
+}
+
+void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameField& name_field,
+                           EditCoalescing& slider_edits, std::string& status) {
+  const Level& level = editor.level();
+  ImGui::BeginChild("surface list", ImVec2(0.0f, ImGui::GetTextLineHeightWithSpacing() * 6.5f),
+                    true);
+  for (const WaterSurface& surface : level.water.surfaces) {
+    ImGui::PushID(surface.id);
+    ImGui::ColorButton("##tint", imgui_colour(surface_tint(surface.id)),
+                       ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoPicker,
+                       ImVec2(ImGui::GetTextLineHeight(), ImGui::GetTextLineHeight()));
+    ImGui::SameLine();
+    char label[200];
+    std::snprintf(label, sizeof label, "%s  (id %d, %.1f m)", surface.name.c_str(), surface.id,
+                  surface.level_m);
+    if (ImGui::Selectable(label, surface.id == editor.selected_surface_id()))
+      editor.select_surface(surface.id);
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+  if (ImGui::Button(tools.place_surface_armed ? "Click the terrain..." : "New surface")) {
+    tools.place_surface_armed = !tools.place_surface_armed;
+    if (tools.place_surface_armed) status.assign("click the terrain where the new surface goes");
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Adds a surface at the clicked ground height plus the offset");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(60.0f);
+  drag_double("offset (m)", tools.new_surface_offset_m, 0.05f, -20.0, 50.0, "%.2f");
+  if (const WaterSurface* selected = editor.selected_surface()) {
+    ImGui::SameLine();
+    if (ImGui::Button("Delete")) {
+      const std::string name = selected->name;
+      editor.delete_surface(selected->id);
+      status.assign("deleted " + name + " (Ctrl+Z brings it back)");
+    }
+  }
+
+  ImGui::Separator();
+  if (const WaterSurface* selected = editor.selected_surface()) {
+    draw_surface_properties(*selected, editor, name_field, slider_edits);
+  } else {
+    ImGui::TextDisabled("No surface selected: add one to paint water.");
+  }
 }
 
 }  // namespace tarn::editor

@@ -1,9 +1,13 @@
 #pragma once
-// The selected surface's properties in the left panel: name, level, fog, simulation and
-// reflection settings, each change one undo step (a whole slider drag is one).
+// The Surfaces section of the left panel: the list (select, New surface at the next click,
+// Delete) and the selected surface's properties: name, level, fog, simulation and reflection
+// settings, each change one undo step (a whole slider drag is one).
+
+#include <string>
 
 #include "model/level_editor.h"
 #include "ui/edit_widgets.h"
+#include "ui/editor_state.h"
 
 namespace tarn::editor {
 
@@ -12,6 +16,11 @@ struct SurfaceNameField {
   char text[128] = {};
   int surface_id = -1;  // whose name `text` holds
 };
+
+// The list, its buttons and the selected surface's properties. `status` takes the status
+// line's message when the section has something to say.
+void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameField& name_field,
+                           EditCoalescing& slider_edits, std::string& status);
 
 void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
                              SurfaceNameField& name_field, EditCoalescing& slider_edits);

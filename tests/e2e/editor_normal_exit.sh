@@ -96,7 +96,19 @@ import -window root "$scratch/recovery-offer.png"
 if [[ -n ${SHOTS_DIR:-} ]]; then cp "$scratch/recovery-offer.png" "$SHOTS_DIR/"; fi
 xdotool key --window "$window" Escape
 frame_wait
-quit_and_expect_exit "after putting the offer off"
+# The modal drops keys in the frame it closes in; under a loaded CPU (CI, parallel tests) Esc and
+# Ctrl+Q can land in one frame. The level is clean, so no question can stand in the way of a
+# second Ctrl+Q: send it again if the first was swallowed.
+for _ in 1 2 3; do
+  xdotool key --window "$window" ctrl+q
+  for _ in $(seq 40); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -0 "$editor_pid" 2>/dev/null || break
+done
+kill -0 "$editor_pid" 2>/dev/null && fail "after putting the offer off: three Ctrl+Q did not quit"
+rc=0
+wait "$editor_pid" || rc=$?
+editor_pid=''
+[[ $rc -eq 0 ]] || fail "after putting the offer off: the editor exited with $rc after Ctrl+Q"
 has_copy || fail "putting the offer off (Esc) removed the crash's copy"
 echo "stale Play folder removed at start; undo to saved removed the copy; Ctrl+Q left nothing;" \
   "no offer after a normal exit; after a crash: $offer"

@@ -1,5 +1,6 @@
 #version 450 core
-// The water surface: planar reflection (two captures blended, or the sky), refraction of the
+// The water surface: planar reflection (two captures blended, or the sky; each capture looked
+// up by projecting the water point or by marching the reflected ray through its depth), refraction of the
 // opaque scene with the cut-off mask, depth fog, Schlick Fresnel and the sun's highlight, on
 // a normal from the simulated heights and animated fBm detail layers. Linear HDR out.
 #include "common/lighting.glsl"
@@ -30,6 +31,18 @@ uniform mat4 u_reflection_vp_b;
 uniform bool u_has_a;
 uniform bool u_has_b;
 uniform float u_blend_w;  // weight of b
+uniform sampler2D u_reflection_depth_a;  // window depth [0, 1] of each capture
+uniform sampler2D u_reflection_depth_b;
+uniform bool u_march;                // follow the reflected ray through the capture's depth
+uniform int u_march_steps;           // linear steps from the water point to the capture's edge
+uniform int u_march_refine_steps;    // binary steps between the last two
+uniform float u_march_thickness_m;   // how far behind a stored surface a ray still meets it
+// Row 3 of each capture's inverse view-projection: clip w (metres along its view axis) of the
+// point an NDC position and depth stand for.
+uniform vec4 u_reflection_w_row_a;
+uniform vec4 u_reflection_w_row_b;
+uniform vec3 u_scene_min_m;  // a box around everything a capture can hold (terrain, props)
+uniform vec3 u_scene_max_m;
 
 uniform bool u_reflection;
 uniform bool u_refraction;
@@ -69,6 +82,140 @@ vec3 capture_sample(sampler2D capture, mat4 view_proj, vec2 bend) {
   return texture(capture, clamp(uv, vec2(0.001), vec2(0.999))).rgb;
 }
 
+// Far enough along a ray that it has left every capture's frustum (metres); rays that never
+// leave (parallel to a side) stop here.
+const float kMarchFarM = 1.0e5;
+
+// The capture's colour where the ray origin + t dir (t >= 0, metres) first meets what the
+// capture saw, found in the capture's clip space: the ray is clipped to the capture's frustum
+// (Liang-Barsky on the homogeneous line c0 + t cd), its image there is walked in
+// u_march_steps steps in NDC (where depth is linear too), spaced quadratically so the steps
+// near the water point, where the shore and near objects lie, are short. A step behind the
+// stored depth is refined by u_march_refine_steps halvings to where the ray went behind; the
+// ray met the surface there if that surface lies no more than u_march_thickness_m nearer
+// than the ray just before (depths as clip w, metres along the capture's view axis),
+// otherwise it only passed behind something the capture sees in front of it, and goes on; a
+// ray still behind it at the end shows what hid it (it met something out of the capture's
+// sight, most likely that object's far side). A capture
+// taken from this eye sees the ray end on, so every step samples the texel the plain lookup
+// reads. Returns false where the ray leaves the capture through a side (or starts outside it)
+// before it meets anything: the caller falls back to the plain lookup there. A ray that
+// leaves the scene's box unblocked shows the sky, one that reaches the capture's far plane
+// first the capture's sky where it left.
+float stored_w(vec4 w_row, vec2 ndc_xy, float depth_ndc) {
+  return 1.0 / dot(w_row, vec4(ndc_xy, depth_ndc, 1.0));
+}
+
+bool march_capture(sampler2D capture, sampler2D depth, mat4 view_proj, vec4 w_row,
+                   vec3 origin, vec3 dir, out vec3 color) {
+  color = vec3(0.0);
+  vec4 c0 = view_proj * vec4(origin, 1.0);
+  vec4 cd = view_proj * vec4(dir, 0.0);
+  float t_in = 0.0, t_out = kMarchFarM;
+  bool enters_by_side = false, leaves_by_side = false;
+  // The six planes w ± x, w ± y, w ± z >= 0, each a + b t along the ray.
+  for (int k = 0; k < 6; ++k) {
+    int axis = k / 2;
+    float sign = (k % 2 == 0) ? 1.0 : -1.0;
+    float a = c0.w + sign * c0[axis];
+    float b = cd.w + sign * cd[axis];
+    if (abs(b) < 1e-9) {
+      if (a < 0.0) return false;
+      continue;
+    }
+    float t = -a / b;
+    if (b > 0.0) {
+      if (t > t_in) {
+        t_in = t;
+        enters_by_side = axis < 2;
+      }
+    } else if (t < t_out) {
+      t_out = t;
+      leaves_by_side = axis < 2;
+    }
+  }
+  // Past the scene's box there is nothing to meet but the sky.
+  vec3 box_exit = max((u_scene_min_m - origin) / dir, (u_scene_max_m - origin) / dir);
+  float t_box = min(min(box_exit.x, box_exit.y), box_exit.z);
+  bool leaves_scene = t_box < t_out;
+  if (leaves_scene) {
+    t_out = t_box;
+    leaves_by_side = false;
+  }
+  if (t_in >= t_out || enters_by_side) return false;
+  vec4 clip_in = c0 + t_in * cd, clip_out = c0 + t_out * cd;
+  vec3 ndc_in = clip_in.xyz / clip_in.w, ndc_out = clip_out.xyz / clip_out.w;
+  // 1 / w is linear along the ray's image too.
+  float inverse_w_in = 1.0 / clip_in.w, inverse_w_out = 1.0 / clip_out.w;
+  float lo = 0.0;
+  bool hidden = false;  // the last step was behind something the ray passed behind
+  vec2 hidden_uv = vec2(0.0);
+  for (int i = 1; i <= u_march_steps; ++i) {
+    float s = float(i) / float(u_march_steps);
+    s *= s;
+    vec3 p = mix(ndc_in, ndc_out, s);
+    if (p.z * 0.5 + 0.5 < texture(depth, clamp(p.xy * 0.5 + 0.5, 0.0, 1.0)).r) {
+      lo = s;
+      hidden = false;
+      continue;
+    }
+    // Behind what the capture holds here: close in on where the ray went behind it.
+    float before = lo, hi = s;
+    for (int k = 0; k < u_march_refine_steps; ++k) {
+      float mid = 0.5 * (before + hi);
+      vec3 q = mix(ndc_in, ndc_out, mid);
+      if (q.z * 0.5 + 0.5 >= texture(depth, clamp(q.xy * 0.5 + 0.5, 0.0, 1.0)).r) {
+        hi = mid;
+      } else {
+        before = mid;
+      }
+    }
+    vec3 q = mix(ndc_in, ndc_out, hi);
+    vec2 uv = clamp(q.xy * 0.5 + 0.5, vec2(0.001), vec2(0.999));
+    float stored = texture(depth, uv).r * 2.0 - 1.0;
+    float w_before = 1.0 / mix(inverse_w_in, inverse_w_out, before);
+    // The ray met the surface if it was (nearly) in front of it just before; a surface much
+    // nearer than that is something the ray passed behind, out of the capture's sight.
+    if (stored_w(w_row, q.xy, stored) > w_before - u_march_thickness_m) {
+      color = texture(capture, uv).rgb;
+      return true;
+    }
+    if (!hidden) hidden_uv = uv;
+    hidden = true;
+    lo = s;
+  }
+  // Still out of sight at the end: it met something the capture cannot see, most likely the
+  // back of what hid it.
+  if (hidden) {
+    color = texture(capture, hidden_uv).rgb;
+    return true;
+  }
+  if (leaves_by_side) return false;
+  color = leaves_scene ? sky_color(dir)
+                       : texture(capture, clamp(ndc_out.xy * 0.5 + 0.5, vec2(0.001), vec2(0.999))).rgb;
+  return true;
+}
+
+// How much of the normal's tilt the marched ray is reflected about: the plain lookup bends by
+// u_distortion screen fractions per unit of tilt, and a ray reflected about a normal tilted by
+// k turns by 2k radians, about 2k screen heights at the levels' ~55 degree (~1 rad) field of
+// view; so a tilt scaled by u_distortion / 2 bends the marched reflection about as much (the
+// full tilt of the detail normals would smear it some 50 times more).
+const float kMarchTiltPerDistortion = 0.5;
+
+// One capture's reflection of this fragment, by either lookup.
+vec3 capture_reflection(sampler2D capture, sampler2D depth, mat4 view_proj, vec4 w_row,
+                        vec3 march_dir, vec2 bend) {
+  if (u_march) {
+    vec3 marched;
+    vec3 origin = vec3(v_world_pos.x, u_level_m, v_world_pos.z);
+    if (march_capture(capture, depth, view_proj, w_row, origin, march_dir, marched)) {
+      return marched;
+    }
+  }
+  return capture_sample(capture, view_proj, bend);
+}
+
 void main() {
   if (!painted_here(v_world_pos.xz)) discard;
   if (u_heights_view_m > 0.0) {
@@ -89,8 +236,18 @@ void main() {
   vec3 sky = sky_color(reflect(view_dir, n));
   vec3 reflection = sky;
   if (u_reflection && u_has_b) {
-    vec3 older = u_has_a ? capture_sample(u_reflection_a, u_reflection_vp_a, bend) : sky;
-    vec3 newer = capture_sample(u_reflection_b, u_reflection_vp_b, bend);
+    // The marched ray: the view ray reflected about the normal with its tilt scaled (see
+    // kMarchTiltPerDistortion), kept above the plane so it can meet what a capture holds.
+    float tilt = u_distortion * kMarchTiltPerDistortion;
+    vec3 march_normal = normalize(vec3(n.x * tilt, n.y, n.z * tilt));
+    vec3 march_dir = reflect(view_dir, march_normal);
+    march_dir.y = max(march_dir.y, 1e-3);
+    vec3 older = u_has_a ? capture_reflection(u_reflection_a, u_reflection_depth_a,
+                                              u_reflection_vp_a, u_reflection_w_row_a,
+                                              march_dir, bend)
+                         : sky;
+    vec3 newer = capture_reflection(u_reflection_b, u_reflection_depth_b, u_reflection_vp_b,
+                                    u_reflection_w_row_b, march_dir, bend);
     reflection = mix(older, newer, u_blend_w);
   }
 

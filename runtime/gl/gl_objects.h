@@ -58,6 +58,9 @@ inline void delete_program(GLuint n) {
 inline void delete_shader(GLuint n) {
   glDeleteShader(n);
 }
+inline void delete_query(GLuint n) {
+  glDeleteQueries(1, &n);
+}
 }  // namespace detail
 
 using Buffer = Handle<detail::delete_buffer>;
@@ -67,6 +70,7 @@ using Framebuffer = Handle<detail::delete_framebuffer>;
 using Renderbuffer = Handle<detail::delete_renderbuffer>;
 using ProgramName = Handle<detail::delete_program>;
 using ShaderName = Handle<detail::delete_shader>;
+using Query = Handle<detail::delete_query>;
 
 // Named creation through direct state access (GL 4.5).
 inline Buffer make_buffer() {
@@ -88,6 +92,11 @@ inline Framebuffer make_framebuffer() {
   GLuint n = 0;
   glCreateFramebuffers(1, &n);
   return Framebuffer(n);
+}
+inline Query make_query(GLenum target) {
+  GLuint n = 0;
+  glCreateQueries(target, 1, &n);
+  return Query(n);
 }
 
 }  // namespace tarn::gl

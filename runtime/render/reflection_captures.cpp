@@ -50,7 +50,7 @@ ReflectionCaptures::Capture ReflectionCaptures::capture(
 
   slot.view_projection = mirrored.view_projection;
   slot.time_s = time_s;
-  return {slot.target->color_texture(), slot.view_projection, time_s};
+  return {slot.target->color_texture(), slot.target->depth_texture(), slot.view_projection, time_s};
 }
 
 std::optional<ReflectionCaptures::Capture> ReflectionCaptures::find(int group,
@@ -59,7 +59,8 @@ std::optional<ReflectionCaptures::Capture> ReflectionCaptures::find(int group,
   if (it == groups_.end()) return std::nullopt;
   for (const Slot& slot : it->second) {
     if (slot.time_s && *slot.time_s == time_s) {
-      return Capture{slot.target->color_texture(), slot.view_projection, time_s};
+      return Capture{slot.target->color_texture(), slot.target->depth_texture(),
+                     slot.view_projection, time_s};
     }
   }
   return std::nullopt;

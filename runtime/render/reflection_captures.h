@@ -1,7 +1,8 @@
 #pragma once
 // The reflection capture pass and the textures it fills: for each reflection group, its two
-// latest captures with the view-projection each was rendered with and its time, so the water
-// shader can reproject into both and blend them. Which groups to capture, and when, is the
+// latest captures, each its colour and depth with the view-projection it was rendered with and
+// its time, so the water shader can reproject into both (or march the reflected ray through
+// each one's depth) and blend them. Which groups to capture, and when, is the
 // scheduler's decision (reflect/reflection_scheduler.h); this class only carries it out and
 // measures what each capture cost on the GPU.
 
@@ -25,7 +26,8 @@ namespace tarn::render {
 class ReflectionCaptures {
  public:
   struct Capture {
-    GLuint texture = 0;  // RGBA16F, linear HDR
+    GLuint texture = 0;        // RGBA16F, linear HDR
+    GLuint depth_texture = 0;  // DEPTH_COMPONENT32F, window depth [0, 1] of view_projection
     glm::mat4 view_projection{1.0f};
     double time_s = 0.0;
   };

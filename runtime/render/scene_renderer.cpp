@@ -82,10 +82,12 @@ std::vector<SurfaceReflection> SceneRenderer::surface_reflections(
                                       : std::optional<ReflectionCaptures::Capture>();
       if (b) {
         r.texture_b = b->texture;
+        r.depth_b = b->depth_texture;
         r.view_projection_b = b->view_projection;
         r.w = static_cast<float>(surface->blend.w);
         if (a) {
           r.texture_a = a->texture;
+          r.depth_a = a->depth_texture;
           r.view_projection_a = a->view_projection;
         }
       }

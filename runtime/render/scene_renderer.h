@@ -55,6 +55,15 @@ class SceneRenderer {
   // See WaterRenderer::set_heights_view (a debug view, not a level setting).
   void set_heights_view(float saturate_m) { water_.set_heights_view(saturate_m); }
   float heights_view() const { return water_.heights_view(); }
+  // How the water looks reflections up in its captures (see WaterRenderer; a view setting,
+  // not a level's), and the march's step counts.
+  void set_reflection_lookup(ReflectionLookup lookup) { water_.set_reflection_lookup(lookup); }
+  ReflectionLookup reflection_lookup() const { return water_.reflection_lookup(); }
+  void set_reflection_march(ReflectionMarch march) { water_.set_reflection_march(march); }
+  // The water pass's benchmark queries (off by default) and the last frame's results, read
+  // waiting for the GPU.
+  void set_water_probes(WaterPassProbes probes) { water_.set_probes(probes); }
+  WaterPassMeasurement read_water_probes() const { return water_.read_probes(); }
   void set_markers(std::vector<Marker> markers) { markers_ = std::move(markers); }
   const reflect::ReflectionViewOptions& reflection_view_options() const { return mirror_; }
   // The last render()'s water mask, one byte per pixel (non-zero where water is the nearest

@@ -15,6 +15,10 @@ namespace {
 // grows upwards and downwards, which costs the cull little.
 constexpr float kMaxWaveHeightM = 20.0f;
 
+// How far props may stand above the terrain's highest possible point, for the box the march
+// stops at (props are the only thing drawn above the terrain; a level's are a few metres).
+constexpr float kPropHeadroomM = 30.0f;
+
 // Texture units of the water pass.
 enum Unit : GLuint {
   kMaskUnit = 0,
@@ -24,8 +28,16 @@ enum Unit : GLuint {
   kCutoffUnit,
   kDetailUnit,
   kReflectionAUnit,
-  kReflectionBUnit
+  kReflectionBUnit,
+  kReflectionDepthAUnit,
+  kReflectionDepthBUnit
 };
+// Row 3 of inverse(view_projection): dot it with (ndc, 1) and take the reciprocal for the clip
+// w of the point behind that NDC position (the march's depths in metres).
+glm::vec4 clip_w_row(const glm::mat4& view_projection) {
+  const glm::mat4 inverse = glm::inverse(view_projection);
+  return {inverse[0][3], inverse[1][3], inverse[2][3], inverse[3][3]};
+}
 }  // namespace
 
 Result<WaterRenderer> WaterRenderer::create(const Level& level) {
@@ -35,6 +47,10 @@ Result<WaterRenderer> WaterRenderer::create(const Level& level) {
   if (!cutoff) return cutoff.error();
   WaterRenderer renderer(std::move(*shade), std::move(*cutoff));
   renderer.terrain_size_m_ = glm::vec2(level.terrain.size_m);
+  renderer.scene_min_m_ = glm::vec3(0.0f, static_cast<float>(level.terrain.height_m.x), 0.0f);
+  renderer.scene_max_m_ = glm::vec3(renderer.terrain_size_m_.x,
+                                    static_cast<float>(level.terrain.height_m.y) + kPropHeadroomM,
+                                    renderer.terrain_size_m_.y);
   renderer.detail_slopes_ = make_detail_slope_texture();
   renderer.vao_ = gl::make_vertex_array();
   return renderer;
@@ -97,7 +113,8 @@ void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
 
 void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderView& view,
                                const world::FrameState& frame,
-                               std::span<const SurfaceReflection> reflections) {
+                               std::span<const SurfaceReflection> reflections,
+                               bool count_visible_px) {
   program.set("u_terrain_size_m", terrain_size_m_);
   program.set("u_mask", static_cast<int>(kMaskUnit));
   program.set("u_heights", static_cast<int>(kHeightsUnit));
@@ -123,12 +140,24 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
       program.set("u_has_b", r.texture_b != 0 ? 1 : 0);
       program.set("u_reflection_vp_a", r.view_projection_a);
       program.set("u_reflection_vp_b", r.view_projection_b);
+      program.set("u_reflection_w_row_a", clip_w_row(r.view_projection_a));
+      program.set("u_reflection_w_row_b", clip_w_row(r.view_projection_b));
       program.set("u_blend_w", r.w);
       glBindTextureUnit(kReflectionAUnit, r.texture_a);
       glBindTextureUnit(kReflectionBUnit, r.texture_b);
+      glBindTextureUnit(kReflectionDepthAUnit, r.depth_a);
+      glBindTextureUnit(kReflectionDepthBUnit, r.depth_b);
+    }
+    const bool count_pixels = count_visible_px && probes_.visible_pixels;
+    if (count_pixels) {
+      gl::Query& query = visible_px_queries_[s.id];
+      if (!query) query = gl::make_query(GL_SAMPLES_PASSED);
+      glBeginQuery(GL_SAMPLES_PASSED, query.get());
+      probed_surfaces_.push_back(s.id);
     }
     glVertexArrayElementBuffer(vao_.get(), grid.indices.get());
     glDrawElements(GL_TRIANGLES, grid.index_count, GL_UNSIGNED_INT, nullptr);
+    if (count_pixels) glEndQuery(GL_SAMPLES_PASSED);
   }
 }
 
@@ -137,13 +166,15 @@ void WaterRenderer::draw_cutoff(const RenderView& view, const world::FrameState&
   cutoff_.use();
   cutoff_.set("u_view_proj", view.view_projection);
   glDepthMask(GL_FALSE);
-  draw_grids(cutoff_, view, frame, {});
+  draw_grids(cutoff_, view, frame, {}, false);
   glDepthMask(GL_TRUE);
 }
 
 void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
                          const world::FrameState& frame, const WaterPassInputs& inputs,
                          std::span<const SurfaceReflection> reflections) {
+  probed_surfaces_.clear();
+  timed_ = false;
   if (grids_.empty()) return;
   const gl::ShaderProgram& p = shade_;
   p.use();
@@ -158,6 +189,14 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   p.set("u_detail_slopes", static_cast<int>(kDetailUnit));
   p.set("u_reflection_a", static_cast<int>(kReflectionAUnit));
   p.set("u_reflection_b", static_cast<int>(kReflectionBUnit));
+  p.set("u_reflection_depth_a", static_cast<int>(kReflectionDepthAUnit));
+  p.set("u_reflection_depth_b", static_cast<int>(kReflectionDepthBUnit));
+  p.set("u_march", lookup_ == ReflectionLookup::kMarch ? 1 : 0);
+  p.set("u_march_steps", march_.steps);
+  p.set("u_march_refine_steps", march_.refine_steps);
+  p.set("u_march_thickness_m", march_.thickness_m);
+  p.set("u_scene_min_m", scene_min_m_);
+  p.set("u_scene_max_m", scene_max_m_);
   const WaterEffects& e = settings_.effects;
   p.set("u_reflection", e.reflection ? 1 : 0);
   p.set("u_refraction", e.refraction ? 1 : 0);
@@ -173,11 +212,33 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   glBindTextureUnit(kSceneDepthUnit, inputs.scene_depth);
   glBindTextureUnit(kCutoffUnit, inputs.cutoff);
   glBindTextureUnit(kDetailUnit, detail_slopes_.get());
+  probed_surfaces_.clear();
+  timed_ = probes_.gpu_time;
+  if (timed_) {
+    if (!time_query_) time_query_ = gl::make_query(GL_TIME_ELAPSED);
+    glBeginQuery(GL_TIME_ELAPSED, time_query_.get());
+  }
   // Depth writes on: the scene's depth was copied already, and where surfaces overlap on
   // screen the nearer one must win.
-  draw_grids(p, view, frame, reflections);
-  for (GLuint unit = kSceneColorUnit; unit <= kReflectionBUnit; ++unit)
+  draw_grids(p, view, frame, reflections, true);
+  if (timed_) glEndQuery(GL_TIME_ELAPSED);
+  for (GLuint unit = kSceneColorUnit; unit <= kReflectionDepthBUnit; ++unit)
     glBindTextureUnit(unit, 0);
+}
+
+WaterPassMeasurement WaterRenderer::read_probes() const {
+  WaterPassMeasurement out;
+  if (timed_) {
+    GLuint64 elapsed_ns = 0;
+    glGetQueryObjectui64v(time_query_.get(), GL_QUERY_RESULT, &elapsed_ns);
+    out.gpu_ms = static_cast<double>(elapsed_ns) * 1e-6;
+  }
+  for (int id : probed_surfaces_) {
+    GLuint64 samples = 0;
+    glGetQueryObjectui64v(visible_px_queries_.at(id).get(), GL_QUERY_RESULT, &samples);
+    out.visible_px[id] = samples;
+  }
+  return out;
 }
 
 }  // namespace tarn::render

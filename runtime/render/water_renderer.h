@@ -21,8 +21,45 @@ namespace tarn::render {
 // The reflection one surface shows: its group's two latest captures and the blend weight.
 struct SurfaceReflection {
   GLuint texture_a = 0, texture_b = 0;  // 0 = none (the sky stands in)
+  GLuint depth_a = 0, depth_b = 0;      // their depth, for the march
   glm::mat4 view_projection_a{1.0f}, view_projection_b{1.0f};
   float w = 0.0f;  // weight of b
+};
+
+// How the water finds the reflected point in a capture.
+enum class ReflectionLookup {
+  // Project the water point through the capture's view-projection (bent by the normal's
+  // tilt): right only for the eye the capture was taken from.
+  kPlain,
+  // Follow the reflected ray through the capture's depth (a bounded march in its clip space,
+  // then binary refinement), so a capture taken from another eye shows the right parallax;
+  // the plain lookup where the ray leaves the capture.
+  kMarch,
+};
+
+// The march's bounds: steps along the ray's image in the capture, from the water point to
+// where the ray leaves the capture's frustum (spaced quadratically, short near the water),
+// then binary steps between the last two; and how far behind a surface the capture holds a
+// ray may be and still meet it (further, it passes behind: the capture cannot see there).
+struct ReflectionMarch {
+  int steps = 16;
+  int refine_steps = 4;
+  float thickness_m = 2.0f;
+};
+
+// Queries the water pass can make for benchmarks; off, none are made. Their results are read
+// with WaterRenderer::read_probes, which waits for the GPU.
+struct WaterPassProbes {
+  bool gpu_time = false;        // one GL_TIME_ELAPSED query around the whole water pass
+  bool visible_pixels = false;  // one GL_SAMPLES_PASSED query per surface drawn
+  bool operator==(const WaterPassProbes&) const = default;
+};
+
+struct WaterPassMeasurement {
+  double gpu_ms = 0.0;  // 0 without the gpu_time probe
+  // Per surface id: its fragments that passed the depth test and the painted-mask cut in the
+  // last pass (absent for a surface culled from the view: none); empty without visible_pixels.
+  std::map<int, uint64_t> visible_px;
 };
 
 // Everything the water pass reads besides the surfaces themselves.
@@ -61,6 +98,12 @@ class WaterRenderer {
   // The saturation the viewer's and the editor's H key use unless told otherwise.
   static constexpr float kDefaultHeightsViewM = 0.05f;
   float heights_view() const { return heights_view_m_; }
+  void set_reflection_lookup(ReflectionLookup lookup) { lookup_ = lookup; }
+  ReflectionLookup reflection_lookup() const { return lookup_; }
+  void set_reflection_march(ReflectionMarch march) { march_ = march; }
+  void set_probes(WaterPassProbes probes) { probes_ = probes; }
+  // The last draw()'s probe results; waits for the GPU to finish that pass.
+  WaterPassMeasurement read_probes() const;
 
  private:
   // A surface's triangles over its cells (they depend only on its size in cells).
@@ -73,8 +116,10 @@ class WaterRenderer {
       : shade_(std::move(shade)), cutoff_(std::move(cutoff)) {}
   void set_grid_uniforms(const gl::ShaderProgram& program,
                          const world::WaterSimulation::Surface& s) const;
+  // count_visible_px: the pass whose fragments the visible_pixels probe counts.
   void draw_grids(const gl::ShaderProgram& program, const RenderView& view,
-                  const world::FrameState& frame, std::span<const SurfaceReflection> reflections);
+                  const world::FrameState& frame, std::span<const SurfaceReflection> reflections,
+                  bool count_visible_px);
 
   gl::ShaderProgram shade_;
   gl::ShaderProgram cutoff_;
@@ -86,8 +131,16 @@ class WaterRenderer {
   std::map<int, Grid> grids_;  // by surface id
   WaterHeights heights_;
   glm::vec2 terrain_size_m_{0.0f};
+  glm::vec3 scene_min_m_{0.0f}, scene_max_m_{0.0f};  // the terrain's box, props' headroom above
   RenderSettings settings_;
   float heights_view_m_ = 0.0f;
+  ReflectionLookup lookup_ = ReflectionLookup::kPlain;
+  ReflectionMarch march_;
+  WaterPassProbes probes_;
+  gl::Query time_query_;                         // made when the probe is first on
+  std::map<int, gl::Query> visible_px_queries_;  // by surface id, likewise
+  std::vector<int> probed_surfaces_;             // surfaces the last draw counted
+  bool timed_ = false;                           // the last draw was timed
 };
 
 }  // namespace tarn::render

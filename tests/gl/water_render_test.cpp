@@ -12,6 +12,7 @@
 #include "gl_test_context.h"
 #include "level/framing.h"
 #include "pool_level.h"
+#include "pool_scene.h"
 #include "reflect/mirror.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
@@ -25,13 +26,8 @@ class WaterRender : public testing::GlTest {
  protected:
   void SetUp() override {
     testing::GlTest::SetUp();
-    level_ = testing::make_pool_level();
-    auto world = world::World::create(level_, assets_);
-    ASSERT_TRUE(world.ok()) << world.error().message();
-    world_ = std::make_unique<world::World>(std::move(*world));
-    auto scene = SceneRenderer::create(level_, assets_, ".");
-    ASSERT_TRUE(scene.ok()) << scene.error().message();
-    scene_ = std::make_unique<SceneRenderer>(std::move(*scene));
+    pool_.create();
+    if (HasFatalFailure()) return;
     camera_ = camera_on_path(level_.cameras.at("fixed"), 0.0, float(kWidth) / kHeight,
                              far_plane_for(level_.terrain));
   }
@@ -84,10 +80,10 @@ class WaterRender : public testing::GlTest {
     return out;
   }
 
-  Level level_;
-  world::PropAssets assets_;
-  std::unique_ptr<world::World> world_;
-  std::unique_ptr<SceneRenderer> scene_;
+  testing::PoolScene pool_;
+  const Level& level_ = pool_.level;
+  std::unique_ptr<world::World>& world_ = pool_.world;
+  std::unique_ptr<SceneRenderer>& scene_ = pool_.scene;
   CameraState camera_;
   double time_s_ = 0.0;
   int dumped_ = 0;

@@ -141,6 +141,13 @@ TEST(ViewerOptions, HeightsViewTakesMetresAtFullColour) {
   EXPECT_FALSE(parse({"lvl", "--heights-view", "11"}).ok());
 }
 
+TEST(ViewerOptions, ReflectionLookupIsPlainUnlessMarchIsAsked) {
+  EXPECT_FALSE(parse({"lvl"})->reflection_march);
+  EXPECT_FALSE(parse({"lvl", "--reflection-lookup", "plain"})->reflection_march);
+  EXPECT_TRUE(parse({"lvl", "--reflection-lookup", "march"})->reflection_march);
+  expect_refused({"a", "--reflection-lookup", "trace"}, "--reflection-lookup", "plain or march");
+}
+
 TEST(ViewerOptions, SequenceTakesAFolderAndAStride) {
   auto options = parse({"lvl", "--sequence", "frames", "--sequence-every", "5"});
   ASSERT_TRUE(options.ok()) << options.error().message();

@@ -128,6 +128,8 @@ class Viewer {
     if (options_.effects) settings.effects = *options_.effects;
     world.set_render_settings(settings);
     if (options_.heights_view_m) scene.set_heights_view(*options_.heights_view_m);
+    scene.set_reflection_lookup(options_.reflection_march ? render::ReflectionLookup::kMarch
+                                                          : render::ReflectionLookup::kPlain);
   }
 
   CameraState camera_at(const ViewState& view, double t_s, float aspect) const {

@@ -93,6 +93,12 @@ void declare(CLI::App& app, ViewerOptions& o) {
                    apps::NumberRange{0.0, 10.0, true, false}, "metres at full colour",
                    "colour the water by its simulated height instead of shading\nit: grey at "
                    "rest, red above, blue below, full colour at M metres");
+  apps::add_choice(
+      app, "--reflection-lookup", "plain|march", {"plain", "march"},
+      [&o](size_t index) { o.reflection_march = index == 1; },
+      "how the water finds its reflection in a capture: project the\nwater point (plain, the "
+      "default) or march the reflected ray\nthrough the capture's depth (right parallax for a "
+      "stale capture)");
 }
 
 Status check(const ViewerOptions& o, const apps::OptionGiven& given) {

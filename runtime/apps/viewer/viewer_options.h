@@ -45,6 +45,9 @@ struct ViewerOptions {
   // --heights-view M: the water coloured by its simulated height, full colour at M metres
   // (key H toggles it, at M or WaterRenderer::kDefaultHeightsViewM).
   std::optional<float> heights_view_m;
+  // --reflection-lookup march: each capture's reflection found by marching the reflected ray
+  // through the capture's depth instead of projecting the water point (plain, the default).
+  bool reflection_march = false;
 };
 
 // "all", "none", or a comma-separated list of reflection, refraction, fresnel, fog, specular,

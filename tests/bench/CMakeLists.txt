@@ -14,7 +14,8 @@ add_test(NAME bench.paint_quick_writes_json
           -P ${CMAKE_CURRENT_SOURCE_DIR}/paint_smoke.cmake)
 set_tests_properties(bench.paint_quick_writes_json PROPERTIES TIMEOUT 120)
 
-# A smoke run of the reflections suite: five policy rows with every reported field.
+# Smoke runs of the reflections suite: five policy rows with every reported field, and a
+# sweep over surface counts with both reflection lookups.
 add_test(NAME bench.reflections_quick_writes_json
   COMMAND ${CMAKE_COMMAND} -DTARN_BENCH=$<TARGET_FILE:tarn-bench>
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}

@@ -5,6 +5,12 @@
 // stay apart); the every-frame policy without interpolation is the reference the others are scored
 // against on the water pixels: PSNR, and popping (pop_p99: the 99th percentile over frames of
 // how much more the water changed from the previous frame than the reference's water did).
+// Per row also the GPU-timed capture ms per frame (the timer queries ReflectionCaptures makes),
+// the captures of groups none of whose water passed the depth test that frame (`wasted`, from
+// an occlusion query per surface in the water pass) and the water pass's GPU ms. `--lookup
+// both` runs the policies once per reflection lookup (each scored against its own
+// every-frame rendering), `--sweep` once per cut of the level to its first 16/32/64/128
+// surfaces, all in one run.
 
 #include <epoxy/gl.h>
 
@@ -15,6 +21,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <sstream>
 #include <string>
@@ -46,6 +53,8 @@ struct ReflectionsOptions {
   double dt_s = 1.0 / 30.0;
   int captures = 2;
   bool quick = false;  // 160x90, 16 frames, warm-up 4, whatever else is given
+  std::vector<render::ReflectionLookup> lookups{render::ReflectionLookup::kPlain};
+  bool sweep = false;  // the level cut to its first 16/32/64/128 surfaces, one set of runs each
   std::optional<std::string> json_file, markdown_file, plot_file;
 };
 
@@ -53,10 +62,17 @@ struct Run {
   std::string label;
   SchedulePolicy policy = SchedulePolicy::kGraded;
   bool interpolate = true;
+  render::ReflectionLookup lookup = render::ReflectionLookup::kPlain;
+  size_t reference = 0;  // index of the run this one is scored against (every-frame, same lookup)
   std::unique_ptr<world::World> world;
   world::ViewId view = 0;
   std::vector<double> frame_ms;
   std::vector<double> captures;
+  std::vector<double> capture_ms;  // per frame: GPU ms of the captures whose timings arrived
+  std::vector<double> water_ms;    // per frame: GPU ms of the water pass
+  std::vector<double> water_px;    // per frame: water fragments that passed the depth test
+  int captures_total = 0;
+  int wasted = 0;                  // captures of groups with no visible water fragment that frame
   std::vector<double> psnr_db;     // per frame (stat frames only)
   std::vector<double> pop;         // per frame: change beyond the reference's change
   double squared_error_sum = 0.0;  // over all water pixels and channels of stat frames
@@ -78,6 +94,20 @@ void declare(CLI::App& app, ReflectionsOptions& o) {
                    "seconds per frame (default 1/30)");
   apps::add_number(app, "--captures", "K", o.captures, apps::kCapturesPerFrameRange,
                    "a capture count", "capture budget per frame for every policy (default 2)");
+  apps::add_choice(
+      app, "--lookup", "plain|march|both", {"plain", "march", "both"},
+      [&o](size_t index) {
+        using render::ReflectionLookup;
+        o.lookups = index == 0   ? std::vector{ReflectionLookup::kPlain}
+                    : index == 1 ? std::vector{ReflectionLookup::kMarch}
+                                 : std::vector{ReflectionLookup::kPlain, ReflectionLookup::kMarch};
+      },
+      "reflection lookup of every policy (default plain); both: the\npolicies once per lookup, "
+      "each against its own every-frame");
+  apps::add_flag(
+      app, "--sweep", o.sweep,
+      "cut the level to its first 16, 32, 64 and 128 surfaces (the\ncounts below its own, then "
+      "the whole level if it has at most 128),\none set of policies each, in one run");
   apps::add_flag(app, "--quick", o.quick,
                  "160x90, 16 frames, warm-up 4 (a smoke run; numbers mean little)");
   apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
@@ -85,7 +115,8 @@ void declare(CLI::App& app, ReflectionsOptions& o) {
   apps::add_text(app, "--markdown", "FILE", o.markdown_file, "needs a file name",
                  "write the table as Markdown (it is printed to stdout as well)");
   apps::add_text(app, "--plot", "FILE.png", o.plot_file, "needs a file name",
-                 "plot per-frame PSNR and frame times (needs gnuplot)");
+                 "plot per-frame PSNR and frame times, with --sweep PSNR and\ncapture ms by "
+                 "surface count (needs gnuplot)");
 }
 
 Status check(const ReflectionsOptions& o, const apps::OptionGiven&) {
@@ -130,6 +161,50 @@ double percentile(std::vector<double> v, double q) {
   return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
 }
 
+const char* lookup_name(render::ReflectionLookup lookup) {
+  return lookup == render::ReflectionLookup::kMarch ? "march" : "plain";
+}
+
+// The level with only its first `count` surfaces (in the level's order); the water of the
+// others is taken out of the mask.
+Level first_surfaces(const Level& level, size_t count) {
+  Level cut = level;
+  if (count >= cut.water.surfaces.size()) return cut;
+  cut.water.surfaces.resize(count);
+  std::set<int> kept;
+  for (const WaterSurface& s : cut.water.surfaces)
+    kept.insert(s.id);
+  for (auto& id : cut.water.mask.ids) {
+    if (id != 0 && !kept.count(id)) id = 0;
+  }
+  return cut;
+}
+
+// The surface counts of a run: the whole level, or with --sweep each of 16/32/64/128 below
+// its count and then the whole level if it has at most 128.
+std::vector<size_t> surface_counts(size_t surfaces, bool sweep) {
+  if (!sweep) return {surfaces};
+  std::vector<size_t> counts;
+  for (size_t n : {16u, 32u, 64u, 128u}) {
+    if (n < surfaces) counts.push_back(n);
+  }
+  if (surfaces <= 128) counts.push_back(surfaces);
+  return counts;
+}
+
+// One table row's statistics, kept for the summary lines and the sweep plot.
+struct RowStats {
+  size_t surfaces = 0;
+  std::string label;
+  bool interpolate = true;
+  render::ReflectionLookup lookup = render::ReflectionLookup::kPlain;
+  double frame_ms = 0.0, capture_ms = 0.0, water_ms = 0.0, water_px = 0.0;
+  double psnr_db = 0.0, pop_p99 = 0.0, captures = 0.0;
+  double frame_ratio = 0.0, capture_ratio = 0.0;
+  int wasted = 0, captures_total = 0;
+  bool reference = false;
+};
+
 }  // namespace
 
 int run_reflections(ReflectionsOptions o) {
@@ -145,11 +220,12 @@ int run_reflections(ReflectionsOptions o) {
     std::fprintf(stderr, "error: %s\n", loaded.error().message().c_str());
     return 1;
   }
-  const Level& level = loaded->level;
-  if (level.cameras.empty()) return fail(o.level_path + ": the level has no camera path");
+  const Level& full_level = loaded->level;
+  if (full_level.cameras.empty()) return fail(o.level_path + ": the level has no camera path");
   const std::string camera_name =
-      o.camera ? *o.camera : (level.cameras.count("walk") ? "walk" : level.cameras.begin()->first);
-  const auto path = apps::find_camera_path(level, o.level_path, camera_name);
+      o.camera ? *o.camera
+               : (full_level.cameras.count("walk") ? "walk" : full_level.cameras.begin()->first);
+  const auto path = apps::find_camera_path(full_level, o.level_path, camera_name);
   if (!path) return apps::report(path.error());
 
   auto context = gl::HeadlessContext::create();
@@ -157,134 +233,226 @@ int run_reflections(ReflectionsOptions o) {
     std::fprintf(stderr, "error: %s\n", context.error().message().c_str());
     return 1;
   }
-  // The reference first: the others are scored against it frame by frame.
-  world::PropAssets assets;
-  std::vector<Run> runs(5);
-  const std::tuple<const char*, SchedulePolicy, bool> kRuns[] = {
+  // Per lookup, the reference first: the others are scored against it frame by frame.
+  const std::tuple<const char*, SchedulePolicy, bool> kPolicies[] = {
       {"every-frame", SchedulePolicy::kEveryFrame, false},
       {"graded", SchedulePolicy::kGraded, true},
       {"graded", SchedulePolicy::kGraded, false},
       {"round-robin", SchedulePolicy::kRoundRobin, true},
       {"nearest", SchedulePolicy::kNearest, true}};
-  for (size_t r = 0; r < runs.size(); ++r) {
-    Run& run = runs[r];
-    std::tie(run.label, run.policy, run.interpolate) = kRuns[r];
-    world::WorldOptions world_options;
-    world_options.level_folder = loaded->folder;
-    auto world = world::World::create(level, assets, world_options);
-    if (!world) {
-      std::fprintf(stderr, "error: %s\n", world.error().message().c_str());
-      return 1;
-    }
-    run.world = std::make_unique<world::World>(std::move(*world));
-    run.view = static_cast<world::ViewId>(r);
-    reflect::ScheduleOptions schedule = run.world->schedule();
-    schedule.policy = run.policy;
-    schedule.interpolate = run.interpolate;
-    schedule.budget.captures_per_frame =
-        run.policy == SchedulePolicy::kEveryFrame ? 64 : o.captures;
-    schedule.budget.budget_ms = 0.0;
-    run.world->set_schedule(schedule);
-  }
-  // After the worlds: they load the props' assets the renderer uploads.
-  auto renderer = render::SceneRenderer::create(level, assets, loaded->folder);
-  if (!renderer) {
-    std::fprintf(stderr, "error: %s\n", renderer.error().message().c_str());
-    return 1;
-  }
+  constexpr size_t kPolicyCount = std::size(kPolicies);
+  const bool several_lookups = o.lookups.size() > 1;
 
-  gl::RenderTarget target(o.width, o.height);
-  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
-  const float far_m = far_plane_for(level.terrain);
-  std::vector<double> reference_change;
-  std::vector<uint8_t> reference_previous;
-  for (int frame = 0; frame < o.frames; ++frame) {
-    const double t_s = frame * o.dt_s;
-    const CameraState camera = camera_on_path(**path, t_s, aspect, far_m);
-    const bool counted = frame >= o.warmup_frames;
-    std::vector<uint8_t> reference, water;
-    double reference_delta = 0.0;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::vector<RowStats> stats;
+  std::ostringstream md;
+  md << "| surfaces | lookup | policy | interpolate | captures/frame | frame ms (median) | "
+        "× every-frame | capture ms (median) | × every-frame | wasted | water ms (median) | "
+        "PSNR dB | pop_p99 |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::ostringstream per_frame_data;  // for the per-frame plot (the last cut's runs)
+  std::vector<Run> last_runs;
+
+  for (const size_t surfaces : surface_counts(full_level.water.surfaces.size(), o.sweep)) {
+    const Level level = first_surfaces(full_level, surfaces);
+    world::PropAssets assets;
+    std::vector<Run> runs(kPolicyCount * o.lookups.size());
     for (size_t r = 0; r < runs.size(); ++r) {
       Run& run = runs[r];
-      if (frame > 0) run.world->step(o.dt_s);
-      Status drawn = Ok{};
-      const double ms = time_ms([&] {
-        drawn = render::render_view(*run.world, run.view, camera, t_s, *renderer, target);
-        glFinish();
-      });
-      if (!drawn) return fail(drawn.error().message());
-      std::vector<uint8_t> pixels = target.read_rgb8();
-      if (r == 0) {
-        reference = pixels;
-        water = renderer->read_water_mask();
-        if (!run.previous.empty()) reference_delta = mean_abs_change(pixels, run.previous, water);
+      std::tie(run.label, run.policy, run.interpolate) = kPolicies[r % kPolicyCount];
+      run.lookup = o.lookups[r / kPolicyCount];
+      run.reference = r - r % kPolicyCount;
+      world::WorldOptions world_options;
+      world_options.level_folder = loaded->folder;
+      auto world = world::World::create(level, assets, world_options);
+      if (!world) {
+        std::fprintf(stderr, "error: %s\n", world.error().message().c_str());
+        return 1;
       }
-      if (counted) {
-        run.frame_ms.push_back(ms);
-        run.captures.push_back(
-            static_cast<double>(run.world->last_plan(run.view)->captured_groups.size()));
-        double squared = 0.0, n = 0.0;
-        for (size_t p = 0; p < water.size(); ++p) {
-          if (!water[p]) continue;
-          for (size_t c = 0; c < 3; ++c) {
-            const double d = double(pixels[p * 3 + c]) - double(reference[p * 3 + c]);
-            squared += d * d;
+      run.world = std::make_unique<world::World>(std::move(*world));
+      run.view = static_cast<world::ViewId>(r);
+      reflect::ScheduleOptions schedule = run.world->schedule();
+      schedule.policy = run.policy;
+      schedule.interpolate = run.interpolate;
+      schedule.budget.captures_per_frame =
+          run.policy == SchedulePolicy::kEveryFrame ? 64 : o.captures;
+      schedule.budget.budget_ms = 0.0;
+      run.world->set_schedule(schedule);
+    }
+    // After the worlds: they load the props' assets the renderer uploads.
+    auto renderer = render::SceneRenderer::create(level, assets, loaded->folder);
+    if (!renderer) {
+      std::fprintf(stderr, "error: %s\n", renderer.error().message().c_str());
+      return 1;
+    }
+    renderer->set_water_probes({.gpu_time = true, .visible_pixels = true});
+
+    gl::RenderTarget target(o.width, o.height);
+    const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+    const float far_m = far_plane_for(level.terrain);
+    // Per run: its reference's pixels, water mask and change since the last frame.
+    std::vector<std::vector<uint8_t>> reference(runs.size()), water(runs.size());
+    std::vector<double> reference_delta(runs.size(), 0.0);
+    for (int frame = 0; frame < o.frames; ++frame) {
+      const double t_s = frame * o.dt_s;
+      const CameraState camera = camera_on_path(**path, t_s, aspect, far_m);
+      const bool counted = frame >= o.warmup_frames;
+      for (size_t r = 0; r < runs.size(); ++r) {
+        Run& run = runs[r];
+        if (frame > 0) run.world->step(o.dt_s);
+        renderer->set_reflection_lookup(run.lookup);
+        std::optional<world::FrameReport> report;
+        std::string failure;
+        const double ms = time_ms([&] {
+          const world::FrameState state = run.world->frame(run.view, camera, t_s);
+          auto rendered = renderer->render(state, target);
+          if (!rendered) {
+            failure = rendered.error().message();
+            return;
           }
-          n += 3.0;
+          run.world->report(run.view, *rendered);
+          report = std::move(*rendered);
+          glFinish();
+        });
+        if (!report) return fail(failure);
+        const render::WaterPassMeasurement probes = renderer->read_water_probes();
+        const reflect::CapturePlan& plan = *run.world->last_plan(run.view);
+        std::vector<uint8_t> pixels = target.read_rgb8();
+        const size_t ref = run.reference;
+        if (r == ref) {
+          reference[ref] = pixels;
+          water[ref] = renderer->read_water_mask();
+          if (!run.previous.empty())
+            reference_delta[ref] = mean_abs_change(pixels, run.previous, water[ref]);
         }
-        run.squared_error_sum += squared;
-        run.water_samples += n;
-        run.psnr_db.push_back(psnr_from_mse(n > 0.0 ? squared / n : 0.0));
-        if (!run.previous.empty()) {
-          run.pop.push_back(
-              std::max(0.0, mean_abs_change(pixels, run.previous, water) - reference_delta));
+        if (counted) {
+          run.frame_ms.push_back(ms);
+          run.captures.push_back(static_cast<double>(plan.captured_groups.size()));
+          double capture_ms = 0.0;
+          for (const auto& timing : report->capture_gpu_ms)
+            capture_ms += timing.second;
+          run.capture_ms.push_back(capture_ms);
+          run.water_ms.push_back(probes.gpu_ms);
+          double water_px = 0.0;
+          for (const auto& [id, px] : probes.visible_px)
+            water_px += static_cast<double>(px);
+          run.water_px.push_back(water_px);
+          // A capture is wasted when none of its group's water passed the depth test.
+          for (const int group : plan.captured_groups) {
+            uint64_t visible = 0;
+            for (const reflect::SurfacePlan& s : plan.surfaces) {
+              const auto px = probes.visible_px.find(s.id);
+              if (s.group == group && px != probes.visible_px.end()) visible += px->second;
+            }
+            ++run.captures_total;
+            if (visible == 0) ++run.wasted;
+          }
+          double squared = 0.0, n = 0.0;
+          const std::vector<uint8_t>& mask = water[ref];
+          for (size_t p = 0; p < mask.size(); ++p) {
+            if (!mask[p]) continue;
+            for (size_t c = 0; c < 3; ++c) {
+              const double d = double(pixels[p * 3 + c]) - double(reference[ref][p * 3 + c]);
+              squared += d * d;
+            }
+            n += 3.0;
+          }
+          run.squared_error_sum += squared;
+          run.water_samples += n;
+          run.psnr_db.push_back(psnr_from_mse(n > 0.0 ? squared / n : 0.0));
+          if (!run.previous.empty()) {
+            run.pop.push_back(
+                std::max(0.0, mean_abs_change(pixels, run.previous, mask) - reference_delta[ref]));
+          }
         }
+        run.previous = std::move(pixels);
       }
-      run.previous = std::move(pixels);
+      if (frame % 25 == 0) {
+        std::fprintf(stderr, "%zu surfaces: frame %d/%d\n", surfaces, frame, o.frames);
+      }
     }
-    if (frame % 25 == 0) {
-      std::fprintf(stderr, "frame %d/%d\n", frame, o.frames);
+
+    // This cut's rows.
+    char line[512];
+    for (const Run& run : runs) {
+      const Run& reference_run = runs[run.reference];
+      RowStats row;
+      row.surfaces = surfaces;
+      row.label = run.label;
+      row.interpolate = run.interpolate;
+      row.lookup = run.lookup;
+      row.reference = &run == &reference_run;
+      row.frame_ms = timing_stats(run.frame_ms).median_ms;
+      row.capture_ms = timing_stats(run.capture_ms).median_ms;
+      row.water_ms = timing_stats(run.water_ms).median_ms;
+      row.water_px = timing_stats(run.water_px).median_ms;
+      const double reference_capture_ms = timing_stats(reference_run.capture_ms).median_ms;
+      row.frame_ratio = row.frame_ms / timing_stats(reference_run.frame_ms).median_ms;
+      row.capture_ratio = reference_capture_ms > 0.0 ? row.capture_ms / reference_capture_ms : 0.0;
+      for (double c : run.captures)
+        row.captures += c;
+      row.captures /= static_cast<double>(std::max<size_t>(run.captures.size(), 1));
+      row.psnr_db =
+          psnr_from_mse(run.water_samples > 0.0 ? run.squared_error_sum / run.water_samples : 0.0);
+      row.pop_p99 = percentile(run.pop, 0.99);
+      row.wasted = run.wasted;
+      row.captures_total = run.captures_total;
+      nlohmann::ordered_json json_row = {{"policy", run.label},
+                                         {"interpolate", run.interpolate},
+                                         {"captures_per_frame", row.captures},
+                                         {"frame_ms", row.frame_ms}};
+      json_row["psnr_db"] =
+          row.reference ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(row.psnr_db);
+      json_row["pop_p99"] = row.pop_p99;
+      json_row["lookup"] = lookup_name(run.lookup);
+      json_row["surfaces"] = surfaces;
+      json_row["capture_ms"] = row.capture_ms;
+      json_row["wasted"] = row.wasted;
+      json_row["captures_counted"] = row.captures_total;
+      json_row["water_ms"] = row.water_ms;
+      json_row["water_px"] = row.water_px;
+      rows.push_back(json_row);
+      stats.push_back(row);
+      char psnr_text[32];
+      std::snprintf(psnr_text, sizeof psnr_text, "%.1f", row.psnr_db);
+      std::snprintf(line, sizeof line,
+                    "| %zu | %s | %s%s | %s | %.2f | %.1f | %.2f | %.2f | %.2f | %d / %d | %.2f | "
+                    "%s | %.3f |\n",
+                    surfaces, lookup_name(run.lookup), run.label.c_str(),
+                    row.reference ? " (reference)" : "", run.interpolate ? "yes" : "no",
+                    row.captures, row.frame_ms, row.frame_ratio, row.capture_ms, row.capture_ratio,
+                    row.wasted, row.captures_total, row.water_ms, row.reference ? "—" : psnr_text,
+                    row.pop_p99);
+      md << line;
     }
+    last_runs = std::move(runs);
   }
 
-  // The table.
-  const double reference_ms = timing_stats(runs[0].frame_ms).median_ms;
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  std::ostringstream md;
-  md << "| policy | interpolate | captures/frame | frame ms (median) | × every-frame | PSNR dB | "
-        "pop_p99 |\n|---|---|---|---|---|---|---|\n";
-  char line[256];
-  for (const Run& run : runs) {
-    const double ms = timing_stats(run.frame_ms).median_ms;
-    double captures = 0.0;
-    for (double c : run.captures)
-      captures += c;
-    captures /= static_cast<double>(std::max<size_t>(run.captures.size(), 1));
-    const bool is_reference = &run == &runs[0];
-    const double psnr =
-        psnr_from_mse(run.water_samples > 0.0 ? run.squared_error_sum / run.water_samples : 0.0);
-    const double pop = percentile(run.pop, 0.99);
-    nlohmann::ordered_json row = {{"policy", run.label},
-                                  {"interpolate", run.interpolate},
-                                  {"captures_per_frame", captures},
-                                  {"frame_ms", ms}};
-    row["psnr_db"] = is_reference ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(psnr);
-    row["pop_p99"] = pop;
-    rows.push_back(row);
-    char psnr_text[32];
-    std::snprintf(psnr_text, sizeof psnr_text, "%.1f", psnr);
-    std::snprintf(line, sizeof line, "| %s%s | %s | %.2f | %.1f | %.2f | %s | %.3f |\n",
-                  run.label.c_str(), is_reference ? " (reference)" : "",
-                  run.interpolate ? "yes" : "no", captures, ms, ms / reference_ms,
-                  is_reference ? "—" : psnr_text, pop);
-    md << line;
-  }
+  char line[512];
   std::snprintf(line, sizeof line,
                 "\n%s, camera '%s', %dx%d, %d frames at dt %.4f s (first %d left out), "
                 "%d captures per frame, %s\n",
-                level.name.c_str(), camera_name.c_str(), o.width, o.height, o.frames, o.dt_s,
+                full_level.name.c_str(), camera_name.c_str(), o.width, o.height, o.frames, o.dt_s,
                 o.warmup_frames, o.captures, gl::describe_current_context().c_str());
   md << line;
+  // The march's cost, policy by policy: the same frames, water pass GPU time per water pixel.
+  if (several_lookups) {
+    md << "\n";
+    const size_t set = kPolicyCount * o.lookups.size();
+    for (size_t first = 0; first + set <= stats.size(); first += set) {
+      for (size_t k = 0; k < kPolicyCount; ++k) {
+        const RowStats& plain = stats[first + k];
+        const RowStats& march = stats[first + kPolicyCount + k];
+        const double per_px_ns =
+            march.water_px > 0.0 ? (march.water_ms - plain.water_ms) * 1e6 / march.water_px : 0.0;
+        std::snprintf(line, sizeof line,
+                      "march cost, %zu surfaces, %s%s: water pass %.2f -> %.2f ms over %.0f water "
+                      "px, %+.1f ns per water pixel\n",
+                      plain.surfaces, plain.label.c_str(), plain.interpolate ? "" : " (no interp)",
+                      plain.water_ms, march.water_ms, march.water_px, per_px_ns);
+        md << line;
+      }
+    }
+  }
   std::printf("%s", md.str().c_str());
 
   if (o.markdown_file) {
@@ -294,7 +462,7 @@ int run_reflections(ReflectionsOptions o) {
   }
   if (o.json_file) {
     nlohmann::ordered_json doc = {{"suite", "reflections"},
-                                  {"level", level.name},
+                                  {"level", full_level.name},
                                   {"camera", camera_name},
                                   {"size", {o.width, o.height}},
                                   {"frames", o.frames},
@@ -308,33 +476,75 @@ int run_reflections(ReflectionsOptions o) {
     if (!out) return fail(*o.json_file + ": could not be written");
   }
   if (o.plot_file) {
-    // Per-frame PSNR of each scored policy, and per-frame times, through gnuplot.
+    auto title = [&](const std::string& label, bool interpolate, render::ReflectionLookup lookup) {
+      return label + (interpolate ? " (interp" : " (no interp") +
+             (several_lookups ? std::string(", ") + lookup_name(lookup) : std::string()) + ")";
+    };
     const std::filesystem::path data =
         std::filesystem::path(*o.plot_file).replace_extension(".dat");
-    {
-      std::ofstream out(data);
-      for (size_t f = 0; f < runs[0].frame_ms.size(); ++f) {
-        out << f + static_cast<size_t>(o.warmup_frames);
-        for (const Run& run : runs)
-          out << " " << run.psnr_db[f] << " " << run.frame_ms[f];
-        out << "\n";
-      }
-    }
     std::ostringstream script;
     script << "set terminal pngcairo size 1100,700 font 'sans,11'\nset output '" << *o.plot_file
-           << "'\nset multiplot layout 2,1 title 'tarn-bench reflections: " << level.name << ", "
-           << o.captures << " captures per frame'\nset key outside right\nset grid\n"
-           << "set ylabel 'water PSNR vs every-frame (dB)'\nset yrange [20:60]\nplot ";
-    for (size_t r = 1; r < runs.size(); ++r) {
-      script << (r > 1 ? ", " : "") << "'" << data.string() << "' using 1:" << 2 + 2 * r
-             << " with lines lw 2 lt " << r + 1 << " title '" << runs[r].label
-             << (runs[r].interpolate ? " (interp)" : " (no interp)") << "'";
-    }
-    script << "\nset ylabel 'frame ms'\nset xlabel 'frame'\nset yrange [0:*]\nplot ";
-    for (size_t r = 0; r < runs.size(); ++r) {
-      script << (r > 0 ? ", " : "") << "'" << data.string() << "' using 1:" << 3 + 2 * r
-             << " with lines lt " << r + 1 << " title '" << runs[r].label
-             << (runs[r].interpolate ? " (interp)" : " (no interp)") << "'";
+           << "'\nset multiplot layout 2,1 title 'tarn-bench reflections: " << full_level.name
+           << ", " << o.captures << " captures per frame'\nset key outside right\nset grid\n";
+    const size_t set = kPolicyCount * o.lookups.size();
+    if (o.sweep) {
+      // PSNR and capture ms (× every-frame) of each scored policy by surface count.
+      {
+        std::ofstream out(data);
+        for (size_t first = 0; first + set <= stats.size(); first += set) {
+          out << stats[first].surfaces;
+          for (size_t k = 0; k < set; ++k)
+            out << " " << stats[first + k].psnr_db << " " << stats[first + k].capture_ratio;
+          out << "\n";
+        }
+      }
+      script << "set logscale x 2\nset xlabel 'surfaces'\nset ylabel 'water PSNR vs every-frame "
+                "(dB)'\nset yrange [25:60]\nplot ";
+      bool comma = false;
+      for (size_t k = 0; k < set; ++k) {
+        if (k % kPolicyCount == 0) continue;
+        script << (comma ? ", " : "") << "'" << data.string() << "' using 1:" << 2 + 2 * k
+               << " with linespoints lw 2 lt " << k + 1 << " title '"
+               << title(stats[k].label, stats[k].interpolate, stats[k].lookup) << "'";
+        comma = true;
+      }
+      script << "\nset ylabel 'capture ms × every-frame'\nset yrange [0:1]\nplot ";
+      comma = false;
+      for (size_t k = 0; k < set; ++k) {
+        if (k % kPolicyCount == 0) continue;
+        script << (comma ? ", " : "") << "'" << data.string() << "' using 1:" << 3 + 2 * k
+               << " with linespoints lt " << k + 1 << " title '"
+               << title(stats[k].label, stats[k].interpolate, stats[k].lookup) << "'";
+        comma = true;
+      }
+    } else {
+      // Per-frame PSNR of each scored policy, and per-frame times.
+      {
+        std::ofstream out(data);
+        for (size_t f = 0; f < last_runs[0].frame_ms.size(); ++f) {
+          out << f + static_cast<size_t>(o.warmup_frames);
+          for (const Run& run : last_runs)
+            out << " " << run.psnr_db[f] << " " << run.frame_ms[f];
+          out << "\n";
+        }
+      }
+      script << "set ylabel 'water PSNR vs every-frame (dB)'\nset yrange [20:60]\nplot ";
+      bool comma = false;
+      for (size_t r = 0; r < last_runs.size(); ++r) {
+        if (r % kPolicyCount == 0) continue;
+        const Run& run = last_runs[r];
+        script << (comma ? ", " : "") << "'" << data.string() << "' using 1:" << 2 + 2 * r
+               << " with lines lw 2 lt " << r + 1 << " title '"
+               << title(run.label, run.interpolate, run.lookup) << "'";
+        comma = true;
+      }
+      script << "\nset ylabel 'frame ms'\nset xlabel 'frame'\nset yrange [0:*]\nplot ";
+      for (size_t r = 0; r < last_runs.size(); ++r) {
+        const Run& run = last_runs[r];
+        script << (r > 0 ? ", " : "") << "'" << data.string() << "' using 1:" << 3 + 2 * r
+               << " with lines lt " << r + 1 << " title '"
+               << title(run.label, run.interpolate, run.lookup) << "'";
+      }
     }
     script << "\nunset multiplot\n";
     FILE* gnuplot = popen("gnuplot 2>&1", "w");

@@ -1,5 +1,6 @@
 # Runs `tarn-bench reflections --quick --json FILE` and checks the JSON holds a row per policy
-# with the fields docs/benchmarks.md reports (timings are not checked, only their presence).
+# with the fields docs/benchmarks.md reports (timings are not checked, only their presence),
+# and that wasted captures are counted among the captures.
 # Usage: cmake -DTARN_BENCH=... -DSOURCE_DIR=... -DOUT_DIR=... -P reflections_smoke.cmake
 set(json_file "${OUT_DIR}/reflections-quick.json")
 file(REMOVE "${json_file}")
@@ -19,7 +20,8 @@ if(json_error OR NOT count EQUAL 5)
 endif()
 math(EXPR last "${count} - 1")
 foreach(i RANGE ${last})
-  foreach(field policy interpolate captures_per_frame frame_ms psnr_db pop_p99)
+  foreach(field policy interpolate captures_per_frame frame_ms psnr_db pop_p99 lookup surfaces
+                capture_ms wasted captures_counted water_ms water_px)
     string(JSON value ERROR_VARIABLE json_error GET "${json}" rows ${i} ${field})
     if(json_error)
       message(FATAL_ERROR "row ${i} has no ${field}: ${json_error}")
@@ -33,4 +35,38 @@ foreach(i RANGE 1 ${last})
     message(FATAL_ERROR "row ${i} captured ${captures} per frame, over the budget of 2")
   endif()
 endforeach()
+foreach(i RANGE ${last})
+  string(JSON wasted GET "${json}" rows ${i} wasted)
+  string(JSON counted GET "${json}" rows ${i} captures_counted)
+  if(wasted GREATER counted)
+    message(FATAL_ERROR "row ${i}: ${wasted} wasted of only ${counted} captures")
+  endif()
+endforeach()
 message(STATUS "tarn-bench reflections --quick wrote ${count} rows")
+
+# --sweep with both lookups on terraces (24 surfaces): cuts of 16 and 24, each five policies
+# per lookup, in one run.
+set(sweep_file "${OUT_DIR}/reflections-quick-sweep.json")
+file(REMOVE "${sweep_file}")
+execute_process(COMMAND "${TARN_BENCH}" reflections --quick --sweep --lookup both
+                        --level "${SOURCE_DIR}/levels/terraces" --json "${sweep_file}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE errors)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tarn-bench reflections --quick --sweep --lookup both failed (${rc}): ${errors}")
+endif()
+file(READ "${sweep_file}" json)
+string(JSON count LENGTH "${json}" rows)
+if(NOT count EQUAL 20)
+  message(FATAL_ERROR "expected 20 rows (2 cuts x 2 lookups x 5 policies), got ${count}")
+endif()
+set(expected "16 plain;16 march;24 plain;24 march")
+set(seen "")
+foreach(i RANGE 0 19 5)
+  string(JSON surfaces GET "${json}" rows ${i} surfaces)
+  string(JSON lookup GET "${json}" rows ${i} lookup)
+  list(APPEND seen "${surfaces} ${lookup}")
+endforeach()
+if(NOT seen STREQUAL expected)
+  message(FATAL_ERROR "sweep rows are (${seen}), expected (${expected})")
+endif()
+message(STATUS "tarn-bench reflections --quick --sweep --lookup both wrote ${count} rows")

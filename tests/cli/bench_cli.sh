@@ -30,6 +30,7 @@ refused "bad number" "--size: needs a mask side in samples, in \[64, 8192\]$" pa
 refused "out of range" "--dt: needs seconds per frame, in \(0, 1\]$" reflections --dt 3
 refused "captures over the level limit" "--captures: needs a capture count, in \[0, 64\]$" reflections --captures 65
 refused "repeated option" "--frames: given more than once$" reflections --frames 10 --frames 20
+refused "unknown lookup" "--lookup: must be plain, march or both$" reflections --lookup fancy
 refused "warm-up too long" "--warmup: must be smaller than --frames$" reflections --frames 10 --warmup 10
 
 finish

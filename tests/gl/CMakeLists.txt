@@ -4,8 +4,9 @@ add_executable(tarn_gl_tests
   gpu_wave_sim_test.cpp
   pool_level.cpp
   reflection_march_test.cpp
-  water_render_test.cpp
-  water_heights_test.cpp)
+  water_heights_test.cpp
+  water_probes_test.cpp
+  water_render_test.cpp)
 target_link_libraries(tarn_gl_tests PRIVATE tarn_render tarn_warnings GTest::gtest_main)
 target_include_directories(tarn_gl_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(tarn_gl_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

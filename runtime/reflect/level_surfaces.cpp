@@ -1,10 +1,24 @@
 #include "reflect/level_surfaces.h"
 
+#include <cmath>
+
 #include "level/water_bounds.h"
 
 namespace tarn::reflect {
 
-std::vector<ReflectiveSurface> reflective_surfaces(const Level& level) {
+glm::ivec2 capture_size_px(glm::ivec2 view_px, double scale) {
+  if (view_px.x <= 0 || view_px.y <= 0) return {0, 0};
+  return glm::max(glm::ivec2(static_cast<int>(std::lround(view_px.x * scale)),
+                             static_cast<int>(std::lround(view_px.y * scale))),
+                  glm::ivec2(1));
+}
+
+double capture_px(glm::ivec2 view_px, double scale) {
+  const glm::ivec2 size = capture_size_px(view_px, scale);
+  return static_cast<double>(size.x) * size.y;
+}
+
+std::vector<ReflectiveSurface> reflective_surfaces(const Level& level, glm::ivec2 view_px) {
   const Terrain& terrain = level.terrain;
   const WaterMask& mask = level.water.mask;
   const double dx = terrain.size_m.x / (mask.width - 1);
@@ -25,6 +39,7 @@ std::vector<ReflectiveSurface> reflective_surfaces(const Level& level) {
     r.bounds_max_m = {static_cast<float>((b.max_i + 0.5) * dx), level_m,
                       static_cast<float>((b.max_j + 0.5) * dz)};
     r.importance = static_cast<float>(s.reflection.importance);
+    r.capture_px = capture_px(view_px, s.reflection.scale);
     out.push_back(r);
   }
   return out;

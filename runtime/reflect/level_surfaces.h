@@ -4,12 +4,21 @@
 
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "level/level.h"
 #include "reflect/reflection_scheduler.h"
 
 namespace tarn::reflect {
 
-// In `level.water.surfaces` order; surfaces with nothing painted are left out.
-std::vector<ReflectiveSurface> reflective_surfaces(const Level& level);
+// In `level.water.surfaces` order; surfaces with nothing painted are left out. With a view
+// size, each surface's capture_px is its reflection target's at its reflection.scale.
+std::vector<ReflectiveSurface> reflective_surfaces(const Level& level, glm::ivec2 view_px = {0, 0});
+
+// The size of a reflection capture target for a view of view_px at `scale` (each side rounded,
+// at least 1 px; {0, 0} for an unknown view): what the renderer allocates and the cost model
+// prices.
+glm::ivec2 capture_size_px(glm::ivec2 view_px, double scale);
+double capture_px(glm::ivec2 view_px, double scale);
 
 }  // namespace tarn::reflect

@@ -21,16 +21,35 @@ struct GroupState {
   double priority = 0.0;
   std::optional<Capture> a;
   std::optional<Capture> b;
+  bool b_alone = false;  // b was made with nothing to blend from (header: Blend)
+  bool out_of_view_since_b = false;
+  bool scene_changed_since_b = false;
+  double capture_px = 0.0;     // of the last plan, to learn a cost per pixel from reports
   glm::vec3 eye_at_b_m{0.0f};  // camera when b was captured, for the motion term
   glm::vec3 forward_at_b{0.0f};
   std::array<double, kIntervalHistory> intervals_s{};  // ring of recent capture intervals
   int interval_count = 0;
   int next_interval = 0;
 
-  void record_capture(const CameraState& camera, glm::vec3 forward, double now_s) {
+  // Whether a capture made now has nothing to blend from (see the header's Blend).
+  bool nothing_to_blend_from(double now_s, double blend_max_age_s) const {
+    if (!b) return true;
+    if (now_s <= b->time_s) return true;  // the clock has not moved: a blend would never start
+    if (scene_changed_since_b) return true;
+    return out_of_view_since_b && now_s - b->time_s > blend_max_age_s;
+  }
+
+  void record_capture(const CameraState& camera, glm::vec3 forward, double now_s, uint64_t sequence,
+                      double blend_max_age_s) {
+    b_alone = nothing_to_blend_from(now_s, blend_max_age_s);
+    const bool clock_moved = !b || now_s > b->time_s;
     a = b;
-    b = Capture{now_s, camera.view_projection()};
-    if (a) {
+    b = Capture{now_s, camera.view_projection(), sequence};
+    out_of_view_since_b = false;
+    scene_changed_since_b = false;
+    // A paused clock's captures are no interval: zeros would make T = 0 (no blending) for the
+    // next four captures once the clock runs again.
+    if (a && clock_moved) {
       intervals_s[static_cast<size_t>(next_interval)] = b->time_s - a->time_s;
       next_interval = (next_interval + 1) % kIntervalHistory;
       interval_count = std::min(interval_count + 1, kIntervalHistory);
@@ -114,6 +133,8 @@ struct ReflectionScheduler::State {
   std::map<int, double> cost_ms;     // moving average of measured capture ms, by group id
   std::optional<double> last_now_s;
   std::optional<int> round_robin_last;  // group id round-robin captured last
+  std::optional<double> ms_per_px;      // moving average over measured captures of ms / pixels
+  uint64_t last_sequence = 0;           // of the latest capture made
 };
 
 ReflectionScheduler::ReflectionScheduler(SchedulerTuning tuning)
@@ -127,8 +148,22 @@ ReflectionScheduler& ReflectionScheduler::operator=(ReflectionScheduler&&) noexc
 
 void ReflectionScheduler::report_capture_ms(int group, double ms) {
   if (!std::isfinite(ms) || ms < 0.0) return;
-  auto [it, inserted] = state_->cost_ms.try_emplace(group, ms);
-  if (!inserted) it->second += state_->tuning.cost_smoothing * (ms - it->second);
+  State& s = *state_;
+  auto [it, inserted] = s.cost_ms.try_emplace(group, ms);
+  if (!inserted) it->second += s.tuning.cost_smoothing * (ms - it->second);
+  const auto g = s.groups.find(group);
+  if (g == s.groups.end() || g->second.capture_px <= 0.0) return;
+  const double rate = ms / g->second.capture_px;
+  if (!s.ms_per_px) {
+    s.ms_per_px = rate;
+  } else {
+    *s.ms_per_px += s.tuning.cost_smoothing * (rate - *s.ms_per_px);
+  }
+}
+
+void ReflectionScheduler::scene_changed() {
+  for (auto& [id, group] : state_->groups)
+    group.scene_changed_since_b = true;
 }
 
 CapturePlan ReflectionScheduler::plan(const CameraState& camera,
@@ -220,9 +255,23 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
       importance = std::max(importance, static_cast<double>(surface.importance));
       g.visible = true;
     }
+    double capture_px = 0.0;
+    for (size_t i : g.members)
+      capture_px = std::max(capture_px, surfaces[i].capture_px);
+    g.state->capture_px = capture_px;
     auto cost = s.cost_ms.find(g.id);
-    g.predicted_ms = cost != s.cost_ms.end() ? cost->second : tuning.unmeasured_capture_ms;
-    if (!g.visible) continue;
+    if (cost != s.cost_ms.end()) {
+      g.predicted_ms = cost->second;
+    } else if (capture_px > 0.0) {
+      g.predicted_ms =
+          capture_px * s.ms_per_px.value_or(tuning.default_capture_ms_per_megapixel * 1e-6);
+    } else {
+      g.predicted_ms = tuning.unmeasured_capture_ms;
+    }
+    if (!g.visible) {
+      g.state->out_of_view_since_b = true;
+      continue;
+    }
     ++visible_groups;
     g.distance_m = nearest_m;
 
@@ -304,7 +353,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
   for (size_t gi : chosen) {
     FrameGroup& g = groups[gi];
     g.captured = true;
-    g.state->record_capture(camera, forward, now_s);
+    g.state->record_capture(camera, forward, now_s, ++s.last_sequence, tuning.blend_max_age_s);
     plan.captured_groups.push_back(g.id);
     plan.predicted_ms += g.predicted_ms;
   }
@@ -322,9 +371,10 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     blend.a = state.a;
     blend.b = state.b;
     blend.interval_s = state.interval_count > 0 ? state.shortest_interval_s() : default_interval_s;
+    blend.b_alone = state.b && state.b_alone;
     if (!state.b) {
       blend.w = 0.0;
-    } else if (!options.interpolate) {
+    } else if (!options.interpolate || state.b_alone) {
       blend.w = 1.0;
     } else {
       blend.w =

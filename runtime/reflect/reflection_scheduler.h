@@ -45,21 +45,34 @@
 //   budget is then exceeded by that one capture. every-frame: every visible group, budgets
 //   ignored (the baseline: what engines do).
 // - Cost model. Per group: an exponential moving average of the measured capture times given to
-//   report_capture_ms (the first report seeds it); unmeasured groups cost unmeasured_capture_ms.
-//   A capture renders the mirrored scene into a target of fixed size whatever the group's size,
-//   so one constant is the honest default.
-// - Blend. Each group keeps its two latest captures, A (older) and B (newer). The water shader
-//   shows mix(A, B, w) with w = clamp((now - t_B) / T, 0, 1), T = the shortest of the group's
-//   last four capture intervals, or, before it has one, frame time * visible groups / captures per
-//   frame. A missing capture is the sky fallback: with no capture w = 0 (all sky); after the
-//   first one A is the sky and w blends into B. With interpolate off w = 1 once B exists (newest
-//   only). The plan describes the state after this frame's captures: a group captured now has
-//   t_B = now and w = 0, showing A, which it then leaves for B over T, so a new capture never
-//   pops in (at the cost of showing each capture about one interval late). T is the shortest
-//   interval, not the mean: a capture that comes before the blend has reached B jumps by
-//   (1 - w)(B - A), and with the shortest the blend has usually finished by then (pop_p99 in
-//   tarn-bench reflections 0.467 -> 0.380 on terraces).
+//   report_capture_ms (the first report seeds it). A group not measured yet is priced by its
+//   capture's pixel count (ReflectiveSurface::capture_px, the largest of its surfaces'): times
+//   a cost per pixel learned from every measured capture (the same moving average over
+//   ms / capture_px, the first report seeds it), or before any measurement
+//   default_capture_ms_per_megapixel. So the ms budget holds from the first frame: a level's
+//   first plan does not take every group at a guessed 1 ms each. With no pixel count
+//   (capture_px = 0) an unmeasured group costs unmeasured_capture_ms.
+// - Blend. Each group keeps its two latest captures, A (older) and B (newer), each with a
+//   sequence number (monotonic per scheduler, what the renderer keys its slots by: two captures
+//   at one time are still told apart). The water shader shows mix(A, B, w) with
+//   w = clamp((now - t_B) / T, 0, 1), T = the shortest of the group's last four capture
+//   intervals, or, before it has one, frame time * visible groups / captures per frame. With
+//   interpolate off w = 1 once B exists (newest only). The plan describes the state after this
+//   frame's captures: a group captured now has t_B = now and w = 0, showing A, which it then
+//   leaves for B over T, so a new capture never pops in (at the cost of showing each capture
+//   about one interval late). T is the shortest interval, not the mean: a capture that comes
+//   before the blend has reached B jumps by (1 - w)(B - A), and with the shortest the blend
+//   has usually finished by then (pop_p99 in tarn-bench reflections 0.467 -> 0.380 on terraces).
+//   Shown at once: a capture made when there is nothing to blend from shows B alone (w = 1,
+//   b_alone) until the group's next capture. Nothing to blend from is: no earlier capture (the
+//   group's first, or its state was lost: the plane moved, the group left the input); the
+//   clock has not moved since B (a paused clock: a blend over time would never start, and
+//   zero-length intervals are not recorded); the group was out of view since B and B is older
+//   than blend_max_age_s (back in view after long: B shows another view, and nothing of the
+//   group was on screen to keep continuous); or the scene changed since B (scene_changed(): a
+//   rebuilt level). With no capture at all the sky fallback shows (w = 0, no A, no B).
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -78,6 +91,9 @@ struct ReflectiveSurface {
   glm::vec3 bounds_min_m{0.0f};  // axis-aligned bounds of the surface (flat in y is fine)
   glm::vec3 bounds_max_m{0.0f};
   float importance = 1.0f;  // grade multiplier, >= 0
+  // Pixels of this surface's reflection capture target (width x height, capture_size_px in
+  // level_surfaces.h); 0 = unknown. Prices captures not measured yet (see the cost model).
+  double capture_px = 0.0;
 };
 
 struct Budget {
@@ -128,22 +144,30 @@ struct ScheduleOverrides {
 struct SchedulerTuning {
   float coplanar_angle_deg = 1.0f;
   float coplanar_offset_m = 0.05f;
-  double distance_scale_m = 50.0;  // distance term is 0.5 at this distance
-  double staleness_scale_s = 1.0;  // staleness term saturates after this long
-  double motion_scale_m = 5.0;     // moving this far since the last capture saturates motion
-  double motion_scale_rad = 0.5;   // ... as does turning this far
-  double min_grade = 1e-3;         // least priority growth per visible frame
-  double min_area_factor = 0.1;    // floor of the area factor: tiny far water is not starved
-  double unmeasured_capture_ms = 1.0;
+  double distance_scale_m = 50.0;      // distance term is 0.5 at this distance
+  double staleness_scale_s = 1.0;      // staleness term saturates after this long
+  double motion_scale_m = 5.0;         // moving this far since the last capture saturates motion
+  double motion_scale_rad = 0.5;       // ... as does turning this far
+  double min_grade = 1e-3;             // least priority growth per visible frame
+  double min_area_factor = 0.1;        // floor of the area factor: tiny far water is not starved
+  double unmeasured_capture_ms = 1.0;  // a capture with no pixel count, before measurement
+  // Before any capture is measured: llvmpipe's mirrored terrain pass is about 0.5 ms plus
+  // 25 ms per megapixel (tarn-schedule's model, docs/reflections.md), i.e. about 30 ms per
+  // megapixel for the 0.06-0.11 Mpx captures of a 1280x720 view at scales 0.25-0.35.
+  double default_capture_ms_per_megapixel = 30.0;
   double cost_smoothing = 0.25;         // weight of a new measurement in the moving average
+  double blend_max_age_s = 1.0;         // a capture older than this, of a group that was out of
+                                        // view since, is not blended from
   double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made
 };
 
-// One capture of a group: when, and the main camera's view-projection at that moment (the
-// renderer derives the mirrored camera from it and the group's plane).
+// One capture of a group: when, the main camera's view-projection at that moment (the
+// renderer derives the mirrored camera from it and the group's plane), and its sequence number
+// (1, 2, 3, ... per scheduler in the order made; the renderer keys its slots by it).
 struct Capture {
   double time_s = 0.0;
   glm::mat4 view_projection{1.0f};
+  uint64_t sequence = 0;
   bool operator==(const Capture&) const = default;
 };
 
@@ -152,6 +176,7 @@ struct BlendState {
   std::optional<Capture> b;  // newer; empty = no capture yet
   double w = 0.0;            // weight of b in mix(a, b, w), [0, 1]
   double interval_s = 0.0;   // T, the predicted capture interval
+  bool b_alone = false;      // b was made with nothing to blend from: shown alone, w = 1
   bool operator==(const BlendState&) const = default;
 };
 
@@ -202,6 +227,10 @@ class ReflectionScheduler {
   // A measured GPU time for one capture of `group` (a group id from a plan). Values that are
   // negative or not finite are ignored.
   void report_capture_ms(int group, double ms);
+
+  // The scene the captures show has changed (a rebuilt level): each group's next capture is
+  // shown at once rather than blended from the old scene's.
+  void scene_changed();
 
  private:
   struct State;

@@ -13,14 +13,14 @@ ReflectionCaptures::~ReflectionCaptures() {
 }
 
 ReflectionCaptures::Capture ReflectionCaptures::capture(
-    int group, const glm::vec4& plane, const CameraState& camera, glm::ivec2 size_px, double time_s,
-    const DrawScene& draw_scene, const reflect::ReflectionViewOptions& options) {
+    int group, const glm::vec4& plane, const CameraState& camera, glm::ivec2 size_px,
+    uint64_t sequence, const DrawScene& draw_scene, const reflect::ReflectionViewOptions& options) {
   std::array<Slot, 2>& slots = groups_[group];
   // The older slot (or an empty one) takes the new capture; the other stays as "a".
-  Slot& slot = !slots[0].time_s                         ? slots[0]
-               : !slots[1].time_s                       ? slots[1]
-               : (*slots[0].time_s <= *slots[1].time_s) ? slots[0]
-                                                        : slots[1];
+  Slot& slot = !slots[0].sequence                           ? slots[0]
+               : !slots[1].sequence                         ? slots[1]
+               : (*slots[0].sequence <= *slots[1].sequence) ? slots[0]
+                                                            : slots[1];
   size_px = glm::max(size_px, glm::ivec2(1));
   if (!slot.target || slot.target->width() != size_px.x || slot.target->height() != size_px.y) {
     slot.target = std::make_unique<gl::RenderTarget>(size_px.x, size_px.y, GL_RGBA16F);
@@ -49,17 +49,17 @@ ReflectionCaptures::Capture ReflectionCaptures::capture(
   pending_.push_back({query, group});
 
   slot.view_projection = mirrored.view_projection;
-  slot.time_s = time_s;
-  return {slot.target->color_texture(), slot.view_projection, time_s};
+  slot.sequence = sequence;
+  return {slot.target->color_texture(), slot.view_projection, sequence};
 }
 
 std::optional<ReflectionCaptures::Capture> ReflectionCaptures::find(int group,
-                                                                    double time_s) const {
+                                                                    uint64_t sequence) const {
   const auto it = groups_.find(group);
   if (it == groups_.end()) return std::nullopt;
   for (const Slot& slot : it->second) {
-    if (slot.time_s && *slot.time_s == time_s) {
-      return Capture{slot.target->color_texture(), slot.view_projection, time_s};
+    if (slot.sequence && *slot.sequence == sequence) {
+      return Capture{slot.target->color_texture(), slot.view_projection, sequence};
     }
   }
   return std::nullopt;

@@ -6,6 +6,7 @@
 // measures what each capture cost on the GPU.
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <functional>
 #include <map>
@@ -27,7 +28,7 @@ class ReflectionCaptures {
   struct Capture {
     GLuint texture = 0;  // RGBA16F, linear HDR
     glm::mat4 view_projection{1.0f};
-    double time_s = 0.0;
+    uint64_t sequence = 0;  // the scheduler's number for it (reflect::Capture::sequence)
   };
   // Draws the opaque scene (sky included) for a view into the bound target.
   using DrawScene = std::function<void(const RenderView&)>;
@@ -39,13 +40,13 @@ class ReflectionCaptures {
   ReflectionCaptures& operator=(const ReflectionCaptures&) = delete;
   ~ReflectionCaptures();
 
-  // Renders `camera` mirrored in `plane` into the older of `group`'s two slots, at size_px,
-  // stamped with time_s. Leaves that slot's framebuffer bound.
+  // Renders `camera` mirrored in `plane` into the older (smaller sequence) of `group`'s two
+  // slots, at size_px, numbered `sequence`. Leaves that slot's framebuffer bound.
   Capture capture(int group, const glm::vec4& plane, const CameraState& camera, glm::ivec2 size_px,
-                  double time_s, const DrawScene& draw_scene,
+                  uint64_t sequence, const DrawScene& draw_scene,
                   const reflect::ReflectionViewOptions& options = {});
-  // The capture of `group` made at time_s, if it is still held.
-  std::optional<Capture> find(int group, double time_s) const;
+  // The capture of `group` numbered `sequence`, if it is still held.
+  std::optional<Capture> find(int group, uint64_t sequence) const;
   // Drops the captures of every group not listed (groups that left the level or the plan).
   void retain(std::span<const int> groups);
   // GPU milliseconds of earlier captures whose timer results have arrived, as (group, ms);
@@ -56,7 +57,7 @@ class ReflectionCaptures {
   struct Slot {
     std::unique_ptr<gl::RenderTarget> target;
     glm::mat4 view_projection{1.0f};
-    std::optional<double> time_s;
+    std::optional<uint64_t> sequence;
   };
   struct PendingTiming {
     GLuint query = 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reflect/level_surfaces.h"
+
 namespace tarn::render {
 
 Result<SceneRenderer> SceneRenderer::create(const Level& level, const world::PropAssets& assets,
@@ -60,10 +62,9 @@ void SceneRenderer::resize(int width, int height) {
 void SceneRenderer::capture_reflections(const world::FrameState& frame,
                                         ReflectionCaptures& captures, glm::ivec2 size_px) {
   for (const world::CaptureRequest& request : frame.captures) {
-    const glm::ivec2 capture_px(static_cast<int>(std::lround(size_px.x * request.scale)),
-                                static_cast<int>(std::lround(size_px.y * request.scale)));
     captures.capture(
-        request.group, request.plane, frame.camera, capture_px, frame.time_s,
+        request.group, request.plane, frame.camera,
+        reflect::capture_size_px(size_px, request.scale), request.sequence,
         [this](const RenderView& view) { draw_opaque(view); }, mirror_);
   }
 }
@@ -77,8 +78,8 @@ std::vector<SurfaceReflection> SceneRenderer::surface_reflections(
     const auto surface = std::find_if(plan.surfaces.begin(), plan.surfaces.end(),
                                       [&](const reflect::SurfacePlan& p) { return p.id == s.id; });
     if (surface != plan.surfaces.end() && surface->blend.b) {
-      const auto b = captures.find(surface->group, surface->blend.b->time_s);
-      const auto a = surface->blend.a ? captures.find(surface->group, surface->blend.a->time_s)
+      const auto b = captures.find(surface->group, surface->blend.b->sequence);
+      const auto a = surface->blend.a ? captures.find(surface->group, surface->blend.a->sequence)
                                       : std::optional<ReflectionCaptures::Capture>();
       if (b) {
         r.texture_b = b->texture;
@@ -168,7 +169,8 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
 
 Status render_view(world::World& world, world::ViewId view, const CameraState& camera,
                    double time_s, SceneRenderer& renderer, const gl::RenderTarget& target) {
-  const world::FrameState frame = world.frame(view, camera, time_s);
+  const world::FrameState frame =
+      world.frame(view, camera, time_s, glm::ivec2(target.width(), target.height()));
   auto report = renderer.render(frame, target);
   if (!report) return report.error();
   world.report(view, *report);

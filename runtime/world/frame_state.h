@@ -27,6 +27,7 @@ using ViewId = int;
 // view's resolution (the finest any of the group's surfaces asks for).
 struct CaptureRequest {
   int group = 0;
+  uint64_t sequence = 0;  // the capture's number in the plan (Capture::sequence)
   glm::vec4 plane{0.0f, 1.0f, 0.0f, 0.0f};
   double scale = 0.5;
 };

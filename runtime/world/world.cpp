@@ -114,6 +114,11 @@ Status World::update_level(const Level& level, const std::filesystem::path& leve
   schedule_ = reflect::options_from(level_->schedule);
   render_ = level_->render;
   if (surfaces_changed) refresh_reflective_surfaces();
+  // The captures show the scene as it was: each group's next one is shown at once.
+  if (surfaces_changed || props_changed) {
+    for (auto& [id, view] : views_)
+      view.scheduler.scene_changed();
+  }
   return Ok{};
 }
 
@@ -126,8 +131,11 @@ void World::step(double dt_s) {
   }
 }
 
-FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s) {
+FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s,
+                        glm::ivec2 view_px) {
   View& view = views_[view_id];
+  for (size_t k = 0; k < reflective_surfaces_.size(); ++k)
+    reflective_surfaces_[k].capture_px = reflect::capture_px(view_px, reflection_scale_[k]);
   FrameState frame;
   frame.view = view_id;
   frame.camera = camera;
@@ -148,7 +156,7 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
           scale = std::max(scale, reflection_scale_[k]);
         }
       }
-      frame.captures.push_back({group, g->plane, scale});
+      frame.captures.push_back({group, g->blend.b->sequence, g->plane, scale});
     }
   }
   frame.water = &water_;

@@ -65,8 +65,11 @@ class World {
 
   // Plans `view`'s reflections for a camera at time_s (non-decreasing per view) and returns
   // everything the renderer needs to draw it. The GPU water's work since the last frame goes
-  // with it, so draw every frame state made. Valid until the world next changes.
-  FrameState frame(ViewId view, const CameraState& camera, double time_s);
+  // with it, so draw every frame state made. Valid until the world next changes. view_px, the
+  // size the view is drawn at, prices captures not measured yet by their pixels ({0, 0}:
+  // unknown, a fixed guess per capture).
+  FrameState frame(ViewId view, const CameraState& camera, double time_s,
+                   glm::ivec2 view_px = {0, 0});
   // The renderer's measurements, for `view`'s scheduler (its cost model).
   void report(ViewId view, const FrameReport& report);
   // The plan `view`'s last frame() made (the one that was drawn), if any.

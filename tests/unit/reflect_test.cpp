@@ -299,6 +299,25 @@ TEST(ReflectBudget, CostModelIsAMovingAverageOfReports) {
   EXPECT_DOUBLE_EQ(plan.groups[0].predicted_ms, 3.0);
 }
 
+TEST(ReflectBudget, PixelCountsPriceTheFirstFrame) {
+  // 0.1 Mpx captures at the default 30 ms per megapixel: 3 ms each, so a 10 ms budget takes
+  // three on the first frame, before anything is measured.
+  std::vector<ReflectiveSurface> surfaces = five_ponds();
+  for (ReflectiveSurface& s : surfaces)
+    s.capture_px = 1e5;
+  FrameLoop run(surfaces, options(SchedulePolicy::kGraded, 5, 10.0));
+  const CapturePlan first = run.step();
+  EXPECT_EQ(first.captured_groups.size(), 3u);
+  EXPECT_DOUBLE_EQ(group(first, 1).predicted_ms, 3.0);
+  // A measured capture teaches the cost per pixel: 5 ms for 0.1 Mpx prices the groups not
+  // measured yet at 50 ms per megapixel.
+  run.scheduler.report_capture_ms(first.captured_groups[0], 5.0);
+  run.surfaces[4].capture_px = 2e4;
+  const CapturePlan second = run.step();
+  EXPECT_DOUBLE_EQ(group(second, first.captured_groups[0]).predicted_ms, 5.0);
+  EXPECT_DOUBLE_EQ(group(second, 5).predicted_ms, 1.0);
+}
+
 TEST(ReflectBudget, AGroupDearerThanTheWholeBudgetIsStillCapturedAlone) {
   FrameLoop run(five_ponds(), options(SchedulePolicy::kGraded, 2, 10.0));
   for (int id = 1; id <= 5; ++id)
@@ -628,18 +647,102 @@ TEST(ReflectBlend, TheBlendTimeIsTheShortestRecentInterval) {
   EXPECT_DOUBLE_EQ(plans[3].blend.interval_s, 3 * kDt);  // only the 3 dt interval known then
 }
 
-TEST(ReflectBlend, FirstCaptureBlendsInFromTheSky) {
+TEST(ReflectBlend, FirstCaptureIsShownAtOnce) {
   FrameLoop run(five_ponds(), options(SchedulePolicy::kRoundRobin, 1));
   const CapturePlan first = run.step();
   const GroupPlan& g = group(first, 1);
   ASSERT_TRUE(g.captured);
   EXPECT_FALSE(g.blend.a.has_value());
-  EXPECT_EQ(g.blend.w, 0.0);  // all sky at the moment of the first capture
+  EXPECT_TRUE(g.blend.b_alone);
+  EXPECT_EQ(g.blend.w, 1.0);  // nothing to blend from: B alone, not the sky
   // Before any interval is known, T = frame time * visible groups / captures per frame.
   EXPECT_DOUBLE_EQ(g.blend.interval_s, 5.0 / 60.0);
-  const GroupPlan later = group(run.step(), 1);
-  EXPECT_GT(later.blend.w, 0.0);
-  EXPECT_DOUBLE_EQ(later.blend.interval_s, 5 * kDt);  // now from the measured frame time
+  EXPECT_EQ(group(run.step(), 1).blend.w, 1.0);  // still alone until the next capture
+  for (int i = 0; i < 3; ++i)
+    run.step();
+  const GroupPlan second = group(run.step(), 1);  // frame 5: round-robin is back at group 1
+  ASSERT_TRUE(second.captured);
+  EXPECT_FALSE(second.blend.b_alone);  // now there is an A on screen: blend from it
+  EXPECT_EQ(second.blend.w, 0.0);
+  EXPECT_DOUBLE_EQ(second.blend.interval_s, 5 * kDt);
+}
+
+TEST(ReflectBlend, APausedClockShowsEachCaptureAtOnce) {
+  FrameLoop run(five_ponds(), options(SchedulePolicy::kGraded, 2));
+  std::set<uint64_t> sequences;
+  for (int i = 0; i < 10; ++i) {
+    const CapturePlan plan = run.scheduler.plan(run.camera, run.surfaces, run.opts, 3.0);
+    for (const GroupPlan& g : plan.groups) {
+      ASSERT_TRUE(!g.captured || g.blend.b.has_value());
+      if (!g.blend.b) continue;
+      EXPECT_EQ(g.blend.w, 1.0) << "group " << g.id;
+      if (g.captured) {
+        EXPECT_TRUE(g.blend.b_alone);
+        // Captures at one time are still told apart by their sequence numbers.
+        EXPECT_TRUE(sequences.insert(g.blend.b->sequence).second);
+      }
+    }
+  }
+  EXPECT_EQ(sequences.size(), 20u);
+  // The paused captures recorded no zero-length intervals: once the clock runs, the blend
+  // takes the default T, not T = 0.
+  const CapturePlan running = run.scheduler.plan(run.camera, run.surfaces, run.opts, 3.0 + kDt);
+  for (const GroupPlan& g : running.groups) {
+    if (!g.captured) continue;
+    EXPECT_FALSE(g.blend.b_alone);
+    EXPECT_EQ(g.blend.w, 0.0);
+    EXPECT_GT(g.blend.interval_s, 0.0);
+  }
+}
+
+TEST(ReflectBlend, AGroupBackInViewAfterLongIsShownAtOnce) {
+  FrameLoop run({pond(1, 0.5f, 0.0f, -40.0f)}, options(SchedulePolicy::kGraded, 1));
+  ASSERT_TRUE(group(run.step(), 1).captured);
+  run.step();  // a second capture: there is a blend history now
+  const CameraState ahead = run.camera;
+  run.camera = camera_at({0.0f, 20.0f, 10.0f}, {0.0f, 0.0f, 60.0f});  // looking away
+  for (int i = 0; i < 80; ++i)  // 1.25 s, past blend_max_age_s
+    ASSERT_FALSE(group(run.step(), 1).visible);
+  run.camera = ahead;
+  const GroupPlan back = group(run.step(), 1);
+  ASSERT_TRUE(back.captured);
+  EXPECT_TRUE(back.blend.b_alone);
+  EXPECT_EQ(back.blend.w, 1.0);
+  // Out of view briefly, the old capture is recent enough to blend from.
+  run.camera = camera_at({0.0f, 20.0f, 10.0f}, {0.0f, 0.0f, 60.0f});
+  for (int i = 0; i < 10; ++i)
+    run.step();
+  run.camera = ahead;
+  const GroupPlan soon = group(run.step(), 1);
+  ASSERT_TRUE(soon.captured);
+  EXPECT_FALSE(soon.blend.b_alone);
+  EXPECT_EQ(soon.blend.w, 0.0);
+}
+
+TEST(ReflectBlend, AChangedSceneShowsEachGroupsNextCaptureAtOnce) {
+  FrameLoop run(five_ponds(), options(SchedulePolicy::kRoundRobin, 1));
+  for (int i = 0; i < 10; ++i)
+    run.step();  // every group captured twice
+  run.scheduler.scene_changed();
+  for (int i = 0; i < 5; ++i) {
+    const CapturePlan plan = run.step();
+    ASSERT_EQ(plan.captured_groups.size(), 1u);
+    const GroupPlan& g = group(plan, plan.captured_groups[0]);
+    EXPECT_TRUE(g.blend.b_alone) << "group " << g.id;
+    EXPECT_EQ(g.blend.w, 1.0);
+  }
+  const CapturePlan after = run.step();  // each group's captures are of the new scene now
+  EXPECT_FALSE(group(after, after.captured_groups[0]).blend.b_alone);
+}
+
+TEST(ReflectBlend, SequenceNumbersRiseByOnePerCapture) {
+  FrameLoop run(five_ponds(), options(SchedulePolicy::kGraded, 2));
+  uint64_t expected = 1;
+  for (int i = 0; i < 10; ++i) {
+    const CapturePlan plan = run.step();
+    for (int id : plan.captured_groups)
+      EXPECT_EQ(group(plan, id).blend.b->sequence, expected++);
+  }
 }
 
 TEST(ReflectBlend, WithoutInterpolationTheNewestCaptureShows) {

@@ -230,19 +230,29 @@ TEST(World, AnotherTerrainIsRefused) {
   EXPECT_FALSE(world.update_level(other, twin_lakes().folder, assets).ok());
 }
 
+// Looking at the terrain's centre from above and to the south: every lake in view.
+CameraState over_the_terrain(const World& world) {
+  const Terrain& terrain = world.level().terrain;
+  const glm::vec3 centre(terrain.size_m.x / 2, 60.0f, terrain.size_m.y / 2);
+  return look_at(centre + glm::vec3(0.0f, 120.0f, 200.0f), centre, 55.0f, 16.0f / 9.0f);
+}
+
 TEST(World, FrameStateCarriesThePlanAndItsCaptures) {
   PropAssets assets;
   World world = make_world(assets);
-  const Terrain& terrain = world.level().terrain;
-  const glm::vec3 centre(terrain.size_m.x / 2, 60.0f, terrain.size_m.y / 2);
-  const CameraState camera =
-      look_at(centre + glm::vec3(0.0f, 120.0f, 200.0f), centre, 55.0f, 16.0f / 9.0f);
+  const CameraState camera = over_the_terrain(world);
   const FrameState frame = world.frame(0, camera, 0.0);
   ASSERT_FALSE(frame.plan.captured_groups.empty());
   ASSERT_EQ(frame.captures.size(), frame.plan.captured_groups.size());
   for (size_t k = 0; k < frame.captures.size(); ++k) {
     EXPECT_EQ(frame.captures[k].group, frame.plan.captured_groups[k]);
     EXPECT_GT(frame.captures[k].scale, 0.0);
+    // The renderer keys the capture's slot by the number the plan's blend state names.
+    const auto g = std::find_if(frame.plan.groups.begin(), frame.plan.groups.end(),
+                                [&](const auto& p) { return p.id == frame.captures[k].group; });
+    ASSERT_NE(g, frame.plan.groups.end());
+    EXPECT_EQ(frame.captures[k].sequence, g->blend.b->sequence);
+    EXPECT_EQ(frame.captures[k].sequence, k + 1);
   }
   EXPECT_EQ(frame.prop_poses.size(), world.level().props.size());
   EXPECT_EQ(frame.water, &world.water());
@@ -257,6 +267,26 @@ TEST(World, FrameStateCarriesThePlanAndItsCaptures) {
   const FrameState dark = world.frame(1, camera, 0.0);
   EXPECT_FALSE(dark.plan.captured_groups.empty());
   EXPECT_TRUE(dark.captures.empty());
+}
+
+TEST(World, AnEditedLevelShowsEachGroupsNextCaptureAtOnce) {
+  PropAssets assets;
+  World world = make_world(assets);
+  const CameraState camera = over_the_terrain(world);
+  auto alone = [](const FrameState& f) {
+    for (const auto& g : f.plan.groups) {
+      if (g.captured && g.blend.b_alone) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(alone(world.frame(0, camera, 0.0)));  // first captures
+  for (int k = 1; k <= 10; ++k)
+    world.frame(0, camera, k / 60.0);
+  EXPECT_FALSE(alone(world.frame(0, camera, 11 / 60.0)));
+  Level edited = world.level();
+  edited.water.surfaces[0].fog.density += 0.01;
+  ASSERT_TRUE(world.update_level(edited, twin_lakes().folder, assets).ok());
+  EXPECT_TRUE(alone(world.frame(0, camera, 12 / 60.0)));
 }
 
 TEST(World, FloatingPropsMoveTheirPoseWhenStepped) {

@@ -27,3 +27,10 @@ add_test(NAME viewer.trace_matches_tarn_schedule
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_trace.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.trace_matches_tarn_schedule PROPERTIES TIMEOUT 300)
+
+# Reflections show at the default --frames 1 (a first capture is shown at once, not blended in
+# from the sky): the water differs from the same render with no captures.
+add_test(NAME viewer.frame_one_shows_reflections
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_one_reflects.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(viewer.frame_one_shows_reflections PROPERTIES TIMEOUT 300)

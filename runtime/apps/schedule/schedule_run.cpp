@@ -25,12 +25,13 @@ int run_schedule(const ScheduleToolOptions& o) {
   const reflect::ScheduleOptions options =
       o.schedule.applied_to(reflect::options_from(level.schedule));
 
-  const std::vector<reflect::ReflectiveSurface> surfaces = reflect::reflective_surfaces(level);
-  // A group's capture is as large as the largest reflection.scale among the level's surfaces
-  // in it asks for; the cost model prices its pixels.
-  std::map<int, double> scale_of_surface;
-  for (const WaterSurface& s : level.water.surfaces)
-    scale_of_surface[s.id] = s.reflection.scale;
+  // Each surface's capture is priced by its pixels: the view (--size) at its reflection.scale;
+  // a group's capture is as large as the largest of its surfaces' asks for.
+  const std::vector<reflect::ReflectiveSurface> surfaces =
+      reflect::reflective_surfaces(level, {o.width, o.height});
+  std::map<int, double> capture_px_of_surface;
+  for (const reflect::ReflectiveSurface& s : surfaces)
+    capture_px_of_surface[s.id] = s.capture_px;
   const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
   const float far_m = far_plane_for(level.terrain);
 
@@ -43,10 +44,10 @@ int run_schedule(const ScheduleToolOptions& o) {
     trace << reflect::trace_line(frame, t_s, plan) << "\n";
     for (const reflect::GroupPlan& group : plan.groups) {
       if (!group.captured) continue;
-      double scale = 0.0;
+      double capture_px = 0.0;
       for (int id : group.surface_ids)
-        scale = std::max(scale, scale_of_surface[id]);
-      const double megapixels = o.width * scale * o.height * scale / 1e6;
+        capture_px = std::max(capture_px, capture_px_of_surface[id]);
+      const double megapixels = capture_px / 1e6;
       scheduler.report_capture_ms(group.id, kCaptureFixedMs + kCaptureMsPerMegapixel * megapixels);
     }
   }

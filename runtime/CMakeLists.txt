@@ -49,6 +49,7 @@ target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE tarn_warnings TinyGLT
 add_library(tarn_reflect STATIC
   reflect/level_surfaces.cpp
   reflect/mirror.cpp
+  reflect/occlusion.cpp
   reflect/reflection_scheduler.cpp
   reflect/trace.cpp
   reflect/view_geometry.cpp)

@@ -132,9 +132,10 @@ struct ReflectionScheduler::State {
   std::map<int, GroupState> groups;  // by group id
   std::map<int, double> cost_ms;     // moving average of measured capture ms, by group id
   std::optional<double> last_now_s;
-  std::optional<int> round_robin_last;  // group id round-robin captured last
-  std::optional<double> ms_per_px;      // moving average over measured captures of ms / pixels
-  uint64_t last_sequence = 0;           // of the latest capture made
+  std::optional<int> round_robin_last;     // group id round-robin captured last
+  std::optional<double> ms_per_px;         // moving average over measured captures of ms / pixels
+  std::map<int, uint32_t> outside_frames;  // by surface id: bit k = failed frustum/plane k+1 ago
+  uint64_t last_sequence = 0;              // of the latest capture made
 };
 
 ReflectionScheduler::ReflectionScheduler(SchedulerTuning tuning)
@@ -228,7 +229,13 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
   const glm::vec3 eye = camera.position_m;
   const glm::vec3 forward = unit_or(camera.forward, glm::vec3(0.0f, 0.0f, -1.0f));
   std::vector<bool> surface_visible(surfaces.size(), false);
+  std::map<int, uint32_t> outside_frames;
+  const int lag = std::clamp(tuning.occlusion_lag_frames, 0, 16);
+  const uint32_t lag_mask = lag > 0 ? (uint32_t{1} << lag) - 1 : 0;
   const GradeWeights& weights = options.weights;
+  const bool any_visible_px =
+      std::any_of(surfaces.begin(), surfaces.end(),
+                  [](const ReflectiveSurface& r) { return r.visible_px.has_value(); });
   int visible_groups = 0;
   for (FrameGroup& g : groups) {
     double nearest_m = 0.0;
@@ -239,8 +246,14 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
       const ReflectiveSurface& surface = surfaces[i];
       const Box box{glm::min(surface.bounds_min_m, surface.bounds_max_m),
                     glm::max(surface.bounds_min_m, surface.bounds_max_m)};
-      if (height_above_plane_m(planes[i], eye) <= 0.0f) continue;
-      if (!box_intersects_frustum(frustum, box)) continue;
+      const auto was_outside = s.outside_frames.find(surface.id);
+      const uint32_t history = was_outside != s.outside_frames.end() ? was_outside->second : 0;
+      const bool in_view =
+          height_above_plane_m(planes[i], eye) > 0.0f && box_intersects_frustum(frustum, box);
+      outside_frames[surface.id] = (history << 1) | (in_view ? 0u : 1u);
+      if (!in_view) continue;
+      const bool retest = (history & lag_mask) != 0;
+      if (surface.visible_px && !(*surface.visible_px > 0.0) && !retest) continue;
       surface_visible[i] = true;
       const double r_m = distance_to_box_m(eye, box);
       const glm::vec3 to_centre = 0.5f * (box.min_m + box.max_m) - eye;
@@ -251,7 +264,8 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
                                    : 1.0;
       nearest_m = g.visible ? std::min(nearest_m, r_m) : r_m;
       best_angle = std::max(best_angle, clamp01(1.0 - cos_theta));
-      area += static_cast<double>(screen_fraction(view_projection, box));
+      area += surface.visible_px ? std::max(*surface.visible_px, 0.0)
+                                 : static_cast<double>(screen_fraction(view_projection, box));
       importance = std::max(importance, static_cast<double>(surface.importance));
       g.visible = true;
     }
@@ -286,10 +300,11 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
       motion = clamp01(moved_m / tuning.motion_scale_m + turned_rad / tuning.motion_scale_rad);
     }
     const double distance = 1.0 / (1.0 + nearest_m / tuning.distance_scale_m);
-    g.area = std::min(1.0, area);
+    g.area = any_visible_px ? area : std::min(1.0, area);
     g.terms = importance * (weights.distance * distance + weights.angle * best_angle +
                             weights.staleness * staleness + weights.motion * motion);
   }
+  s.outside_frames = std::move(outside_frames);
   // Area scales the other terms, relative to the largest visible group, to the power
   // 0.75 * w_area: with priorities growing by the grade, a group is captured about as often as
   // its grade. An error that grows with age over N pixels is best traded at capture rates in
@@ -408,6 +423,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     out.grade = g.grade;
     out.priority = g.priority;
     out.blend = g.blend;
+    out.visible_px = surfaces[i].visible_px;
     plan.surfaces.push_back(std::move(out));
   }
   return plan;

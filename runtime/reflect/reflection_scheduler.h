@@ -12,8 +12,14 @@
 //   group's id is its smallest surface id. Comparing with the first surface, not with any
 //   member, keeps near-coplanar chains from drifting.
 // - Visibility. A surface is visible when its bounds meet the view frustum and the eye is above
-//   its plane (n·eye + d > 0); a group is visible when any of its surfaces is. Invisible groups
-//   get grade 0, keep their priority unchanged and are never captured.
+//   its plane (n·eye + d > 0), and, when its visible_px is given (occlusion: the water pixels
+//   that pass the depth test, measured by GPU queries or estimated from the heightmap,
+//   reflect/occlusion.h), visible_px > 0. Re-test: measurements made occlusion_lag_frames
+//   late cannot see water that has just come into the frustum, so a surface that failed the
+//   frustum or plane test in one of the last occlusion_lag_frames frames counts as visible
+//   whatever its visible_px (0 lag, the CPU estimate of this very frame, needs none). A group
+//   is visible when any of its surfaces is. Invisible groups get grade 0, keep their priority
+//   unchanged and are never captured.
 // - Grade of a visible group, over its visible surfaces, each term in [0, 1]:
 //     distance  = 1 / (1 + r / distance_scale_m), r = eye to the nearest point of the bounds
 //     angle     = 1 - |cos θ|, θ between the plane normal and the ray from the eye to the bounds'
@@ -21,7 +27,8 @@
 //                 mostly refraction at steep views); linear rather than Schlick's fifth power so
 //                 steep views keep a useful share
 //     area      = screen fraction of the bounds' projected rectangle, summed, at most 1,
-//                 relative to the largest visible group's
+//                 relative to the largest visible group's; with visible_px given, the summed
+//                 visible_px instead (relative too; give it for every surface or none)
 //     staleness = min(1, (now - t_last_capture) / staleness_scale_s); 1 before any capture
 //     motion    = min(1, moved_m / motion_scale_m + turned_rad / motion_scale_rad), the camera's
 //                 change since the group's last capture; 1 before any capture
@@ -94,6 +101,10 @@ struct ReflectiveSurface {
   // Pixels of this surface's reflection capture target (width x height, capture_size_px in
   // level_surfaces.h); 0 = unknown. Prices captures not measured yet (see the cost model).
   double capture_px = 0.0;
+  // Occlusion: this surface's water pixels that passed the depth test in the main view (a GPU
+  // query) or the CPU estimate of them (OcclusionEstimate); empty = not known, visibility and
+  // area from the bounds alone. 0 = hidden: not visible, never captured (but see the re-test).
+  std::optional<double> visible_px;
 };
 
 struct Budget {
@@ -159,6 +170,7 @@ struct SchedulerTuning {
   double blend_max_age_s = 1.0;         // a capture older than this, of a group that was out of
                                         // view since, is not blended from
   double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made
+  int occlusion_lag_frames = 0;         // how late visible_px arrives (re-test window), <= 16
 };
 
 // One capture of a group: when, the main camera's view-projection at that moment (the
@@ -200,6 +212,7 @@ struct SurfacePlan {
   double grade = 0.0;    // the group's
   double priority = 0.0;
   BlendState blend;
+  std::optional<double> visible_px;  // as given
   bool operator==(const SurfacePlan&) const = default;
 };
 

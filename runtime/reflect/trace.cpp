@@ -20,7 +20,9 @@ std::string trace_line(int frame, double t_s, const CapturePlan& plan) {
                         {"visible", s.visible},
                         {"grade", s.grade},
                         {"priority", s.priority},
-                        {"w", s.blend.w}});
+                        {"w", s.blend.w},
+                        {"visible_px", s.visible_px ? nlohmann::ordered_json(*s.visible_px)
+                                                    : nlohmann::ordered_json(nullptr)}});
   }
   line["surfaces"] = surfaces;
   return line.dump();

@@ -3,7 +3,8 @@
 // tarn-schedule and tarn-viewer --trace (the same lines for the same path). Outside checks read it;
 // keep the shape:
 //   {"frame": int, "t": float, "captured": [group ids],
-//    "surfaces": [{"id", "group", "visible", "grade", "priority", "w"}]}
+//    "surfaces": [{"id", "group", "visible", "grade", "priority", "w", "visible_px"}]}
+// visible_px: the surface's visible water pixels the plan was given (occlusion), null if none.
 
 #include <string>
 

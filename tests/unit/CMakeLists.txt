@@ -10,6 +10,7 @@ add_executable(tarn_unit_tests
   level_io_test.cpp
   level_validation_test.cpp
   mirror_test.cpp
+  occlusion_test.cpp
   picking_test.cpp
   reflect_test.cpp
   schedule_options_test.cpp

@@ -17,6 +17,9 @@ void declare(CLI::App& app, ScheduleToolOptions& o) {
                    "seconds per frame (default 1/60)");
   apps::add_schedule_options(app, o.schedule);
   apps::add_size_option(app, o.width, o.height, "the view planned for (default 1280x720)");
+  apps::add_flag(app, "--no-occlusion", o.no_occlusion,
+                 "no occlusion estimate: visibility and area from the surfaces' bounds alone\n"
+                 "(what tarn-viewer plans with until it measures occlusion on the GPU)");
   apps::add_text(app, "--trace", "FILE.jsonl", o.trace_file, "needs a FILE.jsonl path",
                  "where the trace goes");
 }

@@ -1,7 +1,7 @@
 #pragma once
 // tarn-schedule's command line (checks outside the project use it; keep it):
 //   tarn-schedule LEVEL --camera NAME --frames N [--dt S] [--captures K] [--budget-ms X]
-//                 [--policy P] [--no-interp] [--size WxH] --trace FILE.jsonl
+//                 [--policy P] [--no-interp] [--size WxH] [--no-occlusion] --trace FILE.jsonl
 // Every option is declared once in schedule_options.cpp; `tarn-schedule --help` lists them.
 
 #include <optional>
@@ -22,6 +22,7 @@ struct ScheduleToolOptions {
   reflect::ScheduleOverrides schedule;  // of the level's schedule settings
   int width = 1280, height = 720;       // the view the trace is planned for (aspect, capture size)
   std::string trace_file;
+  bool no_occlusion = false;  // plan by the surfaces' bounds alone, as tarn-viewer does today
 };
 
 // apps::parse_command_line(kScheduleCommandLine, args) parses argv[1..].

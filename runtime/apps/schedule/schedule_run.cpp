@@ -9,6 +9,7 @@
 #include "level/framing.h"
 #include "level/level_io.h"
 #include "reflect/level_surfaces.h"
+#include "reflect/occlusion.h"
 #include "reflect/trace.h"
 
 namespace tarn::schedule {
@@ -27,8 +28,10 @@ int run_schedule(const ScheduleToolOptions& o) {
 
   // Each surface's capture is priced by its pixels: the view (--size) at its reflection.scale;
   // a group's capture is as large as the largest of its surfaces' asks for.
-  const std::vector<reflect::ReflectiveSurface> surfaces =
+  std::vector<reflect::ReflectiveSurface> surfaces =
       reflect::reflective_surfaces(level, {o.width, o.height});
+  // Occlusion from the heightmap, as the viewer's world estimates it.
+  const reflect::OcclusionEstimate occlusion(level, surfaces);
   std::map<int, double> capture_px_of_surface;
   for (const reflect::ReflectiveSurface& s : surfaces)
     capture_px_of_surface[s.id] = s.capture_px;
@@ -40,6 +43,11 @@ int run_schedule(const ScheduleToolOptions& o) {
   for (int frame = 0; frame < o.frames; ++frame) {
     const double t_s = frame * o.dt_s;
     const CameraState camera = camera_on_path(**path, t_s, aspect, far_m);
+    if (!o.no_occlusion) {
+      const std::vector<double> visible_px = occlusion.visible_px(camera, {o.width, o.height});
+      for (size_t k = 0; k < surfaces.size(); ++k)
+        surfaces[k].visible_px = visible_px[k];
+    }
     const reflect::CapturePlan plan = scheduler.plan(camera, surfaces, options, t_s);
     trace << reflect::trace_line(frame, t_s, plan) << "\n";
     for (const reflect::GroupPlan& group : plan.groups) {

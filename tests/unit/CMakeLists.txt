@@ -14,6 +14,7 @@ add_executable(tarn_unit_tests
   level_io_test.cpp
   level_validation_test.cpp
   mirror_test.cpp
+  occlusion_test.cpp
   picking_test.cpp
   play_scratch_test.cpp
   reflect_test.cpp

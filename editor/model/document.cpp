@@ -207,8 +207,8 @@ std::vector<std::string> describe_level_differences(const Level& on_disk, const 
                     " in the copy");
   const Terrain& ta = on_disk.terrain;
   const Terrain& tb = copy.terrain;
-  if (ta.heightmap != tb.heightmap || ta.heightmap_file != tb.heightmap_file)
-    lines.push_back("terrain: heightmap changed");
+  // Image file names are not compared: a save names changed images after their content.
+  if (ta.heightmap != tb.heightmap) lines.push_back("terrain: heightmap changed");
   if (ta.size_m != tb.size_m || ta.height_m != tb.height_m)
     lines.push_back("terrain: size or heights changed");
 
@@ -237,7 +237,6 @@ std::vector<std::string> describe_level_differences(const Level& on_disk, const 
       changed += ma.ids[k] != mb.ids[k] ? 1 : 0;
     if (changed > 0) lines.push_back("mask: " + std::to_string(changed) + " samples changed");
   }
-  if (on_disk.water.mask_file != copy.water.mask_file) lines.push_back("mask: file name changed");
 
   // Props have no ids: they are compared by their place in the list.
   const size_t common = std::min(on_disk.props.size(), copy.props.size());
@@ -337,12 +336,11 @@ Status Document::save() {
 Status Document::save_into(const fs::path& folder) {
   const fs::path key = canonical_folder(folder);
   const bool first_save_here = !saved_into_.contains(key);
-  if (Status s = save_level(
-          editor_.level(), folder,
-          first_save_here ? FileTransaction::Backups::kKeep : FileTransaction::Backups::kNone);
-      !s) {
-    return s;
-  }
+  SaveOptions options;
+  options.backups =
+      first_save_here ? FileTransaction::Backups::kKeep : FileTransaction::Backups::kNone;
+  options.fault_hook = config_.save_fault_hook;
+  if (Status s = save_level(editor_.level(), folder, options); !s) return s;
   saved_into_.insert(key);
   return Ok{};
 }

@@ -41,6 +41,7 @@
 #include <glm/glm.hpp>
 
 #include "core/error.h"
+#include "level/atomic_file.h"
 #include "level/level.h"
 #include "model/level_editor.h"
 
@@ -59,6 +60,8 @@ struct SessionConfig {
   // Recovery folder name for a level that has no folder yet. An editor that may run twice at
   // once can make it unique (e.g. "untitled-<pid>").
   std::string untitled_recovery_name = "untitled";
+  // Tests only: injects faults into the document's saves (save_level's SaveOptions).
+  FileFaultHook save_fault_hook;
 };
 
 struct NewLevelOptions {
@@ -100,7 +103,8 @@ Status discard_recovery(const RecoveryInfo& recovery);
 // What `copy` changes relative to `on_disk`, one line each, in a fixed order: the name,
 // terrain (heightmap samples, size, heights), surfaces by id ("surface 2 \"Pond\": added",
 // "removed", "changed: level, fog"), mask samples ("mask: 1234 samples changed"), props by
-// index, schedule, water rendering and camera paths. Empty when the levels are equal.
+// index, schedule, water rendering and camera paths. Empty when the levels are equal. Image
+// file names are not compared: saves name changed images after their content.
 std::vector<std::string> describe_level_differences(const Level& on_disk, const Level& copy);
 // describe_level_differences() of the level on disk and the recovery copy. An untitled
 // level's copy, or one whose level is gone or does not load, gets one line saying so. Error

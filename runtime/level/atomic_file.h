@@ -12,6 +12,51 @@
 
 namespace tarn {
 
+// The file-system steps a save takes. A fault hook (tests only) sees each one before it runs.
+enum class FileStep { kWrite, kFsync, kRename, kLink, kRemove };
+const char* to_string(FileStep step);
+
+// Called before each step with the path it acts on (a rename's destination); returns 0 to let
+// the step run, or an errno value the step then fails with, as if the system call had
+// returned it. A failed write leaves half of the file behind, as a full disk does. Tests inject
+// ENOSPC, EIO or EROFS this way, or kill the process at a chosen step.
+using FileFaultHook = std::function<int(FileStep step, const std::filesystem::path& path)>;
+
+// Runs the file-system steps of a save, each asked of the hook first; errors name the path.
+class FileSteps {
+ public:
+  explicit FileSteps(FileFaultHook hook = {}) : hook_(std::move(hook)) {}
+  // Creates `path` (truncating it) with `bytes`, then fsyncs it: a kWrite and a kFsync step.
+  Status write_bytes(const std::filesystem::path& path, const std::string& bytes) const;
+  // `write` creates `path` (an image writer): a kWrite step; then a kFsync step.
+  Status write_with(const std::filesystem::path& path,
+                    const std::function<Status(const std::filesystem::path&)>& write) const;
+  Status fsync_folder(const std::filesystem::path& folder) const;
+  Status rename(const std::filesystem::path& from, const std::filesystem::path& to) const;
+  // A hard link `to` for `from` (replacing `to`), or a copy where links are not supported.
+  Status link_or_copy(const std::filesystem::path& from, const std::filesystem::path& to) const;
+  // Removes a file; one that is already gone is fine.
+  Status remove(const std::filesystem::path& path) const;
+
+ private:
+  int fault(FileStep step, const std::filesystem::path& path) const {
+    return hook_ ? hook_(step, path) : 0;
+  }
+  Status fsync_file(const std::filesystem::path& path) const;
+  FileFaultHook hook_;
+};
+
+// A temporary name beside `name` in `folder` that keeps its extension, so image writers that
+// pick the format from the extension still work: "water.png" -> ".water.tmp-<pid>-<n>.png".
+std::filesystem::path temp_path_for(const std::filesystem::path& folder, const std::string& name);
+// Whether `file_name` is such a temporary name (of any process).
+bool is_temp_name(const std::string& file_name);
+
+// An output is a regular file or nothing yet: a device (/dev/null, /dev/full), a FIFO, a
+// socket, a folder or a symbolic link in its place is refused, never replaced by a rename (as
+// root a rename over /dev/null would replace the device node itself).
+Status check_replaceable(const std::filesystem::path& target);
+
 // A set of files written together and committed in order (the last one is the commit
 // point). Nothing visible changes until commit(); a destroyed, uncommitted transaction
 // removes its temporary files.
@@ -41,6 +86,7 @@ class FileTransaction {
   };
   std::filesystem::path folder_;
   Backups backups_;
+  FileSteps steps_;
   std::vector<Staged> staged_;
   bool committed_ = false;
 };

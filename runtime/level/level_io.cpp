@@ -1,11 +1,19 @@
 #include "level/level_io.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <set>
 #include <sstream>
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <OpenImageIO/hash.h>
 #include <nlohmann/json.hpp>
 
 #include "level/atomic_file.h"
@@ -537,13 +545,32 @@ Result<LoadedLevel> load_level(const fs::path& path) {
   return loaded;
 }
 
-std::string level_to_json_text(const Level& level) {
+namespace {
+
+// "-" and 16 hex digits of XXH64: the end of a content file name's stem.
+constexpr size_t kHashSuffixSize = 17;
+
+bool has_hash_suffix(const std::string& stem) {
+  return stem.size() > kHashSuffixSize && stem[stem.size() - kHashSuffixSize] == '-' &&
+         std::all_of(stem.end() - (kHashSuffixSize - 1), stem.end(), [](char c) {
+           return std::isdigit(static_cast<unsigned char>(c)) || (c >= 'a' && c <= 'f');
+         });
+}
+
+// An earlier save's hash is replaced, not appended to: "water-<old>" -> "water".
+std::string without_hash_suffix(const std::string& stem) {
+  return has_hash_suffix(stem) ? stem.substr(0, stem.size() - kHashSuffixSize) : stem;
+}
+
+// level_to_json_text with the image names a save chose.
+std::string level_json_text(const Level& level, const std::string& heightmap_file,
+                            const std::string& mask_file) {
   ordered_json root;
   root["format"] = kFormatName;
   root["version"] = kLevelFormatVersion;
   root["name"] = level.name;
   const Terrain& t = level.terrain;
-  root["terrain"] = {{"heightmap", t.heightmap_file},
+  root["terrain"] = {{"heightmap", heightmap_file},
                      {"size_m", vec_json(t.size_m)},
                      {"height_m", vec_json(t.height_m)}};
   ordered_json surfaces = ordered_json::array();
@@ -560,7 +587,7 @@ std::string level_to_json_text(const Level& level) {
            {"damping", s.sim.damping}}},
          {"reflection", {{"scale", s.reflection.scale}, {"importance", s.reflection.importance}}}});
   }
-  root["water"] = {{"mask", level.water.mask_file}, {"surfaces", surfaces}};
+  root["water"] = {{"mask", mask_file}, {"surfaces", surfaces}};
   ordered_json props = ordered_json::array();
   for (const Prop& p : level.props) {
     props.push_back({{"asset", p.asset},
@@ -613,7 +640,195 @@ std::string level_to_json_text(const Level& level) {
   return root.dump(2) + "\n";
 }
 
-Status save_level(const Level& level, const fs::path& folder, FileTransaction::Backups backups) {
+}  // namespace
+
+std::string level_to_json_text(const Level& level) {
+  return level_json_text(level, level.terrain.heightmap_file, level.water.mask_file);
+}
+
+std::string content_file_name(const std::string& name, const std::string& bytes) {
+  const fs::path path(name);
+  char hash[17];
+  std::snprintf(
+      hash, sizeof hash, "%016llx",
+      static_cast<unsigned long long>(OIIO::xxhash::XXH64(bytes.data(), bytes.size(), 0)));
+  const std::string stem = without_hash_suffix(path.stem().string());
+  return (path.parent_path() / (stem + "-" + hash + path.extension().string())).generic_string();
+}
+
+namespace {
+
+// What the folder holds before a save: whether there is a level.json at all (loading or not)
+// and the images it names, where those are regular files inside the folder.
+struct CommittedLevel {
+  bool exists = false;
+  std::string heightmap_file;
+  std::string mask_file;
+};
+
+std::string committed_image(const json& root, const char* section, const char* key,
+                            const fs::path& folder) {
+  if (!root.is_object() || !root.contains(section) || !root[section].is_object() ||
+      !root[section].contains(key) || !root[section][key].is_string()) {
+    return {};
+  }
+  const std::string name = root[section][key].get<std::string>();
+  std::error_code ec;
+  if (name.empty() || fs::path(name).is_absolute() || name.find('\0') != std::string::npos ||
+      fs::path(name).lexically_normal() == "level.json" || !check_inside(folder, name) ||
+      !fs::is_regular_file(folder / name, ec)) {
+    return {};
+  }
+  return name;
+}
+
+CommittedLevel read_committed_level(const fs::path& folder) {
+  CommittedLevel committed;
+  std::error_code ec;
+  const fs::path json_path = folder / "level.json";
+  if (!fs::exists(fs::symlink_status(json_path, ec))) return committed;
+  committed.exists = true;
+  if (!fs::is_regular_file(fs::symlink_status(json_path, ec))) return committed;
+  auto text = read_file(json_path);
+  if (!text) return committed;
+  const json root = json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  committed.heightmap_file = committed_image(root, "terrain", "heightmap", folder);
+  committed.mask_file = committed_image(root, "water", "mask", folder);
+  return committed;
+}
+
+// The files one save has made so far: temporaries, and images under names no committed
+// level.json names yet. Until commit() they are removed when the save gives up (a killed
+// process leaves them as leftovers the loader ignores and the next save sweeps).
+class SaveScratch {
+ public:
+  explicit SaveScratch(const FileSteps& steps) : steps_(steps) {}
+  ~SaveScratch() {
+    if (committed_) return;
+    for (const fs::path& path : made_)
+      (void)steps_.remove(path);
+  }
+  SaveScratch(const SaveScratch&) = delete;
+  SaveScratch& operator=(const SaveScratch&) = delete;
+  void made(const fs::path& path) { made_.push_back(path); }
+  void committed() { committed_ = true; }
+
+ private:
+  const FileSteps& steps_;
+  std::vector<fs::path> made_;
+  bool committed_ = false;
+};
+
+Status check_target(const fs::path& target) {
+  std::error_code ec;
+  if (fs::is_directory(fs::symlink_status(target, ec)))
+    return Error{target.string(), "save", "a folder is in the way of the file"};
+  return check_replaceable(target);
+}
+
+// EACCES or EROFS from any step means the same as the check before the save: say so in the
+// words the editor offers Save As for.
+Error folder_error_for(const Error& error, const fs::path& folder) {
+  const std::string denied = std::strerror(EACCES), read_only = std::strerror(EROFS);
+  if (error.reason == denied || error.reason == read_only)
+    return Error{folder.string(), "", "folder is not writable"};
+  return error;
+}
+
+// Writes one image to a temporary file and gives it its final name: the committed file's when
+// the bytes are the same (nothing is renamed, the temporary goes), else a name derived from
+// the content (into a folder with a level) or `name` (into one without). Returns the name.
+Result<std::string> place_image(const FileSteps& steps, SaveScratch& scratch,
+                                const fs::path& folder, const std::string& name,
+                                const std::string& committed_name, bool folder_has_level,
+                                const std::function<Status(const fs::path&)>& write) {
+  // Before any temporary file is made beside it.
+  if (!folder_has_level)
+    if (Status target = check_target(folder / name); !target) return target.error();
+  const fs::path temp = temp_path_for(folder, name);
+  std::error_code ec;
+  fs::create_directories(temp.parent_path(), ec);
+  if (ec) return Error{temp.parent_path().string(), "create folder", ec.message()};
+  scratch.made(temp);
+  if (Status written = steps.write_with(temp, write); !written) return written.error();
+  auto bytes = read_file(temp);
+  if (!bytes) return bytes.error();
+  if (!committed_name.empty()) {
+    auto committed_bytes = read_file(folder / committed_name);
+    if (committed_bytes && *committed_bytes == *bytes) {
+      (void)steps.remove(temp);  // a leftover if this fails: the next save sweeps it
+      return committed_name;
+    }
+  }
+  const std::string final_name = folder_has_level ? content_file_name(name, *bytes) : name;
+  const fs::path target = folder / final_name;
+  if (Status replaceable = check_target(target); !replaceable) return replaceable.error();
+  // A file already there under a content name holds these bytes (or is a leftover): it is
+  // replaced, but a failed save does not remove it.
+  std::error_code ec_exists;
+  const bool existed = fs::exists(fs::symlink_status(target, ec_exists));
+  if (Status renamed = steps.rename(temp, target); !renamed) return renamed.error();
+  if (!existed) scratch.made(target);
+  return final_name;
+}
+
+// Whether a file name is a content name a save of `name` could have made: its stem without
+// the hash, "-", 16 hex digits, its extension.
+bool is_content_name_of(const std::string& file_name, const std::string& name) {
+  const fs::path file(file_name), original(name);
+  const std::string stem = file.stem().string();
+  return file.extension() == original.extension() && has_hash_suffix(stem) &&
+         stem.substr(0, stem.size() - kHashSuffixSize) ==
+             without_hash_suffix(original.stem().string());
+}
+
+}  // namespace
+
+namespace {
+
+// After the commit: removes the old level's images the new one does not name, and leftovers of
+// saves that died before their commit (temporaries, content-named images of the same stems)
+// beside the new images. Failures are left alone: the loader ignores such files.
+void sweep_unreferenced(const FileSteps& steps, const fs::path& folder, const CommittedLevel& old,
+                        const std::vector<std::string>& names) {
+  const auto is_kept = [&](const fs::path& path) {
+    return std::any_of(names.begin(), names.end(), [&](const std::string& name) {
+      return (folder / name).lexically_normal() == path.lexically_normal();
+    });
+  };
+  for (const std::string& old_name : {old.heightmap_file, old.mask_file}) {
+    if (!old_name.empty() && !is_kept(folder / old_name)) (void)steps.remove(folder / old_name);
+  }
+  std::set<fs::path> folders;
+  for (const std::string& name : names)
+    folders.insert((folder / name).parent_path());
+  for (const fs::path& images : folders) {
+    std::error_code ec;
+    for (fs::directory_iterator it(images, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string file_name = it->path().filename().string();
+      if (!it->is_regular_file(ec) || is_kept(it->path())) continue;
+      // Content names of the same stems, and the plain name they derive from (an old image a
+      // killed save did not get to remove).
+      bool leftover = false;
+      for (const std::string& name : names) {
+        const fs::path own(fs::path(name).filename());
+        leftover = leftover || is_content_name_of(file_name, own.string()) ||
+                   file_name == without_hash_suffix(own.stem().string()) + own.extension().string();
+      }
+      // A temporary of a process that is gone (a live one may be saving right now).
+      if (is_temp_name(file_name)) {
+        const size_t pid_at = file_name.find(".tmp-") + 5;
+        const long pid = std::strtol(file_name.c_str() + pid_at, nullptr, 10);
+        leftover = ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+      }
+      if (leftover) (void)steps.remove(it->path());
+    }
+  }
+}
+
+}  // namespace
+
+Status save_level(const Level& level, const fs::path& folder, const SaveOptions& options) {
   const fs::path json_path = folder / "level.json";
   if (Status valid = validate_level(level, json_path.string()); !valid) return valid;
   // Asked before anything is written, so the error names the folder rather than the first
@@ -622,25 +837,64 @@ Status save_level(const Level& level, const fs::path& folder, FileTransaction::B
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) return Error{folder.string(), "create folder", ec.message()};
+  if (Status target = check_target(json_path); !target) return target;
 
-  FileTransaction transaction(folder, backups);
+  const FileSteps steps(options.fault_hook);
+  const CommittedLevel old = read_committed_level(folder);
+  SaveScratch scratch(steps);
+  const auto fail = [&](const Error& error) -> Status { return folder_error_for(error, folder); };
+
+  // 1. The images, under names no committed level.json names unless their bytes are the same.
   const Terrain& t = level.terrain;
-  if (Status s = transaction.stage(t.heightmap_file,
-                                   [&](const fs::path& temp) {
-                                     return write_heightmap(t.heightmap, temp, t.heightmap_file);
-                                   });
-      !s) {
-    return s;
-  }
+  auto heightmap_file = place_image(
+      steps, scratch, folder, t.heightmap_file, old.heightmap_file, old.exists,
+      [&](const fs::path& temp) { return write_heightmap(t.heightmap, temp, t.heightmap_file); });
+  if (!heightmap_file) return fail(heightmap_file.error());
   const Water& w = level.water;
-  if (Status s = transaction.stage(
-          w.mask_file,
-          [&](const fs::path& temp) { return write_water_mask(w.mask, temp, w.mask_file); });
-      !s) {
-    return s;
+  auto mask_file = place_image(
+      steps, scratch, folder, w.mask_file, old.mask_file, old.exists,
+      [&](const fs::path& temp) { return write_water_mask(w.mask, temp, w.mask_file); });
+  if (!mask_file) return fail(mask_file.error());
+  const std::vector<std::string> names = {*heightmap_file, *mask_file};
+  // Their folder entries are durable before level.json may name them.
+  std::set<fs::path> image_folders;
+  for (const std::string& name : names)
+    image_folders.insert((folder / name).parent_path());
+  for (const fs::path& images : image_folders)
+    if (Status synced = steps.fsync_folder(images); !synced) return fail(synced.error());
+
+  // 2. The old level's files as `<name>.bak` (hard links: nothing is copied or moved).
+  if (options.backups == FileTransaction::Backups::kKeep && old.exists) {
+    for (const std::string& name : {old.heightmap_file, old.mask_file, std::string("level.json")}) {
+      if (name.empty()) continue;
+      if (Status kept = steps.link_or_copy(folder / name, folder / (name + ".bak")); !kept)
+        return fail(kept.error());
+    }
   }
-  if (Status s = transaction.stage_bytes("level.json", level_to_json_text(level)); !s) return s;
-  return transaction.commit();
+
+  // 3. level.json: written beside, fsynced, renamed over the old one. That rename is the commit.
+  const fs::path json_temp = temp_path_for(folder, "level.json");
+  scratch.made(json_temp);
+  if (Status written =
+          steps.write_bytes(json_temp, level_json_text(level, *heightmap_file, *mask_file));
+      !written) {
+    return fail(written.error());
+  }
+  if (Status renamed = steps.rename(json_temp, json_path); !renamed) return fail(renamed.error());
+  scratch.committed();
+  // The new level is in place; a failure from here on is reported (it may not be durable yet)
+  // but leaves the new level, not the old one.
+  if (Status synced = steps.fsync_folder(folder); !synced) return fail(synced.error());
+
+  // 4. Only now that the rename is durable: what no level names any more.
+  sweep_unreferenced(steps, folder, old, names);
+  return Ok{};
+}
+
+Status save_level(const Level& level, const fs::path& folder, FileTransaction::Backups backups) {
+  SaveOptions options;
+  options.backups = backups;
+  return save_level(level, folder, options);
 }
 
 }  // namespace tarn

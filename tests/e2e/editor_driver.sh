@@ -39,6 +39,14 @@ start_editor() {
   window=$(timeout 30 xdotool search --sync --pid "$editor_pid" --name 'tarn-editor')
 }
 frame_wait() { sleep 0.6; }
+# The path of the water mask a level folder's level.json names: a save over a level writes a
+# changed mask as water-<hash>.png (docs/level-format.md, "Saving").
+level_mask() {
+  local name
+  name=$(sed -n 's/^ *"mask": "\(.*\)",$/\1/p' "$1/level.json")
+  [[ -n $name ]] || fail "$1/level.json names no mask"
+  printf '%s/%s\n' "$1" "$name"
+}
 title() { xdotool getwindowname "$window"; }
 until_title() {
   for _ in $(seq 100); do

@@ -39,7 +39,7 @@ frame_wait
 
 xdotool key --window "$window" ctrl+s
 until_title '^tarn-editor — level$' "Ctrl+S did not save"
-same_image "$scratch/original-water.png" "$scratch/level/water.png" &&
+same_image "$scratch/original-water.png" "$(level_mask "$scratch/level")" &&
   fail "the saved mask did not change after a stroke"
 compgen -G "$XDG_STATE_HOME/tarn/recovery/*/level.json" >/dev/null &&
   fail "the recovery copy is still there after a successful save"
@@ -49,7 +49,7 @@ until_title '\*$' "Ctrl+Z did not undo the saved stroke"
 frame_wait
 xdotool key --window "$window" ctrl+s
 until_title '^tarn-editor — level$' "the second Ctrl+S did not save"
-same_image "$scratch/original-water.png" "$scratch/level/water.png" ||
+same_image "$scratch/original-water.png" "$(level_mask "$scratch/level")" ||
   fail "after Ctrl+Z and Ctrl+S the mask differs from the original"
 
 quit_and_expect_exit "after the saves"

@@ -28,7 +28,7 @@ for round in 1 2 3 4 5; do
   xdotool mouseup 1
   for _ in $(seq 100); do [[ $(xdotool getwindowname "$window") == *'*' ]] && break; sleep 0.1; done
   [[ $(xdotool getwindowname "$window") == *'*' ]] || fail "round $round: the stroke did not make the level dirty"
-  cp "$level/water.png" "$scratch/before.png"
+  cp "$(level_mask "$level")" "$scratch/before.png"
 
   xdotool key --window "$window" ctrl+s
   # Busy-poll for a staged file of the save (".water.tmp-PID-N.png" and the like).

@@ -63,10 +63,10 @@ grep -q '"name": "Twin Lakes"' "$scratch/other/level.json" || fail "the other fo
 frame_wait
 stroke 360
 until_title '^tarn-editor — other \*$' "the second stroke did not make the level dirty"
-cp "$scratch/other/water.png" "$scratch/first-save-water.png"
+cp "$(level_mask "$scratch/other")" "$scratch/first-save-water.png"
 xdotool key --window "$window" ctrl+s
 until_title '^tarn-editor — other$' "Ctrl+S did not save"
-cmp -s "$scratch/other/water.png" "$scratch/first-save-water.png" && fail "Ctrl+S did not write the new stroke"
+cmp -s "$(level_mask "$scratch/other")" "$scratch/first-save-water.png" && fail "Ctrl+S did not write the new stroke"
 for f in level.json terrain.png water.png; do
   cmp -s "$scratch/other/$f.bak" "$scratch/other-original/$f" ||
     fail "after Ctrl+S, $f.bak is no longer the replaced level's $f"

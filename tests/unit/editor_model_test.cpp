@@ -709,7 +709,10 @@ TEST_F(EditorDocumentTest, RecoveryNewerThanTheLevelIsFoundAndRecoversTheAutosav
   EXPECT_FALSE(fs::exists(found->recovery_folder));
   auto reloaded = load_level(level_folder);
   ASSERT_TRUE(reloaded.ok());
-  EXPECT_EQ(reloaded->level.water, autosaved.water);
+  // The changed mask is saved under a content name (water-<hash>.png): the samples and the
+  // surfaces are the autosaved ones.
+  EXPECT_EQ(reloaded->level.water.mask, autosaved.water.mask);
+  EXPECT_EQ(reloaded->level.water.surfaces, autosaved.water.surfaces);
 }
 
 TEST_F(EditorDocumentTest, RecoveryOlderThanTheLevelIsNotOffered) {

@@ -134,7 +134,7 @@ TEST(LevelIo, SaveIntoSubfoldersOfTheLevel) {
   EXPECT_EQ(loaded->level, level);
 }
 
-TEST(LevelIo, FailedSaveWithAFolderInTheWayKeepsTheOldLevelIntact) {
+TEST(LevelIo, FailedSaveWithAFileInTheWayOfAnImageFolderKeepsTheOldLevelIntact) {
   ScratchDir dir;
   ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
   const std::string json_before = read_text(dir / "level.json");
@@ -142,16 +142,28 @@ TEST(LevelIo, FailedSaveWithAFolderInTheWayKeepsTheOldLevelIntact) {
   Level changed = make_small_level();
   changed.name = "Changed";
   changed.water.mask.ids[0] = 1;
-  changed.water.mask_file = "blocked.png";
-  fs::create_directory(dir / "blocked.png");  // a folder where the mask should go
+  changed.water.mask_file = "images/water.png";
+  testing::write_text(dir / "images", "x");  // a file where the mask's folder should go
   Status saved = save_level(changed, dir.path());
   ASSERT_FALSE(saved.ok());
-  EXPECT_NE(saved.error().message().find("blocked.png"), std::string::npos);
+  EXPECT_NE(saved.error().message().find("images"), std::string::npos);
   EXPECT_EQ(read_text(dir / "level.json"), json_before);
   EXPECT_EQ(read_text(dir / "water.png"), mask_before);
   auto loaded = load_level(dir.path());
   ASSERT_TRUE(loaded.ok());
   EXPECT_EQ(loaded->level.name, "Small");
+}
+
+TEST(LevelIo, FailedSaveWithAFolderInTheWayOfAnImageWritesNothing) {
+  // Into a folder without a level the images keep their names, so a folder can be in the way.
+  ScratchDir dir;
+  Level level = make_small_level();
+  level.water.mask_file = "blocked.png";
+  fs::create_directory(dir / "blocked.png");
+  Status saved = save_level(level, dir.path());
+  ASSERT_FALSE(saved.ok());
+  EXPECT_NE(saved.error().message().find("blocked.png"), std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), {}), 1);
 }
 
 TEST(LevelIo, FailedSaveIntoAFileInsteadOfAFolderReportsIt) {

@@ -258,15 +258,17 @@ TEST_F(LevelValidation, NanHeightInAFloatHeightmap) {
   level.terrain.heightmap_file = "terrain.exr";
   level.terrain.heightmap.format = SampleFormat::kFloat;
   ASSERT_TRUE(save_level(level, dir.path()).ok());
-  // Poke a NaN into the saved EXR behind the loader's back.
+  // Poke a NaN into the saved EXR behind the loader's back (saved over the fixture's level,
+  // the changed heightmap has a content name: terrain-<hash>.exr).
+  const std::string exr = read_json()["terrain"]["heightmap"].get<std::string>();
   auto map = level.terrain.heightmap;
   map.values[static_cast<size_t>(5) * map.width + 4] = std::numeric_limits<float>::quiet_NaN();
   auto out = OIIO::ImageOutput::create("terrain.exr");
   OIIO::ImageSpec spec(map.width, map.height, 1, OIIO::TypeDesc::FLOAT);
-  ASSERT_TRUE(out->open((dir / "terrain.exr").string(), spec));
+  ASSERT_TRUE(out->open((dir / exr).string(), spec));
   ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, map.values.data()));
   ASSERT_TRUE(out->close());
-  expect_refused("terrain.exr", "pixel (4, 5)", "not a finite number");
+  expect_refused(exr, "pixel (4, 5)", "not a finite number");
 }
 
 TEST_F(LevelValidation, NegativeSize) {

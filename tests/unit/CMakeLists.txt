@@ -12,6 +12,7 @@ add_executable(tarn_unit_tests
   mirror_test.cpp
   picking_test.cpp
   reflect_test.cpp
+  save_faults_test.cpp
   schedule_options_test.cpp
   sim_options_test.cpp
   sim_test.cpp

@@ -863,7 +863,17 @@ Status save_level(const Level& level, const fs::path& folder, const SaveOptions&
   for (const fs::path& images : image_folders)
     if (Status synced = steps.fsync_folder(images); !synced) return fail(synced.error());
 
-  // 2. The old level's files as `<name>.bak` (hard links: nothing is copied or moved).
+  // 2. level.json beside the old one, fsynced: before the backups, so a full disk or an I/O
+  // error here leaves even the `.bak` files as they were.
+  const fs::path json_temp = temp_path_for(folder, "level.json");
+  scratch.made(json_temp);
+  if (Status written =
+          steps.write_bytes(json_temp, level_json_text(level, *heightmap_file, *mask_file));
+      !written) {
+    return fail(written.error());
+  }
+
+  // 3. The old level's files as `<name>.bak` (hard links: nothing is copied or moved).
   if (options.backups == FileTransaction::Backups::kKeep && old.exists) {
     for (const std::string& name : {old.heightmap_file, old.mask_file, std::string("level.json")}) {
       if (name.empty()) continue;
@@ -872,21 +882,14 @@ Status save_level(const Level& level, const fs::path& folder, const SaveOptions&
     }
   }
 
-  // 3. level.json: written beside, fsynced, renamed over the old one. That rename is the commit.
-  const fs::path json_temp = temp_path_for(folder, "level.json");
-  scratch.made(json_temp);
-  if (Status written =
-          steps.write_bytes(json_temp, level_json_text(level, *heightmap_file, *mask_file));
-      !written) {
-    return fail(written.error());
-  }
+  // 4. level.json's rename over the old one: the commit.
   if (Status renamed = steps.rename(json_temp, json_path); !renamed) return fail(renamed.error());
   scratch.committed();
   // The new level is in place; a failure from here on is reported (it may not be durable yet)
   // but leaves the new level, not the old one.
   if (Status synced = steps.fsync_folder(folder); !synced) return fail(synced.error());
 
-  // 4. Only now that the rename is durable: what no level names any more.
+  // 5. Only now that the rename is durable: what no level names any more.
   sweep_unreferenced(steps, folder, old, names);
   return Ok{};
 }

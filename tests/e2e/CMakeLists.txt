@@ -31,3 +31,14 @@ if(TARGET tarn-editor)
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_save_not_writable PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 endif()
+
+# A save onto a full disk (an LD_PRELOAD shim injects ENOSPC): one error line, the `*` and the
+# old level kept, and the work saved once there is room.
+if(TARGET tarn-editor)
+  add_library(tarn_full_disk_shim MODULE full_disk_shim.cpp)
+  target_link_libraries(tarn_full_disk_shim PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME e2e.editor_save_full_disk
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_save_full_disk.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tarn_full_disk_shim>)
+  set_tests_properties(e2e.editor_save_full_disk PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+endif()

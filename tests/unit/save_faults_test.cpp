@@ -119,6 +119,18 @@ struct SaveFaultsTest : ::testing::Test {
     return options;
   }
 
+  size_t first_link_step() const {
+    for (size_t k = 0; k < steps.size(); ++k)
+      if (steps[k].step == FileStep::kLink) return k;
+    return steps.size();
+  }
+  static size_t count_backups(const fs::path& folder) {
+    size_t count = 0;
+    for (const auto& entry : fs::directory_iterator(folder))
+      count += entry.path().extension() == ".bak" ? 1 : 0;
+    return count;
+  }
+
   std::string describe(size_t k) const {
     return "step " + std::to_string(k) + " (" + to_string(steps[k].step) + " " +
            steps[k].path.filename().string() + ")";
@@ -197,6 +209,9 @@ TEST_F(SaveFaultsTest, AFailingStepGivesOneErrorLineAndLeavesTheOldLevelWithNoth
         }
         EXPECT_EQ(level_bytes(trial), old_bytes);
         EXPECT_EQ(listing(trial), before) << "nothing the failed save wrote is left";
+        if (k < first_link_step()) {
+          EXPECT_EQ(count_backups(trial), 0u) << "a failure before the backups touches none";
+        }
       } else if (steps[k].step == FileStep::kFsync) {
         // The folder's fsync after the commit: reported, and the new level is in place.
         EXPECT_FALSE(saved.ok());

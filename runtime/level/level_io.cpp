@@ -362,6 +362,10 @@ std::string line_column(const std::string& text, size_t offset) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// Far more than a level needs (level.json nests 6 deep), few enough that a hostile file costs
+// nothing to refuse.
+constexpr size_t kMaxLevelJsonDepth = 64;
+
 // nlohmann keeps the last of two equal keys in an object; a level file that says
 // "version" twice must not be read as whichever came last. This parser callback tracks the
 // place of every open object and array and refuses a key its object already has.
@@ -374,6 +378,13 @@ class DuplicateKeyCheck {
     switch (event) {
       case Event::object_start:
       case Event::array_start:
+        // A level nests 6 deep; 30,000 nested arrays took 37 s here (each keeps its place, so
+        // the places grew with the square of the depth), found by fuzzing.
+        if (containers_->size() >= kMaxLevelJsonDepth) {
+          throw ParseFailure{Error{file_, "JSON",
+                                   "JSON nests deeper than " + std::to_string(kMaxLevelJsonDepth) +
+                                       " arrays and objects"}};
+        }
         containers_->push_back({child_place(), event == Event::array_start, 0, {}});
         break;
       case Event::object_end:

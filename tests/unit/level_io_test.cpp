@@ -166,6 +166,23 @@ TEST(LevelIo, FailedSaveWithAFolderInTheWayOfAnImageWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), {}), 1);
 }
 
+TEST(LevelIo, JsonNestedDeeperThan64IsRefusedAtOnce) {
+  // Found by fuzzing (tests/fuzz/corpus/level_json/deep-arrays-timeout.json): 30,000 nested
+  // arrays took 37 s to refuse, the parser's places growing with the square of the depth.
+  ScratchDir dir;
+  ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
+  testing::write_text(dir / "level.json", std::string(30000, '[') + std::string(30000, ']'));
+  const auto start = std::chrono::steady_clock::now();
+  auto loaded = load_level(dir.path());
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().reason.find("nests deeper than 64"), std::string::npos)
+      << loaded.error().message();
+  EXPECT_LT(seconds, 1.0);
+  EXPECT_LT(loaded.error().message().size(), 200u);
+}
+
 TEST(LevelIo, FailedSaveIntoAFileInsteadOfAFolderReportsIt) {
   ScratchDir dir;
   testing::write_text(dir / "not-a-folder", "x");

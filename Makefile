@@ -3,7 +3,7 @@ JOBS ?= $(shell nproc)
 LEVEL ?= levels/twin-lakes
 DEPS_STAMP := build/.deps-ok
 
-.PHONY: all deps configure build run test test-asan unit bless format levels clean
+.PHONY: all deps configure build run test test-asan test-fuzz fuzz fuzz-build unit bless format levels clean
 
 all: build
 
@@ -27,7 +27,7 @@ build: configure
 run: build
 	@scripts/run.sh $(LEVEL)
 
-test: build test-asan
+test: build test-asan test-fuzz
 	@ctest --preset default -j $(JOBS)
 
 # The pure libraries' unit tests under AddressSanitizer + UndefinedBehaviorSanitizer.
@@ -35,6 +35,26 @@ test-asan: $(DEPS_STAMP)
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS)
 	@ctest --preset asan -j $(JOBS)
+
+# The libFuzzer harnesses (tests/fuzz, docs/reliability.md), built alone in build-fuzz/ with
+# clang 14. `make test` runs each for a fixed number of runs from its corpus; `make fuzz` runs
+# each for FUZZ_SECONDS, keeping what it finds in build-fuzz/found/NAME/ (crashes beside it).
+FUZZ_SECONDS ?= 60
+FUZZERS := level_json
+
+fuzz-build: $(DEPS_STAMP)
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz --target tarn_fuzzers -j $(JOBS)
+
+test-fuzz: fuzz-build
+	@ctest --preset fuzz -j $(JOBS)
+
+fuzz: fuzz-build
+	@for f in $(FUZZERS); do \
+	  mkdir -p build-fuzz/found/$$f build-fuzz/crashes/$$f && \
+	  build-fuzz/bin/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=build-fuzz/crashes/$$f/ build-fuzz/found/$$f tests/fuzz/corpus/$$f || exit 1; \
+	done
 
 # Re-renders the golden images and traces. Look at every changed PNG before committing.
 bless: build
@@ -48,4 +68,4 @@ format:
 	@git ls-files '*.cpp' '*.h' | xargs clang-format -i
 
 clean:
-	@rm -rf build build-asan
+	@rm -rf build build-asan build-fuzz

@@ -1,3 +1,8 @@
+# The fuzz preset (TARN_FUZZ) builds only the libFuzzer harnesses and what they link.
+if(TARN_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(unit)
 if(NOT TARN_UNIT_TESTS_ONLY)
   add_subdirectory(golden)

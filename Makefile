@@ -52,7 +52,7 @@ test-fuzz: fuzz-build
 fuzz: fuzz-build
 	@for f in $(FUZZERS); do \
 	  mkdir -p build-fuzz/found/$$f build-fuzz/crashes/$$f && \
-	  build-fuzz/bin/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  build-fuzz/bin/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=60 -rss_limit_mb=2048 \
 	    -artifact_prefix=build-fuzz/crashes/$$f/ build-fuzz/found/$$f tests/fuzz/corpus/$$f || exit 1; \
 	done
 

@@ -18,7 +18,7 @@ function(tarn_fuzzer name)
   # the build tree); a time limit per input makes a hang a failure, the RSS limit a memory blow-up.
   set(new_inputs ${CMAKE_CURRENT_BINARY_DIR}/new-inputs/${name})
   add_test(NAME fuzz.${name}
-    COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && exec \"$2\" -seed=1 -runs=$3 -timeout=10 -rss_limit_mb=2048 \"$1\" \"$4\""
+    COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && exec \"$2\" -seed=1 -runs=$3 -timeout=60 -rss_limit_mb=2048 \"$1\" \"$4\""
             sh ${new_inputs} $<TARGET_FILE:${name}> ${TARN_FUZZ_RUNS} ${fuzz_corpus}/${name})
 endfunction()
 

@@ -14,6 +14,7 @@ add_library(tarn_level STATIC
   level/level_io.cpp
   level/level_schema.cpp
   level/terrain_grid.cpp
+  level/terrain_lod.cpp
   level/terrain_mesh.cpp
   level/water_bounds.cpp)
 target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann_json::nlohmann_json

@@ -1,5 +1,6 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
+  common/terrain_shading.glsl
   common/water_mask.glsl
   fullscreen.vert
   marker.frag
@@ -13,6 +14,8 @@ set(TARN_SHADER_FILES
   sky.vert
   terrain.frag
   terrain.vert
+  terrain_lod.frag
+  terrain_lod.vert
   tone_map.frag
   water.frag
   water.vert

@@ -5,6 +5,21 @@
 
 namespace tarn {
 
+glm::vec3 terrain_normal(const Terrain& terrain, int i, int j) {
+  const Heightmap& map = terrain.heightmap;
+  const double dx = terrain.size_m.x / (map.width - 1);
+  const double dz = terrain.size_m.y / (map.height - 1);
+  const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, map.width - 1);
+  const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, map.height - 1);
+  // Central differences in metres give the surface slope along x and z.
+  const double slope_x =
+      (terrain.sample_height_m(i1, j) - terrain.sample_height_m(i0, j)) / ((i1 - i0) * dx);
+  const double slope_z =
+      (terrain.sample_height_m(i, j1) - terrain.sample_height_m(i, j0)) / ((j1 - j0) * dz);
+  return glm::normalize(
+      glm::vec3(static_cast<float>(-slope_x), 1.0f, static_cast<float>(-slope_z)));
+}
+
 TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side) {
   const Heightmap& map = terrain.heightmap;
   const int stride = std::max(1, (std::max(map.width, map.height) - 2) / (max_side - 1) + 1);
@@ -18,15 +33,7 @@ TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side) {
     const int j = r * stride;
     for (int c = 0; c < mesh.columns; ++c) {
       const int i = c * stride;
-      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, map.width - 1);
-      const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, map.height - 1);
-      // Central differences in metres give the surface slope along x and z.
-      const double slope_x =
-          (terrain.sample_height_m(i1, j) - terrain.sample_height_m(i0, j)) / ((i1 - i0) * dx);
-      const double slope_z =
-          (terrain.sample_height_m(i, j1) - terrain.sample_height_m(i, j0)) / ((j1 - j0) * dz);
-      const glm::vec3 normal = glm::normalize(
-          glm::vec3(static_cast<float>(-slope_x), 1.0f, static_cast<float>(-slope_z)));
+      const glm::vec3 normal = terrain_normal(terrain, i, j);
       mesh.vertices.insert(
           mesh.vertices.end(),
           {static_cast<float>(i * dx), static_cast<float>(terrain.sample_height_m(i, j)),

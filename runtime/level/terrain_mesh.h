@@ -36,6 +36,10 @@ struct TerrainMesh {
 // every-frame policy's frame from 72 to 56 ms (tarn-bench reflections).
 inline constexpr int kTerrainChunkQuads = 16;
 
+// The unit normal at sample (i, j), from central differences of the full-resolution heights
+// (one-sided at the edges). The mesh's vertices and the LOD renderer's normal texture use it.
+glm::vec3 terrain_normal(const Terrain& terrain, int i, int j);
+
 // One vertex per heightmap sample, or every n-th sample so that no side exceeds max_side.
 TerrainMesh build_terrain_mesh(const Terrain& terrain, int max_side = 1025);
 

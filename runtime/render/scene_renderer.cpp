@@ -24,7 +24,7 @@ Result<SceneRenderer> SceneRenderer::create(const Level& level, const world::Pro
                        std::move(*water), std::move(*tone_mapper));
 }
 
-void SceneRenderer::draw_opaque(const RenderView& view) const {
+void SceneRenderer::draw_opaque(const RenderView& view, const TerrainDetail& terrain_detail) const {
   sky_.draw(view, lighting_);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -32,7 +32,7 @@ void SceneRenderer::draw_opaque(const RenderView& view) const {
   glCullFace(GL_BACK);
   // A mirrored view turns counter-clockwise triangles clockwise on screen.
   glFrontFace(view.mirrored ? GL_CW : GL_CCW);
-  terrain_.draw(view, lighting_);
+  terrain_.draw(view, lighting_, terrain_detail);
   // Props right after the terrain, in every pass that draws it (the main view and the
   // reflection captures, whose oblique near plane cuts away what lies under their water).
   props_.draw(view.view_projection, view.eye_m, lighting_);
@@ -62,9 +62,11 @@ void SceneRenderer::capture_reflections(const world::FrameState& frame,
   for (const world::CaptureRequest& request : frame.captures) {
     const glm::ivec2 capture_px(static_cast<int>(std::lround(size_px.x * request.scale)),
                                 static_cast<int>(std::lround(size_px.y * request.scale)));
+    const TerrainDetail detail =
+        TerrainDetail::of(frame.camera, capture_px.y, terrain_error_px_ * kCaptureTerrainErrorBias);
     captures.capture(
         request.group, request.plane, frame.camera, capture_px, frame.time_s,
-        [this](const RenderView& view) { draw_opaque(view); }, mirror_);
+        [this, &detail](const RenderView& view) { draw_opaque(view, detail); }, mirror_);
   }
 }
 
@@ -124,7 +126,9 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   for (const auto& timing : report.capture_gpu_ms)
     gpu_ms += timing.second;
   if (gpu_ms > 0.0) last_capture_gpu_ms_ = gpu_ms;
+  terrain_.take_triangles();
   capture_reflections(frame, captures, size_px);
+  last_capture_terrain_triangles_ = terrain_.take_triangles();
   std::vector<int> planned_groups;
   for (const reflect::GroupPlan& g : frame.plan.groups)
     planned_groups.push_back(g.id);
@@ -135,7 +139,8 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  draw_opaque(main_view);
+  draw_opaque(main_view, TerrainDetail::of(frame.camera, size_px.y, terrain_error_px_));
+  last_main_terrain_triangles_ = terrain_.take_triangles();
 
   // Refraction reads the opaque scene as it was before any water was drawn.
   glBlitNamedFramebuffer(hdr_->framebuffer(), opaque_copy_->framebuffer(), 0, 0, size_px.x,

@@ -51,6 +51,13 @@ class SceneRenderer {
   double last_capture_gpu_ms() const { return last_capture_gpu_ms_; }
 
   const SceneLighting& lighting() const { return lighting_; }
+  // The terrain LOD's screen-space error bound, pixels at the output's size (0: the full
+  // mesh, no LOD); reflection captures use kCaptureTerrainErrorBias times it.
+  void set_terrain_error_px(double error_px) { terrain_error_px_ = error_px; }
+  double terrain_error_px() const { return terrain_error_px_; }
+  // Terrain triangles the last render() drew in the main view and in its captures.
+  size_t last_main_terrain_triangles() const { return last_main_terrain_triangles_; }
+  size_t last_capture_terrain_triangles() const { return last_capture_terrain_triangles_; }
   void set_exposure(float exposure) { lighting_.exposure = exposure; }
   // See WaterRenderer::set_heights_view (a debug view, not a level setting).
   void set_heights_view(float saturate_m) { water_.set_heights_view(saturate_m); }
@@ -73,7 +80,7 @@ class SceneRenderer {
         water_(std::move(water)),
         tone_mapper_(std::move(tone_mapper)) {}
   // Sky, terrain, props and markers for one view into the bound target (cleared by the caller).
-  void draw_opaque(const RenderView& view) const;
+  void draw_opaque(const RenderView& view, const TerrainDetail& terrain_detail) const;
   void resize(int width, int height);
   void capture_reflections(const world::FrameState& frame, ReflectionCaptures& captures,
                            glm::ivec2 size_px);
@@ -92,6 +99,9 @@ class SceneRenderer {
   reflect::ReflectionViewOptions mirror_;
   std::map<world::ViewId, ReflectionCaptures> captures_;  // each view's own
   double last_capture_gpu_ms_ = 0.0;
+  double terrain_error_px_ = kDefaultTerrainErrorPx;
+  size_t last_main_terrain_triangles_ = 0;
+  size_t last_capture_terrain_triangles_ = 0;
 
   std::unique_ptr<gl::RenderTarget> hdr_;          // the scene in linear light, sized to the output
   std::unique_ptr<gl::RenderTarget> opaque_copy_;  // its colour and depth before water

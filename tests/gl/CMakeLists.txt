@@ -3,6 +3,7 @@ add_executable(tarn_gl_tests
   gl_error_log_test.cpp
   gpu_wave_sim_test.cpp
   pool_level.cpp
+  terrain_cracks_test.cpp
   water_render_test.cpp
   water_heights_test.cpp)
 target_link_libraries(tarn_gl_tests PRIVATE tarn_render tarn_warnings GTest::gtest_main)

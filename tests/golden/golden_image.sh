@@ -9,7 +9,13 @@ shift 6
 golden=$src/tests/golden/images/$name.png
 mkdir -p "$out"
 actual=$out/$name.actual.png
-"$bin/tarn-viewer" "$src/$level" --headless --size 320x180 "$@" --screenshot "$actual" >/dev/null
+# The cases draw the full terrain mesh (no LOD: --terrain-error-px 0), as every image was
+# blessed before the terrain LOD; a case that names its own error bound (the *-lod cases)
+# draws the LOD's patches.
+terrain=(--terrain-error-px 0)
+[[ " $* " == *" --terrain-error-px "* ]] && terrain=()
+"$bin/tarn-viewer" "$src/$level" --headless --size 320x180 "$@" "${terrain[@]}" \
+  --screenshot "$actual" >/dev/null
 
 if [[ $mode == bless ]]; then
   mkdir -p "$(dirname "$golden")"

@@ -15,6 +15,7 @@ add_executable(tarn_unit_tests
   schedule_options_test.cpp
   sim_options_test.cpp
   sim_test.cpp
+  terrain_lod_test.cpp
   terrain_mesh_test.cpp
   tool_options_test.cpp
   viewer_options_test.cpp

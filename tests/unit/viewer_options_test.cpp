@@ -141,6 +141,22 @@ TEST(ViewerOptions, HeightsViewTakesMetresAtFullColour) {
   EXPECT_FALSE(parse({"lvl", "--heights-view", "11"}).ok());
 }
 
+TEST(ViewerOptions, TerrainErrorBoundInPixelsZeroMeansTheFullMesh) {
+  const auto plain = parse({"lvl"});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_DOUBLE_EQ(plain->terrain_error_px, kDefaultTerrainErrorPx);
+  const auto off = parse({"lvl", "--terrain-error-px", "0"});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_DOUBLE_EQ(off->terrain_error_px, 0.0);
+  const auto coarse = parse({"lvl", "--terrain-error-px", "4.5"});
+  ASSERT_TRUE(coarse.ok()) << coarse.error().message();
+  EXPECT_DOUBLE_EQ(coarse->terrain_error_px, 4.5);
+  EXPECT_FALSE(parse({"lvl", "--terrain-error-px", "-1"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--terrain-error-px", "nan"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--terrain-error-px", "65"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--terrain-error-px"}).ok());
+}
+
 TEST(ViewerOptions, SequenceTakesAFolderAndAStride) {
   auto options = parse({"lvl", "--sequence", "frames", "--sequence-every", "5"});
   ASSERT_TRUE(options.ok()) << options.error().message();

@@ -120,9 +120,11 @@ class Viewer {
   }
   float far_m() const { return far_plane_for(level().terrain); }
 
-  // The command line's overrides of the level's schedule, effects and exposure.
+  // The command line's overrides of the level's schedule and effects, the exposure and the
+  // terrain's error bound.
   void configure(world::World& world, render::SceneRenderer& scene) const {
     scene.set_exposure(options_.exposure);
+    scene.set_terrain_error_px(options_.terrain_error_px);
     world.set_schedule(options_.schedule.applied_to(world.schedule()));
     RenderSettings settings = world.render_settings();
     if (options_.effects) settings.effects = *options_.effects;

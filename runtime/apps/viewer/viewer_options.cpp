@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <sstream>
 
 #include "common/shared_options.h"
 #include "core/parse_number.h"
@@ -73,6 +74,12 @@ void declare(CLI::App& app, ViewerOptions& o) {
       "where the wave-model water steps\n(default cpu: repeatable bit for bit)");
   apps::add_number(app, "--exposure", "E", o.exposure, apps::NumberRange{0.01, 100.0},
                    "an exposure", "scales the HDR scene before tone mapping (default 1)");
+  std::ostringstream default_error;
+  default_error << kDefaultTerrainErrorPx;
+  apps::add_number(app, "--terrain-error-px", "PX", o.terrain_error_px,
+                   apps::NumberRange{0.0, kMaxTerrainErrorPx}, "an error bound in pixels",
+                   "the terrain LOD's screen-space error bound at the view's size\n(default " +
+                       default_error.str() + "; 0 draws the full mesh, no LOD)");
   apps::add_text(app, "--check-asset", "FILE", o.check_asset_path, "needs a .gltf or .glb FILE",
                  "load one .gltf/.glb, print a summary line (triangles, bounds,\nmaterials) and "
                  "exit; no LEVEL needed");

@@ -8,6 +8,7 @@
 
 #include "common/command_line.h"
 #include "level/level.h"
+#include "level/terrain_lod.h"
 #include "reflect/reflection_scheduler.h"
 
 namespace tarn::viewer {
@@ -35,6 +36,8 @@ struct ViewerOptions {
   std::vector<DropPoint> drops;  // ripples dropped at frame 0 (--drop X,Z)
   bool gpu_water = false;        // --water-sim gpu: wave-model surfaces step on the GPU
   float exposure = 1.0f;         // multiplies the HDR scene before tone mapping
+  // --terrain-error-px: the terrain LOD's screen-space error bound, pixels (0: the full mesh).
+  double terrain_error_px = kDefaultTerrainErrorPx;
   // --check-asset FILE: load one glTF/GLB, print its summary and exit (no LEVEL needed).
   std::optional<std::string> check_asset_path;
   reflect::ScheduleOverrides schedule;     // of the level's, as tarn-schedule takes them

@@ -3,7 +3,7 @@ JOBS ?= $(shell nproc)
 LEVEL ?= levels/twin-lakes
 DEPS_STAMP := build/.deps-ok
 
-.PHONY: all deps configure build run test test-asan unit bless format levels clean
+.PHONY: all deps configure build run test test-asan unit bless format levels big-level clean
 
 all: build
 
@@ -43,6 +43,11 @@ bless: build
 # Regenerates the sample levels from their generator (the committed files are its output).
 levels: build
 	@build/bin/tarn-levelgen levels
+
+# The big sample level (4097² samples, 138 surfaces, ~6 MB of PNGs) into build/levels/big-valley:
+# generated, never committed, and no test needs it.
+big-level: build
+	@build/bin/tarn-levelgen --big-level build/levels
 
 format:
 	@git ls-files '*.cpp' '*.h' | xargs clang-format -i

@@ -1,5 +1,7 @@
 // tarn-levelgen OUT_DIR: writes the sample levels OUT_DIR/twin-lakes and OUT_DIR/terraces.
 // `make levels` runs it on levels/; the committed images there are its output.
+// tarn-levelgen --big-level OUT_DIR: writes only the big level OUT_DIR/big-valley (not
+// committed: `make big-level` makes build/levels/big-valley).
 
 #include <exception>
 #include <filesystem>
@@ -7,7 +9,9 @@
 #include <iostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "apps/levelgen/big_level.h"
 #include "apps/levelgen/sample_levels.h"
 #include "apps/levelgen/sample_props.h"
 #include "level/atomic_file.h"
@@ -16,14 +20,16 @@
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: tarn-levelgen OUT_DIR\n"
+    "usage: tarn-levelgen [--big-level] OUT_DIR\n"
     "\n"
     "Writes the deterministic sample levels OUT_DIR/twin-lakes and OUT_DIR/terraces\n"
     "(level.json, terrain.png, water.png). Existing files are replaced atomically and kept\n"
     "as <name>.bak.\n"
     "\n"
     "options:\n"
-    "  -h, --help  print this help and exit\n";
+    "  --big-level  write only the big level OUT_DIR/big-valley instead (4097² samples,\n"
+    "               138 surfaces; about 40 MB, generated at build time, not committed)\n"
+    "  -h, --help   print this help and exit\n";
 
 struct SampleLevel {
   const char* folder;
@@ -45,14 +51,18 @@ int main(int argc, char** argv) {
       return 0;
     }
   }
-  if (argc != 2) return fail("expected one argument, OUT_DIR (see --help)");
-  const std::string_view out_arg = argv[1];
+  const bool big_level = argc > 1 && std::string_view(argv[1]) == "--big-level";
+  if (argc != (big_level ? 3 : 2)) return fail("expected one argument, OUT_DIR (see --help)");
+  const std::string_view out_arg = argv[big_level ? 2 : 1];
   if (out_arg.empty()) return fail("OUT_DIR must not be empty");
   if (out_arg.front() == '-') return fail("unknown option " + std::string(out_arg));
 
   const std::filesystem::path out_dir(out_arg);
-  const SampleLevel levels[] = {{"twin-lakes", tarn::levelgen::make_twin_lakes},
-                                {"terraces", tarn::levelgen::make_terraces}};
+  const std::vector<SampleLevel> levels =
+      big_level ? std::vector<SampleLevel>{{"big-valley",
+                                            [] { return tarn::levelgen::make_big_valley(); }}}
+                : std::vector<SampleLevel>{{"twin-lakes", tarn::levelgen::make_twin_lakes},
+                                           {"terraces", tarn::levelgen::make_terraces}};
   for (const SampleLevel& sample : levels) {
     const std::filesystem::path folder = out_dir / sample.folder;
     tarn::Level level;

@@ -3,8 +3,9 @@
 add_executable(tarn-bench
   bench_paint.cpp
   bench_reflections.cpp
+  bench_scale.cpp
   tarn_bench_main.cpp)
-target_link_libraries(tarn-bench PRIVATE tarn_editor_model tarn_render tarn_tool_cli tarn_warnings
+target_link_libraries(tarn-bench PRIVATE tarn_big_level tarn_editor_model tarn_render tarn_tool_cli tarn_warnings
   nlohmann_json::nlohmann_json)
 
 # A smoke run: the paint suite in quick mode writes well-formed JSON (timings not checked).
@@ -20,3 +21,11 @@ add_test(NAME bench.reflections_quick_writes_json
           -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/reflections_smoke.cmake)
 set_tests_properties(bench.reflections_quick_writes_json PROPERTIES TIMEOUT 300)
+
+# A smoke run of the scale suite: a row per terrain size and LOD setting and per surface count,
+# each with every reported field.
+add_test(NAME bench.scale_quick_writes_json
+  COMMAND ${CMAKE_COMMAND} -DTARN_BENCH=$<TARGET_FILE:tarn-bench>
+          -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/scale_smoke.cmake)
+set_tests_properties(bench.scale_quick_writes_json PROPERTIES TIMEOUT 300)

@@ -23,5 +23,8 @@ int run_paint_suite(std::span<const std::string> args);
 // bench_reflections.cpp: every reflection policy at one capture budget along a camera path:
 // frame time, captures, PSNR and popping of the water against the every-frame rendering.
 int run_reflections_suite(std::span<const std::string> args);
+// bench_scale.cpp: the big level resampled from 513² to 4097² samples (terrain LOD on and
+// off) and with 16 up to all of its surfaces: frame, main, capture and sim ms, triangles, RSS.
+int run_scale_suite(std::span<const std::string> args);
 
 }  // namespace tarn::bench

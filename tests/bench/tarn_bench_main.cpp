@@ -18,6 +18,8 @@ constexpr tarn::bench::BenchSuite kBenchSuites[] = {
      tarn::bench::run_paint_suite},
     {"reflections", "reflection policies side by side on a camera path: frame ms, PSNR, popping",
      tarn::bench::run_reflections_suite},
+    {"scale", "the big level from 513² to 4097² samples and 16 to 138 surfaces: ms, triangles, RSS",
+     tarn::bench::run_scale_suite},
 };
 
 // The suite's name and its own options, which the suite parses.

@@ -1,0 +1,35 @@
+# Runs `tarn-bench scale --quick --json FILE` and checks the JSON holds the six rows of the quick
+# run (two terrain sizes with the LOD on and off, two surface counts) with every reported field,
+# and that the LOD draws fewer main-view triangles than the full mesh (timings are not checked).
+# Usage: cmake -DTARN_BENCH=... -DOUT_DIR=... -P scale_smoke.cmake
+set(json_file "${OUT_DIR}/scale-quick.json")
+file(REMOVE "${json_file}")
+execute_process(COMMAND "${TARN_BENCH}" scale --quick --json "${json_file}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE errors)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tarn-bench scale --quick failed (${rc}): ${errors}")
+endif()
+if(NOT table MATCHES "\\| 513² \\| 8 \\| off \\|")
+  message(FATAL_ERROR "no Markdown row for 513² samples, LOD off:\n${table}")
+endif()
+file(READ "${json_file}" json)
+string(JSON count ERROR_VARIABLE json_error LENGTH "${json}" rows)
+if(json_error OR NOT count EQUAL 6)
+  message(FATAL_ERROR "expected 6 rows in ${json_file}: ${json_error}")
+endif()
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  foreach(field terrain_samples surfaces lod frame_ms main_ms capture_ms sim_ms triangles rss_mb)
+    string(JSON value ERROR_VARIABLE json_error GET "${json}" rows ${i} ${field})
+    if(json_error)
+      message(FATAL_ERROR "row ${i} has no ${field}: ${json_error}")
+    endif()
+  endforeach()
+endforeach()
+# Rows 2 and 3: 513² with the LOD on, then off.
+string(JSON lod_triangles GET "${json}" rows 2 triangles)
+string(JSON full_triangles GET "${json}" rows 3 triangles)
+if(NOT lod_triangles LESS full_triangles)
+  message(FATAL_ERROR "the LOD drew ${lod_triangles} triangles, the full mesh ${full_triangles}")
+endif()
+message(STATUS "tarn-bench scale --quick wrote ${count} rows")

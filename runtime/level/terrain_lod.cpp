@@ -22,14 +22,16 @@ bool within(const TerrainLodBox& box, glm::vec3 eye_m, double radius_m) {
   return static_cast<double>(box_distance_sq(box, eye_m)) <= radius_m * radius_m;
 }
 
-// The largest vertical distance between the samples and the mesh of a grid with `step`
-// samples per quad, each quad split along the diagonal the renderer's grid uses (from its
-// +x corner to its +z corner); quads past the terrain's edge are clamped to it.
+// The vertical distance between the samples and the mesh of a grid with `step` samples per
+// quad (each quad split along the diagonal the renderer's grid uses, from its +x corner to its
+// +z corner; quads past the terrain's edge clamped to it) that all but the worst
+// 1 - kTerrainLodErrorQuantile of the samples stay within.
 double grid_error_m(const std::vector<float>& heights_m, glm::ivec2 size, int step) {
   const auto at = [&](int i, int j) {
     return static_cast<double>(heights_m[static_cast<size_t>(j) * size.x + i]);
   };
-  double worst = 0.0;
+  std::vector<float> errors_m;
+  errors_m.reserve(heights_m.size());
   for (int j0 = 0; j0 + 1 < size.y; j0 += step) {
     const int j1 = std::min(j0 + step, size.y - 1);
     for (int i0 = 0; i0 + 1 < size.x; i0 += step) {
@@ -42,12 +44,17 @@ double grid_error_m(const std::vector<float>& heights_m, glm::ivec2 size, int st
           const double mesh = u + v <= 1.0
                                   ? h00 + u * (h10 - h00) + v * (h01 - h00)
                                   : h11 + (1.0 - u) * (h01 - h11) + (1.0 - v) * (h10 - h11);
-          worst = std::max(worst, std::abs(at(i, j) - mesh));
+          errors_m.push_back(static_cast<float>(std::abs(at(i, j) - mesh)));
         }
       }
     }
   }
-  return worst;
+  if (errors_m.empty()) return 0.0;
+  const auto rank =
+      static_cast<size_t>(kTerrainLodErrorQuantile * static_cast<double>(errors_m.size() - 1));
+  std::nth_element(errors_m.begin(), errors_m.begin() + static_cast<std::ptrdiff_t>(rank),
+                   errors_m.end());
+  return errors_m[rank];
 }
 
 }  // namespace

@@ -20,6 +20,11 @@ namespace tarn {
 // Quads along each side of the shared patch grid. A quadtree node is 2 × 2 patches; a node
 // that is partly refined draws only its unrefined quadrants.
 inline constexpr int kTerrainLodPatchQuads = 16;
+// A level's height error is the distance from the full-resolution samples that this fraction
+// of them stays within: the steepest few (cliffs, a carved shore) would otherwise set the
+// error of the whole terrain and keep every level fine; there the bound does not hold.
+inline constexpr double kTerrainLodErrorQuantile = 0.99;
+
 // The screen-space error bound a view draws with unless told otherwise, pixels at the view's
 // size, and the range a setting may take (0: no LOD, the full mesh).
 inline constexpr double kDefaultTerrainErrorPx = 1.5;
@@ -69,8 +74,9 @@ class TerrainLodTree {
   explicit TerrainLodTree(const Terrain& terrain);
 
   int levels() const { return static_cast<int>(level_error_m_.size()); }
-  // The largest vertical distance, metres, between the full-resolution terrain and the mesh
-  // a level's grid makes of it (0 for level 0; never less than the level below).
+  // The vertical distance, metres, between the full-resolution terrain and the mesh a level's
+  // grid makes of it that kTerrainLodErrorQuantile of the samples stay within (0 for level 0;
+  // never less than the level below).
   double level_error_m(int level) const { return level_error_m_[static_cast<size_t>(level)]; }
   // The distance ring each level is drawn in for a view (the top level's reaches infinity).
   std::vector<TerrainLodRing> rings(const TerrainLodView& view) const;

@@ -4,6 +4,7 @@ add_executable(tarn_gl_tests
   gpu_wave_sim_test.cpp
   pool_level.cpp
   reflection_march_test.cpp
+  terrain_cracks_test.cpp
   water_heights_test.cpp
   water_probes_test.cpp
   water_render_test.cpp)

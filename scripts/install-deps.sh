@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config git clang-format
+  build-essential cmake pkg-config git clang-format clang-14 libclang-rt-14-dev
   libglfw3-dev libimgui-dev libstb-dev libglm-dev libtinygltf-dev
   libopenimageio-dev openimageio-tools nlohmann-json3-dev libcli11-dev
   libepoxy-dev libegl-dev libopengl0 libgl1 libgl1-mesa-dri libegl-mesa0 libgbm1

@@ -396,6 +396,13 @@ Status validate_simulation_budget(const Terrain& terrain, const std::vector<Wate
                        " m), over the budget of " + std::to_string(kMaxSimulationCells) +
                        " cells for the whole level: use larger cells"};
     }
+    if (std::max(grid.width, grid.height) > kMaxSimulationGridSide) {
+      return Error{file, index("water.surfaces", i) + ".sim.cell_m",
+                   "the simulation grid of this surface is " + std::to_string(grid.width) + "x" +
+                       std::to_string(grid.height) + " cells at " + format_number(s.sim.cell_m) +
+                       " m, over the limit of " + std::to_string(kMaxSimulationGridSide) +
+                       " cells per side: use larger cells"};
+    }
   }
   return Ok{};
 }

@@ -67,6 +67,11 @@ inline constexpr Range kImportanceRange{0.0, 1000.0};
 // bounds plus a ring, at its cell size). About 75 bytes per cell in the viewer (CPU fields,
 // GPU height textures, water mesh), so this keeps the simulation under about 1.3 GB.
 inline constexpr long long kMaxSimulationCells = 16ll * 1024 * 1024;
+// Cells per side of one surface's simulation grid: its heights are a GL texture and a water
+// mesh of that size (GL 4.5 guarantees 16384 per side; 8192 matches the level images' limit).
+// A 100 km strip at 1 m cells is under the cell budget but once made a 100,002-wide texture
+// that glTexStorage2D refused.
+inline constexpr long long kMaxSimulationGridSide = 8192;
 
 // --- props and paths ---
 inline constexpr Range kPositionRangeM{-1.0e6, 1.0e6};  // any world coordinate of a key or prop
@@ -138,7 +143,8 @@ struct SimulationGrid {
   double cells() const { return static_cast<double>(width) * static_cast<double>(height); }
 };
 SimulationGrid simulation_grid(const Terrain& terrain, const MaskBounds& bounds, double cell_m);
-// Refuses surfaces whose grids together exceed kMaxSimulationCells; `bounds[i]` are the
+// Refuses surfaces whose grids together exceed kMaxSimulationCells, or one of whose grids is
+// wider or taller than kMaxSimulationGridSide (the budget is checked first); `bounds[i]` are the
 // painted bounds of surfaces[i] (painted_bounds(level.water)).
 Status validate_simulation_budget(const Terrain& terrain, const std::vector<WaterSurface>& surfaces,
                                   const std::vector<MaskBounds>& bounds, const std::string& file);

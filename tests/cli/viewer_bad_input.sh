@@ -79,6 +79,13 @@ expect image-over-limit ".*/terrain.png: image size: 9000x4 is over the limit of
 d=$(fresh infinite); edit_json "$d" 's/"level_m": 4.25/"level_m": 1e999/'
 expect infinite-number ".*/level.json: JSON: invalid JSON: number overflow" -- "$bin" "$d" --headless
 
+# A terrain 8192x2 samples over 100 km: the simulation grid would be ~100,000 cells wide, over
+# what a height texture can hold (it used to reach glTexStorage2D and fail there).
+d=$(fresh long-strip); oiiotool --pattern constant:color=0.5 8192x2 1 -d uint16 -o "$d/terrain.png"
+oiiotool --pattern constant:color=0.0000152590219 8192x2 1 -d uint16 -o "$d/water.png"
+edit_json "$d" 's/"size_m": \[30.0, 22.0\]/"size_m": [100000.0, 24.0]/'
+expect sim-grid-over-texture ".*/level.json: water.surfaces\[0\].sim.cell_m: the simulation grid of this surface is [0-9]+x[0-9]+ cells at [0-9.]+ m, over the limit of 8192 cells per side" -- "$bin" "$d" --headless
+
 d=$(fresh nan-height); oiiotool --pattern constant:color=0.5 16x12 1 -d float --fill:color=nan 4x1+3+2 -o "$d/terrain.exr"
 edit_json "$d" 's/"terrain.png"/"terrain.exr"/'
 expect nan-height ".*/terrain.exr: pixel \(3, 2\): is not a finite number" -- "$bin" "$d" --headless

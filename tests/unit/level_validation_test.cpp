@@ -497,6 +497,15 @@ TEST_F(HostileLevel, SimulationOverTheCellBudgetIsRefusedNamingTheFile) {
   EXPECT_NE(e.reason.find(std::to_string(schema::kMaxSimulationCells)), std::string::npos);
 }
 
+TEST_F(HostileLevel, ASimulationGridWiderThanATextureIsRefusedNamingTheSurface) {
+  // A 100 km strip 24 m wide at 1 m cells: a few million cells, within the level's budget, but
+  // over 100,000 cells wide, more than a height texture can be (glTexStorage2D refused it).
+  set("/terrain/size_m", {100000.0, 24.0});
+  set("/water/surfaces/0/sim/cell_m", 1.0);
+  const Error e = expect_refused("level.json", "water.surfaces[0].sim.cell_m", "cells per side");
+  EXPECT_NE(e.reason.find(std::to_string(schema::kMaxSimulationGridSide)), std::string::npos);
+}
+
 TEST_F(HostileLevel, DuplicateKeysAreRefusedNotLastWins) {
   std::string text = read_text(json_file());
   const std::string from = "\"version\": 1";

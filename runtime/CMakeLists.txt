@@ -13,6 +13,7 @@ add_library(tarn_level STATIC
   level/level_images.cpp
   level/level_io.cpp
   level/level_schema.cpp
+  level/spill_basin.cpp
   level/terrain_grid.cpp
   level/terrain_lod.cpp
   level/terrain_mesh.cpp

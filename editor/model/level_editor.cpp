@@ -285,6 +285,93 @@ size_t LevelEditor::flood_fill(glm::dvec2 point_m, double water_level_m) {
   return changed_count;
 }
 
+// --- Fill to spill ---
+
+std::optional<LevelEditor::SpillFill> LevelEditor::preview_spill(
+    glm::dvec2 point_m, bool run_into_other_surfaces) const {
+  const WaterMask& mask = level_.water.mask;
+  // Grow the selected surface when the basin holds some of its water: try with its samples open.
+  const uint16_t selected = static_cast<uint16_t>(selected_id_);
+  SpillOptions options;
+  options.own_id = selected;
+  options.other_surfaces_are_walls = !run_into_other_surfaces;
+  std::optional<SpillBasin> basin = find_spill_basin(level_.terrain, mask, point_m, options);
+  if (!basin) return std::nullopt;
+  SpillFill fill;
+  fill.grows_selected =
+      selected != 0 && std::any_of(basin->samples.begin(), basin->samples.end(),
+                                   [&](uint32_t index) { return mask.ids[index] == selected; });
+  if (!fill.grows_selected && selected != 0) {
+    // A new surface: the selected one's water is a wall like any other's.
+    options.own_id = 0;
+    basin = find_spill_basin(level_.terrain, mask, point_m, options);
+    if (!basin) return std::nullopt;
+  }
+  fill.surface_id = fill.grows_selected ? selected_id_ : 0;
+  for (const uint32_t index : basin->samples) {
+    const uint16_t id = mask.ids[index];
+    if (fill.grows_selected && id == selected) continue;
+    ++fill.samples_changed;
+    if (id != 0) ++fill.taken_from_others;
+  }
+  fill.basin = std::move(*basin);
+  return fill;
+}
+
+std::optional<LevelEditor::SpillFill> LevelEditor::fill_to_spill(glm::dvec2 point_m,
+                                                                 bool run_into_other_surfaces) {
+  if (stroke_) end_stroke();
+  std::optional<SpillFill> fill = preview_spill(point_m, run_into_other_surfaces);
+  if (!fill || fill->basin.empty() || !schema::kHeightRangeM.contains(fill->basin.spill_level_m))
+    return std::nullopt;
+  std::vector<WaterSurface> surfaces = level_.water.surfaces;
+  std::string surface_name;
+  if (fill->grows_selected) {
+    for (WaterSurface& s : surfaces) {
+      if (s.id != fill->surface_id) continue;
+      if (fill->samples_changed == 0 && s.level_m == fill->basin.spill_level_m) return std::nullopt;
+      s.level_m = fill->basin.spill_level_m;
+      surface_name = s.name;
+    }
+  } else {
+    if (surfaces.size() >= static_cast<size_t>(schema::kMaxSurfaces)) return std::nullopt;
+    fill->surface_id = next_free_surface_id();
+    if (fill->surface_id == 0) return std::nullopt;
+    WaterSurface surface;
+    surface.id = fill->surface_id;
+    surface.name = "Water " + std::to_string(surface.id);
+    surface.level_m = fill->basin.spill_level_m;
+    surface_name = surface.name;
+    surfaces.push_back(surface);
+  }
+
+  WaterMask& mask = level_.water.mask;
+  TileSnapshot snapshot;
+  snapshot.reset(mask);
+  snapshot.touch(mask, fill->basin.bounds);
+  const uint16_t fill_id = static_cast<uint16_t>(fill->surface_id);
+  for (const uint32_t index : fill->basin.samples)
+    mask.ids[index] = fill_id;
+  // Surfaces whose every sample was taken over keep their settings (undo brings the samples
+  // back); the level is checked as it will be saved.
+  if (!within_simulation_budget(level_, surfaces)) {
+    snapshot.restore(mask);
+    return std::nullopt;
+  }
+  EditStep step;
+  step.label = "Fill to spill (" + surface_name + ")";
+  step.mask = snapshot.take_delta(mask);
+  step.surfaces_before = level_.water.surfaces;
+  step.surfaces_after = surfaces;
+  history_.push(std::move(step));
+  coalesce_open_ = false;
+  level_.water.surfaces = std::move(surfaces);
+  selected_id_ = fill->surface_id;
+  note_mask_change(fill->basin.bounds);
+  ++change_count_;
+  return fill;
+}
+
 // --- Surfaces ---
 
 bool LevelEditor::edit_surfaces(const std::string& label, std::vector<WaterSurface> after,
@@ -329,25 +416,24 @@ int LevelEditor::add_surface_at(glm::dvec2 point_m, double offset_m) {
   return add_surface(level_.terrain.height_at_m(x, z) + offset_m);
 }
 
+int LevelEditor::next_free_surface_id() const {
+  std::set<int> used;
+  for (const WaterSurface& s : level_.water.surfaces)
+    used.insert(s.id);
+  const int after_largest = used.empty() ? 1 : *used.rbegin() + 1;
+  if (after_largest <= 65535) return after_largest;
+  for (int candidate = 1; candidate <= 65535; ++candidate)
+    if (!used.count(candidate)) return candidate;
+  return 0;
+}
+
 int LevelEditor::add_surface(double level_m) {
   if (!schema::kHeightRangeM.contains(level_m) ||
       level_.water.surfaces.size() >= static_cast<size_t>(schema::kMaxSurfaces)) {
     return 0;
   }
-  std::set<int> used;
-  for (const WaterSurface& s : level_.water.surfaces)
-    used.insert(s.id);
-  int id = used.empty() ? 1 : *used.rbegin() + 1;
-  if (id > 65535) {
-    id = 0;
-    for (int candidate = 1; candidate <= 65535; ++candidate) {
-      if (!used.count(candidate)) {
-        id = candidate;
-        break;
-      }
-    }
-    if (id == 0) return 0;
-  }
+  const int id = next_free_surface_id();
+  if (id == 0) return 0;
   WaterSurface surface;
   surface.id = id;
   surface.name = "Water " + std::to_string(id);

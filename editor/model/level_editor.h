@@ -30,6 +30,7 @@
 
 #include "level/level.h"
 #include "level/level_schema.h"
+#include "level/spill_basin.h"
 #include "model/brush.h"
 #include "model/undo_history.h"
 
@@ -79,6 +80,26 @@ class LevelEditor {
   // would exceed the simulation's cell budget (the mask is then left as it was).
   size_t flood_fill(glm::dvec2 point_m, double water_level_m);
 
+  // Fill to spill (spill_basin.h): the hollow that water poured at `point_m` runs into, filled
+  // up to its spill level, as ONE undo step. The surface it goes to: the selected one when the
+  // basin holds some of its water (it is grown and its level set to the spill level), else a new
+  // surface at the spill level (named "Water <id>", selected). Other surfaces' samples are
+  // walls unless `run_into_other_surfaces` (then they are taken over and counted).
+  // preview_spill computes what fill_to_spill would do, changing nothing.
+  struct SpillFill {
+    SpillBasin basin;
+    int surface_id = 0;          // the surface grown, or 0 for a new one (preview)
+    size_t samples_changed = 0;  // samples whose id changes
+    size_t taken_from_others = 0;
+    bool grows_selected = false;
+  };
+  std::optional<SpillFill> preview_spill(glm::dvec2 point_m, bool run_into_other_surfaces) const;
+  // The committed fill (surface_id set), or nullopt with no step when there is nothing to fill
+  // (off the terrain, no hollow, nothing would change), a new surface would pass
+  // schema::kMaxSurfaces, the level lies outside schema::kHeightRangeM, or the fill would take
+  // the simulation past its cell budget.
+  std::optional<SpillFill> fill_to_spill(glm::dvec2 point_m, bool run_into_other_surfaces);
+
   // Adds a surface at the terrain height under `point_m` (bilinear, metres) plus `offset_m`,
   // with a fresh id (one more than the largest used, or the smallest free one after 65535) and
   // the name "Water <id>"; selects it. Returns the id, or 0 when the level already has
@@ -86,6 +107,8 @@ class LevelEditor {
   int add_surface_at(glm::dvec2 point_m, double offset_m);
   // Adds a surface at `level_m`, otherwise as above.
   int add_surface(double level_m);
+  // The id add_surface would give a new surface, or 0 when all 65535 are used.
+  int next_free_surface_id() const;
   // Renames / removes / changes a surface; false (no step) if `id` does not exist or nothing
   // changes. delete_surface also clears its samples in the mask (undo brings them back);
   // if it was selected the first remaining surface is selected.

@@ -9,6 +9,7 @@ add_executable(tarn_unit_tests
   editor_options_test.cpp
   editor_shortcuts_test.cpp
   editor_state_test.cpp
+  fill_to_spill_test.cpp
   gltf_asset_test.cpp
   level_fixture.cpp
   level_io_test.cpp
@@ -22,6 +23,7 @@ add_executable(tarn_unit_tests
   schedule_options_test.cpp
   sim_options_test.cpp
   sim_test.cpp
+  spill_basin_test.cpp
   terrain_lod_test.cpp
   terrain_mesh_test.cpp
   tool_options_test.cpp

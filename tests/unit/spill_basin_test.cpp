@@ -1,0 +1,172 @@
+// find_spill_basin on terrains whose passes are known exactly: a bowl with a notch in its rim,
+// two basins joined by a saddle, a bowl cut by the terrain's edge; against the analytic pass
+// height (within 1 cm) and the analytic set of filled samples.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "level/spill_basin.h"
+
+namespace tarn {
+namespace {
+
+constexpr int kSide = 65;  // samples per side; sample (i, j) at (i, j) metres
+
+// A kSide² terrain of 64 x 64 m whose sample (i, j) is `height_m(i, j)` metres (float samples
+// hold world heights directly with height_m = {0, 1}), and a dry mask.
+struct TestGround {
+  Terrain terrain;
+  WaterMask mask;
+};
+
+TestGround make_ground(const std::function<double(int, int)>& height_m) {
+  TestGround ground;
+  ground.terrain.size_m = {kSide - 1.0, kSide - 1.0};
+  ground.terrain.height_m = {0.0, 1.0};
+  Heightmap& map = ground.terrain.heightmap;
+  map.width = map.height = kSide;
+  map.format = SampleFormat::kFloat;
+  map.values.resize(static_cast<size_t>(kSide) * kSide);
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i)
+      map.values[static_cast<size_t>(j) * kSide + i] = static_cast<float>(height_m(i, j));
+  ground.mask.width = ground.mask.height = kSide;
+  ground.mask.ids.assign(map.values.size(), 0);
+  return ground;
+}
+
+std::set<uint32_t> samples_where(const std::function<bool(int, int)>& inside) {
+  std::set<uint32_t> samples;
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i)
+      if (inside(i, j)) samples.insert(static_cast<uint32_t>(j * kSide + i));
+  return samples;
+}
+
+std::set<uint32_t> as_set(const SpillBasin& basin) {
+  return {basin.samples.begin(), basin.samples.end()};
+}
+
+double radius(int i, int j, double ci, double cj) {
+  return std::hypot(i - ci, j - cj);
+}
+
+// A cone (0.5 m per metre from the centre) inside a rim 25 m high from r = 20 to 24, a plain at
+// 5 m beyond; a notch cut through the rim along +x, three samples wide, its bottom at 12.345 m.
+constexpr double kNotchM = 12.345;
+bool in_notch(int i, int j) {
+  return i > 32 && std::abs(j - 32) <= 1;
+}
+double notched_bowl(int i, int j) {
+  const double r = radius(i, j, 32, 32);
+  if (r < 20) return 0.5 * r;
+  if (r <= 24) return in_notch(i, j) ? kNotchM : 25.0;
+  return 5.0;
+}
+
+TEST(SpillBasin, ABowlFillsToTheBottomOfTheNotchInItsRim) {
+  const TestGround ground = make_ground(notched_bowl);
+  const auto basin = find_spill_basin(ground.terrain, ground.mask, {30.0, 33.0});
+  ASSERT_TRUE(basin);
+  EXPECT_NEAR(basin->spill_level_m, kNotchM, 0.01);
+  EXPECT_FALSE(basin->spills_off_edge);
+  EXPECT_TRUE(in_notch(basin->spill_sample.x, basin->spill_sample.y));
+  // Every sample inside the rim is below the notch; nothing of the rim or the plain is filled.
+  EXPECT_EQ(as_set(*basin), samples_where([](int i, int j) { return radius(i, j, 32, 32) < 20; }));
+}
+
+TEST(SpillBasin, TwoBasinsJoinedByASaddleFillEachToTheSaddleAndNoFurther) {
+  // Along x: basin A (bottom 2 m at x = 16), a saddle at x = 32 whose top is 9.25 m, basin B
+  // (bottom 4 m at x = 48); walls 30 m high along every edge band.
+  constexpr double kSaddleM = 9.25;
+  auto profile = [](int i) {
+    if (i <= 32) return i <= 16 ? 2.0 + (16 - i) * 1.0 : 2.0 + (i - 16) * (kSaddleM - 2.0) / 16;
+    return i >= 48 ? 4.0 + (i - 48) * 1.0 : 4.0 + (48 - i) * (kSaddleM - 4.0) / 16;
+  };
+  auto ground_height = [&](int i, int j) {
+    if (i < 2 || j < 2 || i > kSide - 3 || j > kSide - 3) return 30.0;
+    return profile(i);
+  };
+  const TestGround ground = make_ground(ground_height);
+  for (const double seed_x : {12.0, 50.0}) {
+    SCOPED_TRACE(seed_x);
+    const auto basin = find_spill_basin(ground.terrain, ground.mask, {seed_x, 30.0});
+    ASSERT_TRUE(basin);
+    EXPECT_NEAR(basin->spill_level_m, kSaddleM, 0.01);
+    EXPECT_EQ(basin->spill_sample.x, 32);
+    const bool in_a = seed_x < 32;
+    EXPECT_EQ(as_set(*basin), samples_where([&](int i, int j) {
+                return ground_height(i, j) < kSaddleM && (i < 32) == in_a;
+              }));
+  }
+}
+
+TEST(SpillBasin, ABowlCutByTheTerrainsEdgeFillsOnlyToTheEdgeSample) {
+  // A cone centred 10 m from the x = 0 edge: its lowest way out is over the edge at 5 m.
+  auto cone = [](int i, int j) { return 0.5 * radius(i, j, 10, 32); };
+  const TestGround ground = make_ground(cone);
+  const auto basin = find_spill_basin(ground.terrain, ground.mask, {11.0, 31.0});
+  ASSERT_TRUE(basin);
+  EXPECT_NEAR(basin->spill_level_m, 5.0, 0.01);
+  EXPECT_TRUE(basin->spills_off_edge);
+  EXPECT_EQ(basin->spill_sample, glm::ivec2(0, 32));
+  EXPECT_EQ(as_set(*basin), samples_where([&](int i, int j) { return cone(i, j) < 5.0; }));
+
+  // Poured on the slope above the brim, the water runs down into the same basin.
+  const auto from_above = find_spill_basin(ground.terrain, ground.mask, {10.0, 47.0});
+  ASSERT_TRUE(from_above);
+  EXPECT_EQ(from_above->pit, glm::ivec2(10, 32));
+  EXPECT_NEAR(from_above->spill_level_m, 5.0, 0.01);
+  EXPECT_EQ(as_set(*from_above), as_set(*basin));
+}
+
+TEST(SpillBasin, APointOnASlopeDownToTheEdgeOrOnAPlainIsNoHollow) {
+  const TestGround slope = make_ground([](int i, int j) { return 0.3 * i + 0.1 * j; });
+  const auto on_slope = find_spill_basin(slope.terrain, slope.mask, {30.0, 30.0});
+  ASSERT_TRUE(on_slope);
+  EXPECT_TRUE(on_slope->empty());
+  EXPECT_TRUE(on_slope->spills_off_edge);
+
+  const TestGround plain = make_ground([](int, int) { return 7.0; });
+  const auto on_plain = find_spill_basin(plain.terrain, plain.mask, {30.0, 30.0});
+  ASSERT_TRUE(on_plain);
+  EXPECT_TRUE(on_plain->empty());
+}
+
+TEST(SpillBasin, AnotherSurfaceIsAWallUnlessTheFillMayRunIntoIt) {
+  TestGround ground = make_ground(notched_bowl);
+  // Another lake (id 7) fills the notch: the bowl can now only rise to its 25 m rim.
+  for (const uint32_t index : samples_where(in_notch))
+    ground.mask.ids[index] = 7;
+  const auto walled = find_spill_basin(ground.terrain, ground.mask, {30.0, 33.0});
+  ASSERT_TRUE(walled);
+  EXPECT_NEAR(walled->spill_level_m, 25.0, 0.01);
+  for (const uint32_t index : walled->samples)
+    EXPECT_NE(ground.mask.ids[index], 7);
+
+  SpillOptions run_into_others;
+  run_into_others.other_surfaces_are_walls = false;
+  const auto open = find_spill_basin(ground.terrain, ground.mask, {30.0, 33.0}, run_into_others);
+  ASSERT_TRUE(open);
+  EXPECT_NEAR(open->spill_level_m, kNotchM, 0.01);
+
+  // Growing surface 7 itself: its samples are open water.
+  SpillOptions grow_seven;
+  grow_seven.own_id = 7;
+  const auto grown = find_spill_basin(ground.terrain, ground.mask, {30.0, 33.0}, grow_seven);
+  ASSERT_TRUE(grown);
+  EXPECT_NEAR(grown->spill_level_m, kNotchM, 0.01);
+}
+
+TEST(SpillBasin, NoBasinOffTheTerrainOrOnAnotherSurface) {
+  TestGround ground = make_ground(notched_bowl);
+  EXPECT_FALSE(find_spill_basin(ground.terrain, ground.mask, {-1.0, 10.0}));
+  EXPECT_FALSE(find_spill_basin(ground.terrain, ground.mask, {10.0, std::nan("")}));
+  ground.mask.ids[32 * kSide + 32] = 3;
+  EXPECT_FALSE(find_spill_basin(ground.terrain, ground.mask, {32.0, 32.0}));
+}
+
+}  // namespace
+}  // namespace tarn

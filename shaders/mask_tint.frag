@@ -1,6 +1,7 @@
 #version 450 core
 // The editor's mask overlay, pass 2: each surface's samples tinted in its own colour (the
-// selected one outlined) and the brush circle, over the terrain positions of pass 1.
+// selected one outlined), the Fill tool's ghost water (pale, striped) with its spill point
+// ringed, and the brush circle, over the terrain positions of pass 1.
 // Mask sample (i, j) lies at world (i, j) * size / (mask_size - 1), so the sample nearest a
 // world point is round(point / size * (mask_size - 1)). tint() must match surface_tint() in
 // editor/ui/mask_overlay.cpp.
@@ -15,7 +16,19 @@ uniform int brush_visible;
 uniform vec2 brush_center_m;
 uniform float brush_radius_m;
 uniform vec3 brush_color;
+uniform sampler2D preview;  // R8: 1 on the ghost water's samples
+uniform int show_preview;
+uniform vec2 spill_point_m;
+uniform float spill_marker_radius_m;
 out vec4 color;
+
+// A ring about two pixels wide at `radius_m` around `center_m`: its coverage at `xz`.
+float ring(vec2 xz, vec2 center_m, float radius_m) {
+  float d = distance(xz, center_m);
+  // Metres per pixel here; capped where the buffer jumps from one hill to the ground behind it.
+  float metres_per_pixel = clamp(fwidth(d), 1e-4, radius_m * 0.25);
+  return 1.0 - smoothstep(0.75, 1.75, abs(d - radius_m) / metres_per_pixel);
+}
 
 vec3 tint(uint id) {
   // The golden angle spreads neighbouring ids around the hue circle.
@@ -46,15 +59,20 @@ void main() {
       }
     }
   }
+  if (show_preview != 0) {
+    ivec2 texel = ivec2(floor(xz / terrain_size_m * vec2(mask_size - 1) + 0.5));
+    if (texelFetch(preview, clamp(texel, ivec2(0), mask_size - 1), 0).r > 0.5) {
+      // Diagonal stripes tell water to come from water that is there.
+      float stripe = step(4.0, mod(gl_FragCoord.x + gl_FragCoord.y, 8.0));
+      c = vec4(mix(vec3(0.55, 0.85, 1.0), vec3(0.85, 0.95, 1.0), stripe), 0.55);
+    }
+    c = mix(c, vec4(1.0, 0.3, 0.2, 1.0), ring(xz, spill_point_m, spill_marker_radius_m));
+  }
   if (brush_visible != 0) {
     float d = distance(xz, brush_center_m);
-    // Metres per pixel here, for a ring about two pixels wide; capped where the buffer jumps
-    // from one hill to the ground behind it.
-    float metres_per_pixel = clamp(fwidth(d), 1e-4, brush_radius_m * 0.25);
-    float ring = 1.0 - smoothstep(0.75, 1.75, abs(d - brush_radius_m) / metres_per_pixel);
     if (d < brush_radius_m) c = vec4(mix(c.rgb, brush_color, 0.25 / max(c.a + 0.25, 0.25)),
                                      max(c.a, 0.12));
-    c = mix(c, vec4(brush_color, 1.0), ring);
+    c = mix(c, vec4(brush_color, 1.0), ring(xz, brush_center_m, brush_radius_m));
   }
   if (c.a <= 0.0) discard;
   color = c;

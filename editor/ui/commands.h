@@ -175,7 +175,9 @@ inline constexpr Command kEditorCommands[] = {
     {.id = CommandId::kFillTool,
      .label = "Fill",
      .keys = "F",
-     .help = "Fill tool: left click fills the low ground below the selected surface's level",
+     .help = "Fill tool: hover a hollow to see it filled to its spill level, left click fills it "
+             "(a new surface, or the selected one grown); Alt+click runs into other surfaces, "
+             "Shift+click fills below the selected surface's own level",
      .menu = Menu::kTools},
     {.id = CommandId::kSelectTool,
      .label = "Select",

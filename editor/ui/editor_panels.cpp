@@ -177,6 +177,11 @@ void EditorSession::draw_status_bar(const PixelRect& rect) {
     if (brush_point_m_) {
       ImGui::Text("x %.1f z %.1f m, ground %.1f m", brush_point_m_->x, brush_point_m_->z,
                   brush_point_m_->y);
+      const std::string spill = spill_readout();
+      if (!spill.empty()) {
+        ImGui::SameLine(0.0f, 16.0f);
+        ImGui::TextUnformatted(spill.c_str());
+      }
     } else {
       ImGui::TextDisabled("cursor off terrain");
     }

@@ -170,6 +170,7 @@ int EditorSession::run() {
     events.swap(events_);
     handle_events(events);
     update_brush_cursor();
+    update_spill_preview();
 
     draw_menu_bar();
     const float top = viewport_.y;
@@ -457,12 +458,45 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
       drag_ = Drag::kStroke;
       break;
     case Tool::kFill: {
-      const WaterSurface* surface = editor.selected_surface();
-      if (!surface || !ground) return;
-      const size_t filled =
-          editor.flood_fill({ground->point_m.x, ground->point_m.z}, surface->level_m);
-      set_status(filled == 0 ? "nothing to fill there: the ground is not below " + surface->name
-                             : "filled " + std::to_string(filled) + " samples");
+      if (!ground) return;
+      const glm::dvec2 point_m{ground->point_m.x, ground->point_m.z};
+      if (event.mods & GLFW_MOD_SHIFT) {
+        // Shift: the low ground below the selected surface's own level, as before fill to spill.
+        const WaterSurface* surface = editor.selected_surface();
+        if (!surface) {
+          set_status("Shift+click fills below the selected surface's level: select one first");
+          return;
+        }
+        const size_t filled = editor.flood_fill(point_m, surface->level_m);
+        set_status(filled == 0
+                       ? "nothing to fill there: the ground is not below " + surface->name
+                       : "filled " + std::to_string(filled) + " samples of " + surface->name);
+        return;
+      }
+      const bool run_into = (event.mods & GLFW_MOD_ALT) != 0;
+      const std::optional<LevelEditor::SpillFill> preview = editor.preview_spill(point_m, run_into);
+      const auto fill = editor.fill_to_spill(point_m, run_into);
+      clear_spill_preview();
+      if (!fill) {
+        if (preview && !preview->basin.empty()) {
+          set_status(
+              "nothing filled: the fill would take the level past its simulation cell "
+              "budget or its surface count");
+        } else {
+          update_spill_preview();
+          set_status("nothing to fill there: " + spill_readout());
+        }
+        return;
+      }
+      const WaterSurface* surface = editor.level().water.find(fill->surface_id);
+      char level[32];
+      std::snprintf(level, sizeof level, "%.2f m", fill->basin.spill_level_m);
+      std::string message = std::string(fill->grows_selected ? "grew " : "filled new surface ") +
+                            (surface ? surface->name : std::string("?")) + " to its spill level " +
+                            level + " (" + std::to_string(fill->samples_changed) + " samples";
+      if (fill->taken_from_others > 0)
+        message += ", " + std::to_string(fill->taken_from_others) + " taken from other surfaces";
+      set_status(message + ")");
       break;
     }
     case Tool::kSelect: {
@@ -541,6 +575,89 @@ void EditorSession::update_brush_cursor() {
   const Ray ray = ray_through_pixel(camera, cursor_px_ - glm::dvec2(viewport_.x, viewport_.y),
                                     {viewport_.width, viewport_.height});
   if (auto ground = pick_terrain(document_->level().terrain, ray)) brush_point_m_ = ground->point_m;
+}
+
+void EditorSession::clear_spill_preview() {
+  if (spill_preview_.valid && overlay_ && spill_preview_.fill) overlay_->clear_preview();
+  spill_preview_.valid = false;
+  spill_preview_.fill.reset();
+}
+
+void EditorSession::update_spill_preview() {
+  const bool wanted = document_ && brush_point_m_ && tools_.tool == Tool::kFill &&
+                      !tools_.place_surface_armed && !props_.place_prop_armed &&
+                      !props_.move_prop_armed && drag_ == Drag::kNone && !ImGui::GetIO().KeyShift;
+  if (!wanted) {
+    clear_spill_preview();
+    return;
+  }
+  const LevelEditor& editor = document_->editor();
+  const Terrain& terrain = editor.level().terrain;
+  const glm::dvec2 point_m{brush_point_m_->x, brush_point_m_->z};
+  const glm::ivec2 sample = nearest_sample(terrain, point_m);
+  const bool run_into = ImGui::GetIO().KeyAlt;
+  const size_t index = static_cast<size_t>(sample.y) * terrain.heightmap.width + sample.x;
+  SpillPreview& preview = spill_preview_;
+  const bool same_state = preview.valid && preview.run_into_other_surfaces == run_into &&
+                          preview.change_count == editor.change_count();
+  // Anywhere in the same basin the preview is the same: keep it.
+  if (same_state && (sample == preview.sample ||
+                     (index < preview.in_basin.size() && preview.in_basin[index] != 0))) {
+    return;
+  }
+  if (preview.fill) {
+    for (const uint32_t old : preview.fill->basin.samples)
+      preview.in_basin[old] = 0;
+  }
+  preview.valid = true;
+  preview.sample = sample;
+  preview.run_into_other_surfaces = run_into;
+  preview.change_count = editor.change_count();
+  preview.fill = editor.preview_spill(point_m, run_into);
+  preview.in_basin.resize(editor.level().water.mask.ids.size(), 0);
+  if (preview.fill) {
+    for (const uint32_t in : preview.fill->basin.samples)
+      preview.in_basin[in] = 1;
+  }
+  if (overlay_) {
+    // The ghost covers only what would change: a grown surface's own water shows as itself.
+    std::vector<uint32_t> changing;
+    if (preview.fill) {
+      const WaterMask& mask = editor.level().water.mask;
+      const uint16_t own = static_cast<uint16_t>(preview.fill->surface_id);
+      for (const uint32_t in : preview.fill->basin.samples)
+        if (!preview.fill->grows_selected || mask.ids[in] != own) changing.push_back(in);
+    }
+    if (!changing.empty()) {
+      overlay_->show_preview(changing, preview.fill->basin.bounds);
+    } else {
+      overlay_->clear_preview();
+    }
+  }
+}
+
+std::string EditorSession::spill_readout() const {
+  const auto& fill = spill_preview_.fill;
+  if (!spill_preview_.valid) return "";
+  if (!fill) return "no hollow: another surface's water is here (Alt runs into it)";
+  if (fill->basin.empty()) {
+    return fill->basin.spills_off_edge ? "no hollow: the water runs off the terrain's edge"
+                                       : "no hollow here";
+  }
+  char text[160];
+  if (fill->grows_selected && fill->samples_changed == 0) {
+    const WaterSurface* surface = document_->editor().selected_surface();
+    if (surface && surface->level_m == fill->basin.spill_level_m) {
+      std::snprintf(text, sizeof text, "%s is full: its level %.2f m is the spill level",
+                    surface->name.c_str(), fill->basin.spill_level_m);
+      return text;
+    }
+  }
+  std::snprintf(text, sizeof text, "spill level %.2f m, %zu samples%s%s", fill->basin.spill_level_m,
+                fill->samples_changed,
+                fill->basin.spills_off_edge ? ", spills at the terrain's edge" : "",
+                fill->taken_from_others > 0 ? ", takes water of other surfaces" : "");
+  return text;
 }
 
 // --- Scene ---
@@ -650,6 +767,17 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   style.show_mask = view_.show_mask;
   style.selected_surface_id = document_->editor().selected_surface_id();
   style.mask_opacity = view_.mask_opacity;
+  if (spill_preview_.valid && spill_preview_.fill && !spill_preview_.fill->basin.empty() &&
+      !any_popup_open()) {
+    const Terrain& terrain = document_->level().terrain;
+    style.show_preview = true;
+    style.spill_point_m =
+        glm::vec2(sample_position_m(terrain, spill_preview_.fill->basin.spill_sample.x,
+                                    spill_preview_.fill->basin.spill_sample.y));
+    const glm::dvec2 spacing = sample_spacing_m(terrain);
+    style.spill_marker_radius_m =
+        static_cast<float>(std::max(1.5, 3.0 * std::max(spacing.x, spacing.y)));
+  }
   BrushOutline brush;
   if (brush_point_m_ && !any_popup_open()) {
     brush.visible = true;

@@ -122,6 +122,10 @@ class EditorSession {
   void autosave(double now_s);
   void show_error(const std::string& message);
   void set_status(const std::string& message);
+  void update_spill_preview();
+  void clear_spill_preview();
+  // The status bar's readout of the Fill tool's preview: spill level and size, or why none.
+  std::string spill_readout() const;
   void update_title();
 
   // --- Panels and modals (editor_panels.cpp) ---
@@ -176,6 +180,17 @@ class EditorSession {
   Drag drag_ = Drag::kNone;
   glm::dvec2 drag_last_px_{0.0};
   std::optional<glm::dvec3> brush_point_m_;  // where the cursor meets the terrain
+  // The Fill tool's preview under the cursor (fill to spill), recomputed only when the cursor
+  // leaves the previewed basin, the level changes or Alt (run into other surfaces) toggles.
+  struct SpillPreview {
+    bool valid = false;
+    glm::ivec2 sample{-1};
+    bool run_into_other_surfaces = false;
+    uint64_t change_count = 0;
+    std::optional<LevelEditor::SpillFill> fill;
+    std::vector<uint8_t> in_basin;  // mask-sized: 1 on the previewed basin's samples
+  };
+  SpillPreview spill_preview_;
 
   // The plain state the panels and tools share (editor_state.h).
   ToolState tools_;

@@ -66,6 +66,13 @@ Result<MaskOverlay> MaskOverlay::create(const Level& level) {
   glTextureParameteri(overlay.mask_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(overlay.mask_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   overlay.upload_whole_mask(mask);
+  overlay.preview_ = gl::make_texture(GL_TEXTURE_2D);
+  glTextureStorage2D(overlay.preview_.get(), 1, GL_R8, mask.width, mask.height);
+  glTextureParameteri(overlay.preview_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(overlay.preview_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  overlay.preview_bytes_.assign(static_cast<size_t>(mask.width) * mask.height, 0);
+  overlay.preview_bounds_ = SampleRect{0, 0, mask.width - 1, mask.height - 1};
+  overlay.clear_preview();
   return overlay;
 }
 
@@ -84,6 +91,27 @@ void MaskOverlay::upload_mask(const WaterMask& mask, const SampleRect& rect) {
   glTextureSubImage2D(mask_.get(), 0, min_i, min_j, max_i - min_i + 1, max_j - min_j + 1,
                       GL_RED_INTEGER, GL_UNSIGNED_SHORT,
                       mask.ids.data() + static_cast<size_t>(min_j) * mask.width + min_i);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
+void MaskOverlay::show_preview(const std::vector<uint32_t>& samples, const SampleRect& bounds) {
+  const int width = mask_size_.x;
+  SampleRect upload = preview_bounds_;
+  for (int j = preview_bounds_.min_j; j <= preview_bounds_.max_j; ++j)
+    for (int i = preview_bounds_.min_i; i <= preview_bounds_.max_i; ++i)
+      preview_bytes_[static_cast<size_t>(j) * width + i] = 0;
+  for (const uint32_t index : samples)
+    if (index < preview_bytes_.size()) preview_bytes_[index] = 255;
+  preview_bounds_ = samples.empty() ? SampleRect{} : bounds;
+  upload.add(preview_bounds_);
+  if (upload.empty()) return;
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, width);
+  glTextureSubImage2D(
+      preview_.get(), 0, upload.min_i, upload.min_j, upload.max_i - upload.min_i + 1,
+      upload.max_j - upload.min_j + 1, GL_RED, GL_UNSIGNED_BYTE,
+      preview_bytes_.data() + static_cast<size_t>(upload.min_j) * width + upload.min_i);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 }
@@ -114,7 +142,7 @@ void MaskOverlay::render_positions(const CameraState& camera, int width, int hei
 }
 
 void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) const {
-  if (!positions_ || (!style.show_mask && !brush.visible)) return;
+  if (!positions_ || (!style.show_mask && !brush.visible && !style.show_preview)) return;
   const GLuint program = tint_program_->name();
   glUseProgram(program);
   glUniform1i(uniform(program, "positions"), 0);
@@ -128,8 +156,13 @@ void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) con
   glUniform2f(uniform(program, "brush_center_m"), brush.center_m.x, brush.center_m.y);
   glUniform1f(uniform(program, "brush_radius_m"), brush.radius_m);
   glUniform3f(uniform(program, "brush_color"), brush.color.r, brush.color.g, brush.color.b);
+  glUniform1i(uniform(program, "preview"), 2);
+  glUniform1i(uniform(program, "show_preview"), style.show_preview ? 1 : 0);
+  glUniform2f(uniform(program, "spill_point_m"), style.spill_point_m.x, style.spill_point_m.y);
+  glUniform1f(uniform(program, "spill_marker_radius_m"), style.spill_marker_radius_m);
   glBindTextureUnit(0, positions_->color_texture());
   glBindTextureUnit(1, mask_.get());
+  glBindTextureUnit(2, preview_.get());
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

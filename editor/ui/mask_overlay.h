@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -33,6 +34,10 @@ struct OverlayStyle {
   bool show_mask = true;
   int selected_surface_id = 0;
   float mask_opacity = 0.45f;  // of the selected surface's tint; others get less
+  // The Fill tool's ghost water (the samples given to show_preview) and its spill point, a ring.
+  bool show_preview = false;
+  glm::vec2 spill_point_m{0.0f};  // world x, z
+  float spill_marker_radius_m = 1.0f;
 };
 
 class MaskOverlay {
@@ -43,6 +48,10 @@ class MaskOverlay {
   // Re-uploads the samples in `rect` (clipped to the mask) after an edit.
   void upload_mask(const WaterMask& mask, const SampleRect& rect);
   void upload_whole_mask(const WaterMask& mask);
+  // The ghost water of a fill not made yet: these row-major sample indices, inside `bounds`.
+  // Only the rectangles of the old and the new preview are uploaded.
+  void show_preview(const std::vector<uint32_t>& samples, const SampleRect& bounds);
+  void clear_preview() { show_preview({}, SampleRect{}); }
 
   // Redraws the world-position buffer for this camera at this size (call when either changes).
   void render_positions(const CameraState& camera, int width, int height);
@@ -60,6 +69,9 @@ class MaskOverlay {
   gl::Buffer indices_;
   GLsizei index_count_ = 0;
   gl::Texture mask_;
+  gl::Texture preview_;                 // R8: 1 where the ghost water is
+  std::vector<uint8_t> preview_bytes_;  // its contents, mask-sized
+  SampleRect preview_bounds_;
   glm::ivec2 mask_size_{0};
   glm::vec2 terrain_size_m_{0.0f};
 };

@@ -1,5 +1,6 @@
 #include "level/spill_basin.h"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -51,70 +52,95 @@ std::optional<SpillBasin> find_spill_basin(const Terrain& terrain, const WaterMa
   const size_t seed = static_cast<size_t>(basin.seed.y) * width + basin.seed.x;
   if (is_wall(seed)) return std::nullopt;
 
-  // Priority-flood up to the first pass (see the header). `stamp` marks the samples entered by
-  // the current flood, so a restart from lower ground needs no clearing.
-  std::vector<uint32_t> entered(count, 0);
-  uint32_t stamp = 0;
+  // Priority-flood from the seed up to the first pass above it (see the header).
+  std::vector<uint8_t> entered(count, 0);
   std::priority_queue<FrontierEntry, std::vector<FrontierEntry>, std::greater<>> frontier;
-  size_t pit = seed;
-  double level_m = 0.0;
+  const double seed_height_m = height_at(seed);
+  double level_m = seed_height_m;
+  // The height the water must stand above: the seed's, or the rim of the shallow pit it lies in.
+  double reference_m = seed_height_m;
+  double lowest_m = seed_height_m;  // the lowest sample taken
   size_t pass = seed;
-  auto start_flood = [&](size_t from) {
-    frontier = {};
-    ++stamp;
-    pit = from;
-    pass = from;
-    level_m = height_at(from);
-    frontier.push({level_m, static_cast<uint32_t>(from)});
-    entered[from] = stamp;
+  frontier.push({seed_height_m, static_cast<uint32_t>(seed)});
+  entered[seed] = 1;
+  // The samples below `level_m` reached from `first` (already entered): true, with them entered
+  // and their rim pushed, when they are closed all round above the level and no deeper than
+  // options.pit_depth_tolerance_m; false as soon as they reach the edge or go deeper.
+  std::vector<size_t> pit;
+  auto absorb_shallow_pit = [&](size_t first, double level) {
+    pit.assign(1, first);
+    std::vector<FrontierEntry> rim;
+    for (size_t k = 0; k < pit.size(); ++k) {
+      const size_t index = pit[k];
+      if (on_edge(index) || level - height_at(index) > options.pit_depth_tolerance_m) return false;
+      for_each_neighbour(index, [&](size_t next) {
+        if (entered[next] || is_wall(next)) return;
+        entered[next] = 1;
+        const double next_height_m = height_at(next);
+        if (next_height_m < level) {
+          pit.push_back(next);
+        } else {
+          rim.push_back({next_height_m, static_cast<uint32_t>(next)});
+        }
+      });
+    }
+    for (const FrontierEntry& entry : rim)
+      frontier.push(entry);
+    return true;
   };
-  start_flood(seed);
   while (!frontier.empty()) {
     const auto [sample_height_m, index] = frontier.top();
     frontier.pop();
-    if (sample_height_m < level_m) {
-      // Lower ground. While the flood has not risen above where it started it is still
-      // running downhill (the pour point on a slope, a shelf): start again from there.
-      if (level_m == height_at(pit)) {
-        start_flood(index);
-        continue;
+    // Lower ground once the water stands over the reference: over the pass at `pass`. Into
+    // another basin, unless the lake so far or what lies below the level beyond is a pit too
+    // shallow to count.
+    if (sample_height_m < level_m && level_m > reference_m) {
+      if (level_m - lowest_m <= options.pit_depth_tolerance_m) {
+        // The seed lies in such a pit: the lake must stand above its rim; run on downhill.
+        reference_m = level_m;
+      } else if (absorb_shallow_pit(index, level_m)) {
+        continue;  // it fills, the lake goes on rising; its rim joins the frontier
+      } else {
+        break;
       }
-      break;  // over the pass at `pass`, running down into another basin
     }
+    lowest_m = std::min(lowest_m, sample_height_m);
     if (sample_height_m > level_m) {
       level_m = sample_height_m;
       pass = index;
     }
     if (on_edge(index)) {
+      // Off the map: over its edge sample if the water stands over the seed by then, else the
+      // seed drains to the edge and lies in no hollow.
+      if (level_m <= reference_m) level_m = seed_height_m;
       pass = index;
       basin.spills_off_edge = true;
       break;
     }
     for_each_neighbour(index, [&](size_t next) {
-      if (entered[next] == stamp || is_wall(next)) return;
-      entered[next] = stamp;
+      if (entered[next] || is_wall(next)) return;
+      entered[next] = 1;
       frontier.push({height_at(next), static_cast<uint32_t>(next)});
     });
   }
   // An exhausted frontier means walls closed the region all round: it fills to its highest
   // ground, the level reached.
-  basin.pit = {static_cast<int>(pit % width), static_cast<int>(pit / width)};
   basin.spill_level_m = level_m;
   basin.spill_sample = {static_cast<int>(pass % width), static_cast<int>(pass / width)};
 
   // The filled samples: below the spill level and connected to the seed through such samples.
-  if (!(height_at(pit) < level_m)) return basin;
-  ++stamp;
-  std::vector<size_t> stack{pit};
-  entered[pit] = stamp;
+  if (!(seed_height_m < level_m)) return basin;
+  std::fill(entered.begin(), entered.end(), uint8_t{0});
+  std::vector<size_t> stack{seed};
+  entered[seed] = 1;
   while (!stack.empty()) {
     const size_t index = stack.back();
     stack.pop_back();
     basin.samples.push_back(static_cast<uint32_t>(index));
     basin.bounds.add(static_cast<int>(index % width), static_cast<int>(index / width));
     for_each_neighbour(index, [&](size_t next) {
-      if (entered[next] == stamp || is_wall(next) || !(height_at(next) < level_m)) return;
-      entered[next] = stamp;
+      if (entered[next] || is_wall(next) || !(height_at(next) < level_m)) return;
+      entered[next] = 1;
       stack.push_back(next);
     });
   }

@@ -101,6 +101,12 @@ TEST(SpillBasin, TwoBasinsJoinedByASaddleFillEachToTheSaddleAndNoFurther) {
                 return ground_height(i, j) < kSaddleM && (i < 32) == in_a;
               }));
   }
+  // From the saddle itself both basins fill together, to the 30 m walls, over the edge.
+  const auto both = find_spill_basin(ground.terrain, ground.mask, {32.0, 30.0});
+  ASSERT_TRUE(both);
+  EXPECT_NEAR(both->spill_level_m, 30.0, 0.01);
+  EXPECT_TRUE(both->spills_off_edge);
+  EXPECT_EQ(as_set(*both), samples_where([&](int i, int j) { return ground_height(i, j) < 30.0; }));
 }
 
 TEST(SpillBasin, ABowlCutByTheTerrainsEdgeFillsOnlyToTheEdgeSample) {
@@ -114,12 +120,37 @@ TEST(SpillBasin, ABowlCutByTheTerrainsEdgeFillsOnlyToTheEdgeSample) {
   EXPECT_EQ(basin->spill_sample, glm::ivec2(0, 32));
   EXPECT_EQ(as_set(*basin), samples_where([&](int i, int j) { return cone(i, j) < 5.0; }));
 
-  // Poured on the slope above the brim, the water runs down into the same basin.
+  // On the slope above the brim no water can stand: the seed drains over the edge.
   const auto from_above = find_spill_basin(ground.terrain, ground.mask, {10.0, 47.0});
   ASSERT_TRUE(from_above);
-  EXPECT_EQ(from_above->pit, glm::ivec2(10, 32));
-  EXPECT_NEAR(from_above->spill_level_m, 5.0, 0.01);
-  EXPECT_EQ(as_set(*from_above), as_set(*basin));
+  EXPECT_TRUE(from_above->empty());
+  EXPECT_TRUE(from_above->spills_off_edge);
+}
+
+TEST(SpillBasin, TheSmallPitsOfARoughFlankAreFilledWithTheHollowNotAlone) {
+  // The notched bowl with a gentler cone (0.2 m per metre) whose flank has a pit 0.4 m deep
+  // every 4 samples (closed pits: deeper than the slope between neighbours). The water rising
+  // from the floor meets a pit's rim first; the bowl still fills to the notch.
+  auto rough = [](int i, int j) {
+    const double r = std::hypot(i - 32.0, j - 32.0);
+    if (r >= 20) return notched_bowl(i, j);
+    const bool pit = i % 4 == 0 && j % 4 == 0 && r > 3 && r < 18;
+    return 0.2 * r - (pit ? 0.4 : 0.0);
+  };
+  const TestGround ground = make_ground(rough);
+  for (const glm::dvec2 seed : {glm::dvec2{33.0, 31.0}, glm::dvec2{36.0, 36.0}}) {
+    const auto basin = find_spill_basin(ground.terrain, ground.mask, seed);
+    ASSERT_TRUE(basin);
+    EXPECT_NEAR(basin->spill_level_m, kNotchM, 0.01);
+    EXPECT_EQ(as_set(*basin),
+              samples_where([](int i, int j) { return std::hypot(i - 32.0, j - 32.0) < 20; }));
+  }
+  // Deeper than the tolerance, a pit on the flank is a basin of its own: the water spills in.
+  SpillOptions strict;
+  strict.pit_depth_tolerance_m = 0.1;
+  const auto stopped = find_spill_basin(ground.terrain, ground.mask, {33.0, 31.0}, strict);
+  ASSERT_TRUE(stopped);
+  EXPECT_LT(stopped->spill_level_m, 2.0);
 }
 
 TEST(SpillBasin, APointOnASlopeDownToTheEdgeOrOnAPlainIsNoHollow) {

@@ -6,7 +6,7 @@ bin=$1 src=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 "$bin/tarn-levelgen" "$scratch" >/dev/null
-for level in twin-lakes terraces; do
+for level in twin-lakes terraces many-ponds ridge; do
   # Every file, props/ assets included.
   while IFS= read -r name; do
     cmp "$scratch/$level/$name" "$src/levels/$level/$name" || {

@@ -451,6 +451,16 @@ glm::dvec3 point_above_ground(const Terrain& terrain, double x_m, double z_m, do
   return {x_m, terrain.height_at_m(x_m, z_m) + above_m, z_m};
 }
 
+// "overview": a slow drift `up_m` over the ground from `from_xz_m` to `to_xz_m` (both beyond
+// the map's edge) in `duration_s`, looking at the ground 1 m over (centre_x, centre_z): the
+// whole map in view.
+void add_overview_camera(Level& level, glm::dvec2 centre_xz_m, glm::dvec2 from_xz_m,
+                         glm::dvec2 to_xz_m, double up_m, double duration_s) {
+  const glm::dvec3 centre = point_above_ground(level.terrain, centre_xz_m.x, centre_xz_m.y, 1.0);
+  add_camera(level, "overview",
+             {{0.0, from_xz_m, up_m, centre}, {duration_s, to_xz_m, up_m, centre}}, 50.0);
+}
+
 glm::dvec3 surface_point(const WaterFeature& feature) {
   const glm::dvec2 c = feature.centre_m();
   return {c.x, feature.surface.level_m, c.y};
@@ -601,10 +611,7 @@ void add_twin_lakes_cameras(Level& level, const std::vector<WaterFeature>& lakes
                {lower.x - 6.0, lower.y + 0.2, lower.z + 52.0}}},
              1.0);
   // A slow drift high over the south edge, the whole map in view.
-  const glm::dvec3 map_centre = point_above_ground(level.terrain, 256.0, 250.0, 1.0);
-  add_camera(level, "overview",
-             {{0.0, {256.0, 560.0}, 400.0, map_centre}, {12.0, {226.0, 560.0}, 400.0, map_centre}},
-             50.0);
+  add_overview_camera(level, {256.0, 250.0}, {256.0, 560.0}, {226.0, 560.0}, 400.0, 12.0);
 }
 
 // ---- Terraces -----------------------------------------------------------------------------
@@ -754,10 +761,181 @@ void add_terraces_cameras(Level& level, const std::vector<WaterFeature>& feature
               {15.0, {108.0, 184.0}, 6.0, pond(18)},
               {20.0, {92.0, 250.0}, 5.0, pond(17)}},
              1.5);
-  const glm::dvec3 map_centre = point_above_ground(level.terrain, 128.0, 128.0, 1.0);
-  add_camera(level, "overview",
-             {{0.0, {128.0, 330.0}, 220.0, map_centre}, {10.0, {148.0, 330.0}, 220.0, map_centre}},
-             50.0);
+  add_overview_camera(level, {128.0, 128.0}, {128.0, 330.0}, {148.0, 330.0}, 220.0, 10.0);
+}
+
+// ---- Many ponds and Ridge: the scheduler's levels at scale -----------------------------------
+
+// Gives each feature the level its bank can hold (rounded down to 1 cm, kPondFreeboard_m below
+// the lowest bank), lowered in 7 cm steps until it is more than the scheduler's coplanar
+// offset (5 cm) from every level before it, so every surface is its own reflection group;
+// then carves it. Lowering keeps a basin closed.
+void level_distinct_and_carve(HeightGrid& grid, std::vector<WaterFeature>& features) {
+  constexpr double kDistinct_m = 0.06;
+  constexpr double kStep_m = 0.07;
+  std::vector<double> taken_m;
+  for (WaterFeature& feature : features) {
+    double level_m = floor_to_steps(lowest_bank_m(grid, feature) - kPondFreeboard_m, 100.0);
+    for (bool clash = true; clash;) {
+      clash = std::any_of(taken_m.begin(), taken_m.end(), [&](double other_m) {
+        return std::abs(other_m - level_m) < kDistinct_m;
+      });
+      if (clash) level_m = round_to_steps(level_m - kStep_m, 100.0);
+    }
+    taken_m.push_back(level_m);
+    feature.surface.level_m = level_m;
+    carve_bowl(grid, feature);
+  }
+}
+
+// The many-pond level: 1024 x 1024 m, 513 x 513 samples 2 m apart.
+constexpr glm::dvec2 kManyPondsSize_m{1024.0, 1024.0};
+constexpr glm::dvec2 kManyPondsHeight_m{0.0, 80.0};
+constexpr int kManyPondsSamples = 513;
+constexpr int kManyPondsPerSide = 12;         // 144 ponds on a jittered 12 x 12 grid
+constexpr double kManyPondsRoad_x_m = 512.0;  // the drive path runs north along x = 512 m
+
+struct ManyPondsRecipe {
+  Fbm plateau;           // the rolls on the plateau
+  uint32_t jitter_seed;  // where each pond sits in its cell and how big it is
+};
+
+ManyPondsRecipe many_ponds_recipe(int variant) {
+  // Variant 0 is the committed level; others move the rolls (so every pond's level differs)
+  // and the ponds, for checking a result is not tuned to one sample.
+  const auto v = static_cast<uint32_t>(variant);
+  return {{280.0, 7.0, 5, 5005U + 97U * v}, 6006U + 131U * v};
+}
+
+double many_ponds_ground_m(const Fbm& plateau, double x_m, double z_m) {
+  // A plateau about 40 m up, falling 6 m from west to east under the rolls.
+  return 40.0 - 6.0 * x_m / kManyPondsSize_m.x + fbm_m(plateau, x_m, z_m);
+}
+
+// Ponds in id order nearest first to (kManyPondsRoad_x_m, 350 m), the stretch of road the
+// first 10 s of `drive` cross: cutting the level to its first N surfaces (tarn-bench
+// reflections --sweep) keeps the N the camera sees best.
+std::vector<WaterFeature> many_ponds_features(const ManyPondsRecipe& recipe) {
+  struct Placement {
+    glm::dvec2 centre_m;
+    double radius_m;
+    double order_m;
+  };
+  std::vector<Placement> placements;
+  const double cell_m = kManyPondsSize_m.x / kManyPondsPerSide;
+  for (int cj = 0; cj < kManyPondsPerSide; ++cj) {
+    for (int ci = 0; ci < kManyPondsPerSide; ++ci) {
+      const uint32_t h = hash_lattice(ci, cj, recipe.jitter_seed);
+      auto unit = [&](int shift) { return ((h >> shift) & 255U) / 255.0; };  // [0, 1]
+      glm::dvec2 centre((ci + 0.5) * cell_m + (unit(0) - 0.5) * 0.4 * cell_m,
+                        (cj + 0.5) * cell_m + (unit(8) - 0.5) * 0.4 * cell_m);
+      // Keep the road clear: ponds in the cells beside it sit at least 30 m off it.
+      const double off_road_m = centre.x - kManyPondsRoad_x_m;
+      if (std::abs(off_road_m) < 30.0) centre.x = kManyPondsRoad_x_m + (off_road_m < 0 ? -30 : 30);
+      const double radius_m = 8.0 + 8.0 * unit(16);
+      placements.push_back(
+          {centre, radius_m, glm::length(centre - glm::dvec2(kManyPondsRoad_x_m, 350.0))});
+    }
+  }
+  std::stable_sort(placements.begin(), placements.end(),
+                   [](const Placement& a, const Placement& b) { return a.order_m < b.order_m; });
+  std::vector<WaterFeature> features;
+  int id = 1;
+  for (const Placement& placement : placements) {
+    features.push_back(make_pond(id++, {placement.centre_m.x, placement.centre_m.y,
+                                        std::round(placement.radius_m * 10.0) / 10.0}));
+  }
+  return features;
+}
+
+void add_many_ponds_cameras(Level& level) {
+  // Driving north along the road at 20 m/s, 4 m over the ground, looking 80 m ahead and a
+  // little to the side so ponds on both sides pass through the view; keys every 2.5 s so the
+  // path follows the rolls.
+  std::vector<CameraStop> drive;
+  constexpr double kDriveSpeed_m_per_s = 20.0;
+  for (int k = 0; k <= 16; ++k) {
+    const double t_s = 2.5 * k;
+    const double z_m = 100.0 + kDriveSpeed_m_per_s * t_s;
+    const double sway_m = 25.0 * gradient_noise(z_m / 150.0, 0.5, 7007U);
+    drive.push_back(
+        {t_s,
+         {kManyPondsRoad_x_m, z_m},
+         4.0,
+         point_above_ground(level.terrain, kManyPondsRoad_x_m + sway_m, z_m + 80.0, 1.0)});
+  }
+  add_camera(level, "drive", drive, 1.5);
+  // A fly-over 60 m up along the diagonal at 50 m/s, looking 200 m ahead and down.
+  std::vector<CameraStop> fly;
+  for (int k = 0; k <= 5; ++k) {
+    const double t_s = 5.0 * k;
+    const glm::dvec2 xz(120.0 + 35.36 * t_s, 120.0 + 35.36 * t_s);
+    fly.push_back(
+        {t_s, xz, 60.0, point_above_ground(level.terrain, xz.x + 141.0, xz.y + 141.0, 1.0)});
+  }
+  add_camera(level, "flyover", fly, 20.0);
+  add_overview_camera(level, {512.0, 512.0}, {512.0, 1250.0}, {552.0, 1250.0}, 700.0, 10.0);
+}
+
+// The ridge level: 512 x 512 m, 257 x 257 samples 2 m apart.
+constexpr glm::dvec2 kRidgeSize_m{512.0, 512.0};
+constexpr glm::dvec2 kRidgeHeight_m{0.0, 80.0};
+constexpr int kRidgeSamples = 257;
+constexpr Fbm kRidgeRolls{120.0, 1.5, 4, 8008U};
+constexpr double kRidgeCrest_z_m = 250.0;
+constexpr double kRidgeCrest_m = 52.0;      // crest height in the middle
+constexpr double kRidgeHalfWidth_m = 60.0;  // from the crest to where the slope meets the plain
+
+// A plain about 20 m up in the south (z < 250) and 10 m up in the north, split by an east-west
+// ridge whose crest stands 30-40 m above them.
+double ridge_ground_m(double x_m, double z_m) {
+  const double plain_m = 20.0 - 10.0 * smoothstep(kRidgeCrest_z_m, kRidgeCrest_z_m + 80.0, z_m);
+  const double across = std::abs(z_m - kRidgeCrest_z_m) / kRidgeHalfWidth_m;  // 0 on the crest
+  const double crest_m = kRidgeCrest_m + 4.0 * gradient_noise(x_m / 90.0, 1.5, 8009U);
+  const double ridge = 1.0 - smoothstep(0.0, 1.0, across);
+  return mix(plain_m, crest_m, ridge) + fbm_m(kRidgeRolls, x_m, z_m);
+}
+
+// Seven ponds on the camera's side (south), twelve behind the ridge (north).
+constexpr PondPlacement kRidgePonds[] = {
+    // South of the ridge, ahead of the path's start and beside it.
+    {200.0, 80.0, 9.0},
+    {310.0, 95.0, 10.0},
+    {215.0, 140.0, 8.0},
+    {300.0, 150.0, 9.0},
+    {160.0, 120.0, 7.0},
+    {355.0, 130.0, 8.0},
+    {225.0, 40.0, 8.0},
+    // North of the ridge: hidden until the camera nears the crest.
+    {260.0, 360.0, 12.0},
+    {200.0, 400.0, 10.0},
+    {330.0, 410.0, 11.0},
+    {150.0, 350.0, 9.0},
+    {390.0, 350.0, 10.0},
+    {260.0, 460.0, 12.0},
+    {100.0, 430.0, 10.0},
+    {420.0, 460.0, 9.0},
+    {180.0, 480.0, 8.0},
+    {340.0, 480.0, 9.0},
+    {60.0, 370.0, 8.0},
+    {460.0, 400.0, 8.0}};
+
+void add_ridge_cameras(Level& level) {
+  // A jog at 7.5 m/s north across the plain, up the ridge and over it, 2 m over the ground (keys
+  // every 3 s so the path follows the slope), looking 120 m ahead: at the crest and then down at
+  // the ponds beyond, which come into view, the farthest first, as the eye nears the top.
+  auto at = [&](double x_m, double z_m, double above_m) {
+    return point_above_ground(level.terrain, x_m, z_m, above_m);
+  };
+  std::vector<CameraStop> climb;
+  for (int k = 0; k <= 12; ++k) {
+    const double t_s = 3.0 * k;
+    const double z_m = 20.0 + 7.5 * t_s;
+    const double x_m = 255.0 + 0.15 * t_s;
+    climb.push_back({t_s, {x_m, z_m}, 2.0, at(x_m + 3.0, z_m + 120.0, 1.0)});
+  }
+  add_camera(level, "climb", climb, 1.0);
+  add_overview_camera(level, {256.0, 256.0}, {256.0, 650.0}, {286.0, 650.0}, 400.0, 10.0);
 }
 
 }  // namespace
@@ -820,6 +998,42 @@ Level make_terraces() {
   level.water = make_water(level.terrain, grid, features);
   level.schedule.captures_per_frame = 4;
   add_terraces_cameras(level, features);
+  return level;
+}
+
+}  // namespace tarn::levelgen
+
+namespace tarn::levelgen {
+
+Level make_many_ponds(int variant) {
+  const ManyPondsRecipe recipe = many_ponds_recipe(variant);
+  HeightGrid grid = make_height_grid(
+      kManyPondsSize_m, kManyPondsSamples, kManyPondsSamples,
+      [&](double x_m, double z_m) { return many_ponds_ground_m(recipe.plateau, x_m, z_m); });
+  std::vector<WaterFeature> features = many_ponds_features(recipe);
+  level_distinct_and_carve(grid, features);
+
+  Level level;
+  level.name = variant == 0 ? "Many Ponds" : "Many Ponds " + std::to_string(variant);
+  level.terrain = make_terrain(grid, kManyPondsHeight_m);
+  level.water = make_water(level.terrain, grid, features);
+  add_many_ponds_cameras(level);
+  return level;
+}
+
+Level make_ridge() {
+  HeightGrid grid = make_height_grid(kRidgeSize_m, kRidgeSamples, kRidgeSamples, ridge_ground_m);
+  std::vector<WaterFeature> features;
+  int id = 1;
+  for (const PondPlacement& pond : kRidgePonds)
+    features.push_back(make_pond(id++, pond));
+  level_distinct_and_carve(grid, features);
+
+  Level level;
+  level.name = "Ridge";
+  level.terrain = make_terrain(grid, kRidgeHeight_m);
+  level.water = make_water(level.terrain, grid, features);
+  add_ridge_cameras(level);
   return level;
 }
 

@@ -27,4 +27,20 @@ Level make_twin_lakes();
 // down the slope) and "overview". Graded schedule, 4 captures per frame.
 Level make_terraces();
 
+// 1024 x 1024 m rolling plateau (about 30..50 m, 513 x 513 uint16 samples 2 m apart) with 144
+// ponds ("Pond 1".."Pond 144") on a jittered 12 x 12 grid, every one at its own level (more
+// than 5 cm from every other: each is its own reflection group), ids nearest first to the
+// stretch of road the first 10 s of "drive" cross, so the level cut to its first N surfaces
+// keeps the N the camera sees best. Cameras: "drive" (40 s north along the road at 20 m/s,
+// 4 m up), "flyover" (25 s along the diagonal at 50 m/s, 60 m up) and "overview". Variant 0 is
+// levels/many-ponds; other variants move the rolls and the ponds (other heights, other places).
+Level make_many_ponds(int variant = 0);
+
+// 512 x 512 m: a plain in the south, an east-west ridge across the middle (crest about 52 m,
+// 30-40 m above the ground either side) and lower ground in the north; 7 ponds south of the
+// ridge (ids 1..7) and 12 behind it (ids 8..19), each at its own level. Cameras: "climb" (36 s
+// across the plain and up the ridge at 7.5 m/s, 2 m over the ground: the northern ponds are hidden
+// until the eye nears the crest, then come into view) and "overview".
+Level make_ridge();
+
 }  // namespace tarn::levelgen

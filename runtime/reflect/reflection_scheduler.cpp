@@ -31,12 +31,18 @@ struct GroupState {
   int interval_count = 0;
   int next_interval = 0;
 
+  // Whether what the group would show now is not this scene as it was lately seen: no capture,
+  // the scene rebuilt since b, or b older than blend_max_age_s of a group out of view since.
+  // Such a group is urgent (header: Selection) and its next capture is shown at once.
+  bool shows_nothing_recent(double now_s, double blend_max_age_s) const {
+    if (!b || scene_changed_since_b) return true;
+    return out_of_view_since_b && now_s - b->time_s > blend_max_age_s;
+  }
+
   // Whether a capture made now has nothing to blend from (see the header's Blend).
   bool nothing_to_blend_from(double now_s, double blend_max_age_s) const {
-    if (!b) return true;
-    if (now_s <= b->time_s) return true;  // the clock has not moved: a blend would never start
-    if (scene_changed_since_b) return true;
-    return out_of_view_since_b && now_s - b->time_s > blend_max_age_s;
+    // The clock has not moved: a blend would never start.
+    return shows_nothing_recent(now_s, blend_max_age_s) || now_s <= b->time_s;
   }
 
   void record_capture(const CameraState& camera, glm::vec3 forward, double now_s, uint64_t sequence,
@@ -335,8 +341,14 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
       chosen = visible;
       break;
     case SchedulePolicy::kGraded: {
+      // Urgent groups (water in view showing the sky or a long-stale view) first, then by
+      // priority; see the header's Selection.
       std::vector<size_t> order = visible;
+      std::vector<char> urgent(groups.size(), 0);
+      for (size_t gi : visible)
+        urgent[gi] = groups[gi].state->shows_nothing_recent(now_s, tuning.blend_max_age_s);
       std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        if (urgent[x] != urgent[y]) return urgent[x] > urgent[y];
         return groups[x].state->priority > groups[y].state->priority;
       });
       chosen = fit_budget(order, groups, options.budget);

@@ -42,7 +42,15 @@
 // - Priority. Each frame a visible group's priority grows by max(grade, min_grade) (the floor
 //   keeps every visible group from starving whatever the weights); the groups chosen for capture
 //   are reset to 0. Reported priorities are after this frame's growth and reset.
-// - Selection. graded: visible groups by priority, highest first, ties to the smaller id.
+// - Selection. graded: visible groups by priority, highest first, ties to the smaller id,
+//   except that urgent groups go before all others (by priority among themselves). Urgent: a
+//   visible group that has no capture, whose scene changed since its last capture
+//   (scene_changed()), or that was out of view since its last capture and that capture is older
+//   than blend_max_age_s: water that comes into view showing the sky or a long-stale view. So
+//   water coming into view (visible_px turning > 0 after a second or more hidden) is captured
+//   in the frame it appears, or, when more groups than captures_per_frame appear at once, as
+//   soon as the budget allows; water back in view after a short absence keeps its recent
+//   capture and its priority. nearest and round-robin have no urgency.
 //   nearest: by distance, ties to the smaller id. round-robin: by id, starting after the group
 //   it captured last, wrapping. All three take groups in that order while the count stays within
 //   captures_per_frame and, if budget_ms > 0, the predicted cost sum within budget_ms; they stop

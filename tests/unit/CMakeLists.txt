@@ -18,6 +18,7 @@ add_executable(tarn_unit_tests
   picking_test.cpp
   play_scratch_test.cpp
   reflect_test.cpp
+  ridge_schedule_test.cpp
   save_faults_test.cpp
   schedule_options_test.cpp
   sim_options_test.cpp

@@ -464,7 +464,9 @@ TEST(ReflectGraded, AVisibleGroupWaitsABoundedNumberOfFrames) {
   // other far ponds' turns: bounded, near 30 frames (0.5 s at 60 fps), never starved.
   for (const auto& [id, wait] : waits)
     EXPECT_LE(wait, 40) << "group " << id;
-  EXPECT_LE(waits.at(1), 3) << "the big near pond is captured most frames";
+  // The big near pond is captured most frames; its longest wait is at the start, where every
+  // group in view is urgent until its first capture (so the four far ponds take frames 1-4).
+  EXPECT_LE(waits.at(1), 5) << "the big near pond is captured most frames";
 }
 
 TEST(ReflectGraded, NoVisibleGroupStarvesEvenWithZeroWeights) {

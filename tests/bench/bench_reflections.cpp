@@ -132,11 +132,6 @@ const apps::ToolInterface<ReflectionsOptions> kReflectionsCommandLine{
     .check = check,
 };
 
-int fail(const std::string& reason) {
-  std::fprintf(stderr, "error: tarn-bench reflections: %s\n", reason.c_str());
-  return 1;
-}
-
 // Mean absolute difference per channel over the water pixels.
 double mean_abs_change(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
                        const std::vector<uint8_t>& water) {
@@ -216,12 +211,11 @@ int run_reflections(ReflectionsOptions o) {
   }
 
   auto loaded = load_level(o.level_path);
-  if (!loaded) {
-    std::fprintf(stderr, "error: %s\n", loaded.error().message().c_str());
-    return 1;
-  }
+  if (!loaded) return apps::report(loaded.error());
   const Level& full_level = loaded->level;
-  if (full_level.cameras.empty()) return fail(o.level_path + ": the level has no camera path");
+  if (full_level.cameras.empty()) {
+    return apps::report(Error{o.level_path, "", "the level has no camera path"});
+  }
   const std::string camera_name =
       o.camera ? *o.camera
                : (full_level.cameras.count("walk") ? "walk" : full_level.cameras.begin()->first);
@@ -229,10 +223,7 @@ int run_reflections(ReflectionsOptions o) {
   if (!path) return apps::report(path.error());
 
   auto context = gl::HeadlessContext::create();
-  if (!context) {
-    std::fprintf(stderr, "error: %s\n", context.error().message().c_str());
-    return 1;
-  }
+  if (!context) return apps::report(context.error());
   // Per lookup, the reference first: the others are scored against it frame by frame.
   const std::tuple<const char*, SchedulePolicy, bool> kPolicies[] = {
       {"every-frame", SchedulePolicy::kEveryFrame, false},
@@ -264,10 +255,7 @@ int run_reflections(ReflectionsOptions o) {
       world::WorldOptions world_options;
       world_options.level_folder = loaded->folder;
       auto world = world::World::create(level, assets, world_options);
-      if (!world) {
-        std::fprintf(stderr, "error: %s\n", world.error().message().c_str());
-        return 1;
-      }
+      if (!world) return apps::report(world.error());
       run.world = std::make_unique<world::World>(std::move(*world));
       run.view = static_cast<world::ViewId>(r);
       reflect::ScheduleOptions schedule = run.world->schedule();
@@ -280,10 +268,7 @@ int run_reflections(ReflectionsOptions o) {
     }
     // After the worlds: they load the props' assets the renderer uploads.
     auto renderer = render::SceneRenderer::create(level, assets, loaded->folder);
-    if (!renderer) {
-      std::fprintf(stderr, "error: %s\n", renderer.error().message().c_str());
-      return 1;
-    }
+    if (!renderer) return apps::report(renderer.error());
     renderer->set_water_probes({.gpu_time = true, .visible_pixels = true});
 
     gl::RenderTarget target(o.width, o.height);
@@ -301,19 +286,19 @@ int run_reflections(ReflectionsOptions o) {
         if (frame > 0) run.world->step(o.dt_s);
         renderer->set_reflection_lookup(run.lookup);
         std::optional<world::FrameReport> report;
-        std::string failure;
+        Error failure;
         const double ms = time_ms([&] {
           const world::FrameState state = run.world->frame(run.view, camera, t_s);
           auto rendered = renderer->render(state, target);
           if (!rendered) {
-            failure = rendered.error().message();
+            failure = rendered.error();
             return;
           }
           run.world->report(run.view, *rendered);
           report = std::move(*rendered);
           glFinish();
         });
-        if (!report) return fail(failure);
+        if (!report) return apps::report(failure);
         const render::WaterPassMeasurement probes = renderer->read_water_probes();
         const reflect::CapturePlan& plan = *run.world->last_plan(run.view);
         std::vector<uint8_t> pixels = target.read_rgb8();
@@ -458,7 +443,7 @@ int run_reflections(ReflectionsOptions o) {
   if (o.markdown_file) {
     std::ofstream out(*o.markdown_file);
     out << md.str();
-    if (!out) return fail(*o.markdown_file + ": could not be written");
+    if (!out) return apps::report(Error{*o.markdown_file, "", "could not be written"});
   }
   if (o.json_file) {
     nlohmann::ordered_json doc = {{"suite", "reflections"},
@@ -473,7 +458,7 @@ int run_reflections(ReflectionsOptions o) {
                                   {"rows", rows}};
     std::ofstream out(*o.json_file);
     out << doc.dump(2) << "\n";
-    if (!out) return fail(*o.json_file + ": could not be written");
+    if (!out) return apps::report(Error{*o.json_file, "", "could not be written"});
   }
   if (o.plot_file) {
     auto title = [&](const std::string& label, bool interpolate, render::ReflectionLookup lookup) {
@@ -548,18 +533,19 @@ int run_reflections(ReflectionsOptions o) {
     }
     script << "\nunset multiplot\n";
     FILE* gnuplot = popen("gnuplot 2>&1", "w");
-    if (!gnuplot) return fail("gnuplot could not be started (scripts/install-deps.sh installs it)");
+    if (!gnuplot) {
+      return apps::report(Error{
+          *o.plot_file, "", "gnuplot could not be started (scripts/install-deps.sh installs it)"});
+    }
     std::fputs(script.str().c_str(), gnuplot);
     if (pclose(gnuplot) != 0) {
-      return fail("gnuplot failed to write " + *o.plot_file +
-                  " (is gnuplot installed? scripts/install-deps.sh installs it)");
+      return apps::report(
+          Error{*o.plot_file, "",
+                "gnuplot failed (is it installed? scripts/install-deps.sh installs it)"});
     }
     std::filesystem::remove(data);
   }
-  if (Status clean = gl::check_no_gl_errors((*context)->gl_errors()); !clean) {
-    return fail(clean.error().message());
-  }
-  return 0;
+  return exit_code_after_gl_errors(**context);
 }
 
 int run_reflections_suite(std::span<const std::string> args) {

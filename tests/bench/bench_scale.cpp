@@ -68,11 +68,6 @@ const apps::ToolInterface<ScaleOptions> kScaleCommandLine{
     .declare = declare,
 };
 
-int fail(const std::string& reason) {
-  std::fprintf(stderr, "error: tarn-bench scale: %s\n", reason.c_str());
-  return 1;
-}
-
 // The resident set of this process now, MiB (Linux /proc).
 double rss_mb() {
   std::ifstream status("/proc/self/status");
@@ -224,7 +219,7 @@ int run_scale(ScaleOptions o) {
     sweep_size = 257;
   }
   auto context = gl::HeadlessContext::create();
-  if (!context) return fail(context.error().message());
+  if (!context) return apps::report(context.error());
 
   std::vector<Row> rows;
   std::ostringstream md;
@@ -246,13 +241,13 @@ int run_scale(ScaleOptions o) {
   for (const int samples : sizes) {
     const Level level = with_surfaces(levelgen::make_big_valley(samples), surface_counts.front());
     for (const bool lod : {true, false})
-      if (Status s = add(level, lod); !s) return fail(s.error().message());
+      if (Status s = add(level, lod); !s) return apps::report(s.error());
   }
   // The rows of each size, LOD on then off, above; the surface sweep below.
   const Level sweep_level = levelgen::make_big_valley(sweep_size);
   for (const int surfaces : surface_counts)
     if (Status s = add(with_surfaces(sweep_level, surfaces), true); !s)
-      return fail(s.error().message());
+      return apps::report(s.error());
 
   const auto main_ms_at = [&](int samples, bool lod) {
     for (const Row& r : rows)
@@ -276,7 +271,7 @@ int run_scale(ScaleOptions o) {
   if (o.markdown_file) {
     std::ofstream out(*o.markdown_file);
     out << md.str();
-    if (!out) return fail(*o.markdown_file + ": could not be written");
+    if (!out) return apps::report(Error{*o.markdown_file, "", "could not be written"});
   }
   if (o.json_file) {
     nlohmann::ordered_json doc = {{"suite", "scale"},
@@ -289,16 +284,13 @@ int run_scale(ScaleOptions o) {
       doc["rows"].push_back(to_json(r));
     std::ofstream out(*o.json_file);
     out << doc.dump(2) << "\n";
-    if (!out) return fail(*o.json_file + ": could not be written");
+    if (!out) return apps::report(Error{*o.json_file, "", "could not be written"});
   }
   if (o.plot_file) {
     if (Status plotted = plot(rows, 2 * sizes.size(), *o.plot_file); !plotted)
-      return fail(plotted.error().message());
+      return apps::report(plotted.error());
   }
-  if (Status clean = gl::check_no_gl_errors((*context)->gl_errors()); !clean) {
-    return fail(clean.error().message());
-  }
-  return 0;
+  return exit_code_after_gl_errors(**context);
 }
 
 int run_scale_suite(std::span<const std::string> args) {

@@ -6,7 +6,19 @@
 #include <span>
 #include <string>
 
+#include "common/command_line.h"
+#include "gl/gl_context.h"
+
 namespace tarn::bench {
+
+// The last step of a GL suite: 0, or the one error line and exit code 1 when the context's
+// KHR_debug log counted a GL error during the run (the numbers may then be wrong).
+inline int exit_code_after_gl_errors(const gl::HeadlessContext& context) {
+  if (Status clean = gl::check_no_gl_errors(context.gl_errors()); !clean) {
+    return apps::report(clean.error());
+  }
+  return 0;
+}
 
 // Runs with the arguments after the suite name; returns the process exit code (0 ok, 1 bad
 // input, with a one-line `error: ...` on stderr).

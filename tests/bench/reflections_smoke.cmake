@@ -2,32 +2,17 @@
 # with the fields docs/benchmarks.md reports (timings are not checked, only their presence),
 # and that wasted captures are counted among the captures.
 # Usage: cmake -DTARN_BENCH=... -DSOURCE_DIR=... -DOUT_DIR=... -P reflections_smoke.cmake
-set(json_file "${OUT_DIR}/reflections-quick.json")
-file(REMOVE "${json_file}")
-execute_process(COMMAND "${TARN_BENCH}" reflections --quick --level "${SOURCE_DIR}/levels/terraces"
-                        --json "${json_file}"
-  RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE errors)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "tarn-bench reflections --quick failed (${rc}): ${errors}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/bench_smoke.cmake)
+bench_run(reflections-quick.json reflections --quick --level "${SOURCE_DIR}/levels/terraces")
+set(table "${bench_table}")
+set(json "${bench_json}")
 if(NOT table MATCHES "\\| graded \\| yes \\|")
   message(FATAL_ERROR "no Markdown row for graded with interpolation:\n${table}")
 endif()
-file(READ "${json_file}" json)
-string(JSON count ERROR_VARIABLE json_error LENGTH "${json}" rows)
-if(json_error OR NOT count EQUAL 5)
-  message(FATAL_ERROR "expected 5 rows in ${json_file}: ${json_error}")
-endif()
+bench_require_fields("${json}" rows 5 policy interpolate captures_per_frame frame_ms psnr_db
+  pop_p99 lookup surfaces capture_ms wasted captures_counted water_ms water_px)
+set(count ${bench_count})
 math(EXPR last "${count} - 1")
-foreach(i RANGE ${last})
-  foreach(field policy interpolate captures_per_frame frame_ms psnr_db pop_p99 lookup surfaces
-                capture_ms wasted captures_counted water_ms water_px)
-    string(JSON value ERROR_VARIABLE json_error GET "${json}" rows ${i} ${field})
-    if(json_error)
-      message(FATAL_ERROR "row ${i} has no ${field}: ${json_error}")
-    endif()
-  endforeach()
-endforeach()
 # The budget holds: every scored policy captured at most 2 groups per frame.
 foreach(i RANGE 1 ${last})
   string(JSON captures GET "${json}" rows ${i} captures_per_frame)
@@ -46,19 +31,11 @@ message(STATUS "tarn-bench reflections --quick wrote ${count} rows")
 
 # --sweep with both lookups on terraces (24 surfaces): cuts of 16 and 24, each five policies
 # per lookup, in one run.
-set(sweep_file "${OUT_DIR}/reflections-quick-sweep.json")
-file(REMOVE "${sweep_file}")
-execute_process(COMMAND "${TARN_BENCH}" reflections --quick --sweep --lookup both
-                        --level "${SOURCE_DIR}/levels/terraces" --json "${sweep_file}"
-  RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE errors)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "tarn-bench reflections --quick --sweep --lookup both failed (${rc}): ${errors}")
-endif()
-file(READ "${sweep_file}" json)
-string(JSON count LENGTH "${json}" rows)
-if(NOT count EQUAL 20)
-  message(FATAL_ERROR "expected 20 rows (2 cuts x 2 lookups x 5 policies), got ${count}")
-endif()
+bench_run(reflections-quick-sweep.json reflections --quick --sweep --lookup both
+  --level "${SOURCE_DIR}/levels/terraces")
+set(json "${bench_json}")
+bench_require_fields("${json}" rows 20 surfaces lookup)
+set(count ${bench_count})
 set(expected "16 plain;16 march;24 plain;24 march")
 set(seen "")
 foreach(i RANGE 0 19 5)

@@ -13,10 +13,13 @@ add_library(tarn_level STATIC
   level/level_images.cpp
   level/level_io.cpp
   level/level_schema.cpp
+  level/surface_settings.cpp
   level/terrain_grid.cpp
   level/terrain_lod.cpp
   level/terrain_mesh.cpp
-  level/water_bounds.cpp)
+  level/terrain_simplify.cpp
+  level/water_bounds.cpp
+  level/water_outline.cpp)
 target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
 
@@ -91,6 +94,9 @@ target_include_directories(tarn_schedule_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(tarn_schedule_tool PUBLIC tarn_tool_cli PRIVATE tarn_warnings)
 add_executable(tarn-schedule apps/schedule/tarn_schedule_main.cpp)
 target_link_libraries(tarn-schedule PRIVATE tarn_schedule_tool tarn_warnings)
+
+# tarn-level and the glTF exporter, likewise GL-free.
+add_subdirectory(apps/level_tool)
 
 if(TARN_UNIT_TESTS_ONLY)
   return()

@@ -13,6 +13,18 @@ add_test(NAME viewer.accepted_gltf_is_valid
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(viewer.accepted_gltf_is_valid PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 
+# tarn-level through the real binary; its exports read back by tarn-viewer --check-asset.
+add_test(NAME level_tool.cli_interface
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/level_tool_cli.sh $<TARGET_FILE_DIR:tarn-level>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(level_tool.cli_interface PROPERTIES TIMEOUT 300)
+
+# The Khronos validator over the export of every sample level; skipped unless installed.
+add_test(NAME level_tool.export_is_valid_gltf
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/level_export_validator.sh $<TARGET_FILE_DIR:tarn-level>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(level_tool.export_is_valid_gltf PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 add_test(NAME viewer.help_and_headless_smoke
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_smoke.sh $<TARGET_FILE_DIR:tarn-viewer>
           ${PROJECT_SOURCE_DIR})

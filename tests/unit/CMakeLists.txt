@@ -10,6 +10,7 @@ add_executable(tarn_unit_tests
   editor_shortcuts_test.cpp
   editor_state_test.cpp
   gltf_asset_test.cpp
+  level_export_test.cpp
   level_fixture.cpp
   level_io_test.cpp
   level_validation_test.cpp
@@ -27,7 +28,7 @@ add_executable(tarn_unit_tests
   tool_options_test.cpp
   viewer_options_test.cpp
   world_test.cpp)
-target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_commands tarn_editor_launcher tarn_editor_model tarn_editor_options tarn_editor_state tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_tool_cli tarn_viewer_options tarn_world tarn_warnings GTest::gtest_main
+target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_commands tarn_editor_launcher tarn_editor_model tarn_editor_options tarn_editor_state tarn_level tarn_level_export tarn_level_tool tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_tool_cli tarn_viewer_options tarn_world tarn_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json PkgConfig::OIIO z)
 target_include_directories(tarn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(tarn_unit_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -43,7 +43,7 @@ add_executable(tarn-editor
   tarn_editor_main.cpp
   viewport_camera.cpp)
 target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_commands
-  tarn_editor_state tarn_editor_launcher tarn_editor_model tarn_render
+  tarn_editor_state tarn_editor_launcher tarn_editor_model tarn_level_export tarn_render
   tarn_reflect tarn_imgui_layer tarn_warnings)
 
 add_test(NAME editor.cli_interface

@@ -251,6 +251,22 @@ void EditorSession::draw_modals() {
   }
 
   centre_next();
+  if (ImGui::BeginPopupModal("Export glTF", nullptr, kModalFlags)) {
+    ImGui::TextUnformatted("Export to a .glb, or a .gltf with its buffers inside it:");
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::SetNextItemWidth(520.0f);
+    const bool entered = ImGui::InputText("##export", export_input_, sizeof export_input_,
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
+    if ((ImGui::Button("Export") || entered) && export_input_[0] != '\0') {
+      ImGui::CloseCurrentPopup();
+      export_gltf(export_input_);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || escape_pressed_) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
+  centre_next();
   if (ImGui::BeginPopupModal("New level from heightmap", nullptr, kModalFlags)) {
     ImGui::TextUnformatted("Heightmap image (PNG, EXR, TIFF... any format OpenImageIO reads):");
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();

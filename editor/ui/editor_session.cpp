@@ -15,6 +15,7 @@
 
 #include "imgui_layer/imgui_layer.h"
 #include "level/level_io.h"
+#include "level_tool/gltf_export.h"
 #include "ui/command_ui.h"
 #include "world/picking.h"
 
@@ -365,6 +366,17 @@ void EditorSession::bind_commands() {
                                             modal_requests_.push_back("Save level as");
                                           },
                                       .enabled = has_document});
+  commands_.bind(
+      CommandId::kExport,
+      {.run =
+           [this] {
+             const std::filesystem::path folder =
+                 document_->has_folder() ? document_->folder() : std::filesystem::current_path();
+             std::snprintf(export_input_, sizeof export_input_, "%s",
+                           (folder.parent_path() / (folder.filename().string() + ".glb")).c_str());
+             modal_requests_.push_back("Export glTF");
+           },
+       .enabled = has_document});
   commands_.bind(CommandId::kPlay, {.run = [this] { play(); }, .enabled = has_document});
   commands_.bind(CommandId::kHelp, {.run = [this] { view_.help_open = !view_.help_open; },
                                     .checked = [this] { return view_.help_open; }});
@@ -787,6 +799,20 @@ void EditorSession::request_save_as(const std::filesystem::path& folder) {
     return;
   }
   if (save_as(folder) && pending_ != Pending::kNone) continue_pending();
+}
+
+void EditorSession::export_gltf(const std::filesystem::path& out) {
+  if (!document_) return;
+  // Prop assets are found beside the level's folder; a level never saved has none to find.
+  const std::filesystem::path folder =
+      document_->has_folder() ? document_->folder() : std::filesystem::current_path();
+  auto exported = level_tool::export_level_gltf(document_->editor().level(), folder, out, {});
+  if (!exported) {
+    std::fprintf(stderr, "error: %s\n", exported.error().message().c_str());
+    set_status("error: " + exported.error().message());
+    return;
+  }
+  set_status("exported " + level_tool::describe(*exported, out));
 }
 
 bool EditorSession::finish_save(const Status& saved, const std::filesystem::path& folder) {

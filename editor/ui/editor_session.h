@@ -111,6 +111,9 @@ class EditorSession {
   // Save As from the dialog: asks first when `folder` holds another level, then saves and goes
   // on with what was pending.
   void request_save_as(const std::filesystem::path& folder);
+  // File > Export: the level as it is now (saved or not) to a .glb/.gltf; the status line
+  // says what was written, or the error.
+  void export_gltf(const std::filesystem::path& out);
   // After a save or save-as into `folder`: the error (for a folder this process may not write,
   // the offer to Save As elsewhere), or the recent files and the status line.
   bool finish_save(const Status& saved, const std::filesystem::path& folder);
@@ -194,6 +197,7 @@ class EditorSession {
   std::string error_message_;
   std::string status_message_;
   char path_input_[1024] = {};
+  char export_input_[1024] = {};
   char heightmap_input_[1024] = {};
   char new_name_input_[128] = "Untitled";
   double new_size_m_[2] = {512.0, 512.0};

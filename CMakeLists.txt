@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
-project(tarn VERSION 0.1.0 LANGUAGES C CXX)
+# The one version number: the tools' --version (core/version.h, generated below), the installed
+# CMake package and the Debian package all take it from here. CHANGELOG.md says what each has.
+project(tarn VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,9 +19,12 @@ add_compile_options(-ffp-contract=off)
 
 include(cmake/TarnWarnings.cmake)
 include(cmake/TarnDependencies.cmake)
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)
 
 enable_testing()
 
 add_subdirectory(runtime)
 add_subdirectory(editor)
+include(cmake/TarnTools.cmake)
+tarn_collect_tools(TARN_TOOL_TARGETS ${PROJECT_SOURCE_DIR}/runtime ${PROJECT_SOURCE_DIR}/editor)
 add_subdirectory(tests)

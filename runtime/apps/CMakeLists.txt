@@ -9,7 +9,8 @@ add_executable(tarn-levelgen
   levelgen/sample_levels.cpp
   levelgen/sample_props.cpp
   levelgen/tarn_levelgen_main.cpp)
-target_link_libraries(tarn-levelgen PRIVATE tarn_big_level tarn_level tarn_warnings TinyGLTF::TinyGLTF)
+target_link_libraries(tarn-levelgen PRIVATE tarn_big_level tarn_level tarn_tool_cli tarn_warnings
+  TinyGLTF::TinyGLTF)
 
 add_executable(tarn-viewer
   viewer/tarn_viewer_main.cpp

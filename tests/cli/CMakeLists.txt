@@ -36,3 +36,9 @@ add_test(NAME dependency_rule.pure_libraries_have_no_gl
 
 add_test(NAME bench.cli_interface
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli.sh $<TARGET_FILE_DIR:tarn-bench>)
+
+# Every tool's --version prints the project's one version (TARN_TOOL_TARGETS: the tools found
+# under runtime/ and editor/, cmake/TarnTools.cmake; tarn-bench is built from tests/bench).
+add_test(NAME tools.version_is_the_project_version
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/version_cli.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_VERSION} ${TARN_TOOL_TARGETS} tarn-bench)

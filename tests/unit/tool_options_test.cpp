@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <regex>
 #include <stdexcept>
 
 #include "common/shared_options.h"
@@ -187,6 +188,22 @@ TEST(ToolOptions, RunToolPrintsHelpToStdoutWithExitCode0) {
   EXPECT_FALSE(help.ran);
   EXPECT_EQ(help.out, help_text(kDemo));
   EXPECT_EQ(help.err, "");
+}
+
+TEST(ToolOptions, RunToolPrintsTheVersionToStdoutWithExitCode0) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--version"}, {"lvl", "--count", "3", "--version"}}) {
+    const Outcome version = run_demo(args, [](const DemoOptions&) { return 3; });
+    EXPECT_EQ(version.exit_code, 0);
+    EXPECT_FALSE(version.ran);
+    // The number itself is the CMake project's, which tests/cli/version_cli.sh checks.
+    EXPECT_EQ(version.out, version_text(kDemo.usage));
+    EXPECT_TRUE(
+        std::regex_match(version.out, std::regex("demo \\(tarn\\) [0-9]+\\.[0-9]+\\.[0-9]+\n")))
+        << version.out;
+    EXPECT_EQ(version.err, "");
+  }
+  EXPECT_NE(help_text(kDemo).find("--version"), std::string::npos);
 }
 
 TEST(ToolOptions, RunToolRefusesWithOneErrorLineAndExitCode1) {

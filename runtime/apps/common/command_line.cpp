@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/parse_number.h"
+#include "core/version.h"
 
 namespace tarn::apps {
 
@@ -54,6 +55,8 @@ std::unique_ptr<CLI::App> make_app(const detail::ToolText& text, bool keeps_rest
   auto app = std::make_unique<CLI::App>();
   app->formatter(std::make_shared<ToolFormatter>(text));
   app->set_help_flag("-h,--help", "this text");
+  // CLI11 throws CallForVersion for it; the text itself is printed by run_tool.
+  app->set_version_flag("--version", std::string(kVersion), "the version, and exit");
   // Unknown arguments are left over rather than thrown, so they are refused here, by name.
   app->allow_extras();
   if (keeps_rest) app->prefix_command();
@@ -79,6 +82,11 @@ Error from_cli11(const CLI::ParseError& error, const CLI::App& app) {
 }
 
 }  // namespace
+
+std::string version_text(const char* usage) {
+  const std::string line = usage;
+  return line.substr(0, line.find(' ')) + " (tarn) " + kVersion + "\n";
+}
 
 int report(const Error& error) {
   std::fprintf(stderr, "error: %s\n", on_one_line(error.message()).c_str());
@@ -127,6 +135,9 @@ Status parse_args(const ToolText& text, bool keeps_rest,
     app->parse(reversed);
   } catch (const CLI::CallForHelp&) {
     parsed.help = true;
+    return after(parsed);
+  } catch (const CLI::CallForVersion&) {
+    parsed.version = true;
     return after(parsed);
   } catch (const CLI::ParseError& error) {
     return from_cli11(error, *app);

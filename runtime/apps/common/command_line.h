@@ -2,7 +2,8 @@
 // The tools' shared command-line front-end, over CLI11. A tool describes its interface once
 // (a ToolInterface: usage line, blurb, and a function declaring every option bound to a field
 // of its options struct); from that one declaration come the parsing, the range checks, the
-// refusals and --help. run_tool() wraps a tool's main: --help goes to stdout with exit code 0,
+// refusals, --help and --version. run_tool() wraps a tool's main: --help and --version go to
+// stdout with exit code 0,
 // and a parse failure, a returned Error or a thrown exception becomes the project's one line
 // `error: <place>: <reason>` on stderr with exit code 1.
 //
@@ -67,12 +68,18 @@ struct ToolInterface {
   std::vector<std::string> Options::*rest = nullptr;
 };
 
-// A parsed command line: the options, or that --help was asked for (then print help_text()).
+// A parsed command line: the options, or that --help (then print help_text()) or --version
+// (then print version_text()) was asked for.
 template <typename Options>
 struct CommandLine {
   Options options;
   bool help = false;
+  bool version = false;
 };
+
+// What every tool's --version prints: "<tool> (tarn) <version>\n", the tool being the first word
+// of its usage line and the version the project's one number (core/version.h, from CMake).
+std::string version_text(const char* usage);
 
 namespace detail {
 struct ToolText {
@@ -82,6 +89,7 @@ struct ToolText {
 };
 struct Parsed {
   bool help = false;
+  bool version = false;
   std::vector<std::string> rest;
   OptionGiven given;  // valid while the parse's App lives: only inside parse_args
 };
@@ -103,8 +111,9 @@ Result<CommandLine<Options>> parse_command_line(const ToolInterface<Options>& to
       [&](CLI::App& app) { tool.declare(app, line.options); }, args,
       [&](const detail::Parsed& outcome) -> Status {
         line.help = outcome.help;
+        line.version = outcome.version;
         if (tool.rest) line.options.*tool.rest = outcome.rest;
-        if (line.help || !tool.check) return Ok{};
+        if (line.help || line.version || !tool.check) return Ok{};
         return tool.check(line.options, outcome.given);
       });
   if (!parsed) return parsed.error();
@@ -119,7 +128,8 @@ std::string help_text(const ToolInterface<Options>& tool) {
 }
 
 // A tool's main: parses `args` (argv[1..]) and calls `run(options)`, which returns the exit code
-// (int) or a Status. Prints --help, and turns every failure into one `error:` line, exit code 1.
+// (int) or a Status. Prints --help and --version, and turns every failure into one `error:`
+// line, exit code 1.
 template <typename Options, typename Run>
 int run_tool(const ToolInterface<Options>& tool, const std::vector<std::string>& args, Run run) {
   try {
@@ -127,6 +137,10 @@ int run_tool(const ToolInterface<Options>& tool, const std::vector<std::string>&
     if (!line) return report(line.error());
     if (line->help) {
       std::fputs(help_text(tool).c_str(), stdout);
+      return 0;
+    }
+    if (line->version) {
+      std::fputs(version_text(tool.usage).c_str(), stdout);
       return 0;
     }
     if constexpr (std::is_same_v<std::invoke_result_t<Run, const Options&>, Status>) {

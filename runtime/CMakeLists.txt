@@ -1,9 +1,12 @@
-# Pure libraries: no OpenGL include path, so a stray GL include fails to compile.
+# Pure libraries: no OpenGL include path, so a stray GL include fails to compile. The ones
+# cmake/TarnInstall.cmake installs (core, level, sim, reflect, assets, world) take
+# tarn_warnings as $<BUILD_INTERFACE:...>, so the exported targets do not name it.
 add_library(tarn_core STATIC
   core/camera.cpp
   core/error.cpp)
-target_include_directories(tarn_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tarn_core PUBLIC glm::glm PRIVATE tarn_warnings)
+# Installed under include/tarn (cmake/TarnInstall.cmake), with the generated core/version.h.
+target_include_directories(tarn_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(tarn_core PUBLIC glm::glm PRIVATE $<BUILD_INTERFACE:tarn_warnings>)
 
 add_library(tarn_level STATIC
   level/atomic_file.cpp
@@ -17,7 +20,7 @@ add_library(tarn_level STATIC
   level/terrain_lod.cpp
   level/terrain_mesh.cpp
   level/water_bounds.cpp)
-target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE tarn_warnings nlohmann_json::nlohmann_json
+target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE $<BUILD_INTERFACE:tarn_warnings> nlohmann_json::nlohmann_json
   PkgConfig::OIIO)
 
 # The height-field simulation. -O3 and the host's vector units: the inner loops are written to
@@ -32,7 +35,7 @@ add_library(tarn_sim STATIC
   sim/sim_params.cpp
   sim/surface_domain.cpp
   sim/thread_pool.cpp)
-target_link_libraries(tarn_sim PUBLIC tarn_level PRIVATE tarn_warnings)
+target_link_libraries(tarn_sim PUBLIC tarn_level PRIVATE $<BUILD_INTERFACE:tarn_warnings>)
 find_package(Threads REQUIRED)
 target_link_libraries(tarn_sim PUBLIC Threads::Threads)
 if(NOT TARN_SANITIZE)
@@ -43,7 +46,7 @@ endif()
 
 # glTF 2.0 assets flattened into triangle lists, validated so malformed files fail cleanly.
 add_library(tarn_assets STATIC assets/gltf_asset.cpp)
-target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE tarn_warnings TinyGLTF::TinyGLTF
+target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE $<BUILD_INTERFACE:tarn_warnings> TinyGLTF::TinyGLTF
   nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # The reflection scheduler: grading, priorities, budgets, coplanar groups and blend states.
@@ -54,7 +57,7 @@ add_library(tarn_reflect STATIC
   reflect/reflection_scheduler.cpp
   reflect/trace.cpp
   reflect/view_geometry.cpp)
-target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE tarn_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE $<BUILD_INTERFACE:tarn_warnings> nlohmann_json::nlohmann_json)
 
 # The world: a level's live state (water simulation, props in motion, the reflection scheduler
 # per view, picking) and the plain FrameState the renderer draws. Pure, like the libraries above.
@@ -64,7 +67,7 @@ add_library(tarn_world STATIC
   world/water_simulation.cpp
   world/world.cpp)
 target_link_libraries(tarn_world PUBLIC tarn_level tarn_sim tarn_reflect tarn_assets
-  PRIVATE tarn_warnings)
+  PRIVATE $<BUILD_INTERFACE:tarn_warnings>)
 
 # The tools' shared command-line front-end over CLI11 (run_tool, the option declarations, the
 # schedule and camera options). GL-free: the option parsers built on it are unit-tested.

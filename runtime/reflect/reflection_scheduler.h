@@ -5,6 +5,30 @@
 // CapturePlan goes out, the renderer draws it and decides nothing. No clocks, no randomness, no
 // hash-order iteration: the same sequence of calls gives the same plans, bit for bit.
 //
+// Using it from a renderer (installed as tarn::reflect, find_package(tarn); a whole loop is
+// examples/embed-scheduler/main.cpp). One ReflectionScheduler per view, kept across frames
+// (it holds each group's priority, captures and cost history). Each frame:
+//   1. Report in: call plan(camera, surfaces, options, now_s) with
+//      - camera: the view's CameraState this frame (position, direction, fov, aspect, near, far);
+//      - surfaces: every reflective surface as it is now, a ReflectiveSurface each: a unique
+//        id, its plane (n, d), its axis-aligned bounds in metres, importance, capture_px (the
+//        pixels of its capture target, so captures not measured yet are priced) and, when the
+//        renderer measures it, visible_px (its water pixels that passed the depth test);
+//        reflective_surfaces() makes them from a tarn level;
+//      - options: the policy and the budget (captures per frame, predicted ms per frame);
+//      - now_s: the frame's time in seconds, never decreasing.
+//   2. Get back a CapturePlan: captured_groups, the groups to re-render now, most urgent
+//      first, within the budget; per group (groups) its surfaces, the plane to mirror in, its
+//      grade and priority, and its BlendState; per input surface (surfaces, same order) its
+//      group and BlendState. Render each captured group's reflection (the main camera
+//      mirrored in the group's plane) into the slot of its blend.b's sequence number, keep
+//      the slot of blend.a, and draw each surface's water as mix(capture a, capture b,
+//      blend.w) (no a: the sky; no b: no reflection yet).
+//   3. Report back: report_capture_ms(group, ms) with each capture's measured GPU time,
+//      whenever it arrives (a timer query a few frames late is fine), so the cost model's
+//      predictions, and with them the ms budget, follow the real costs. After a change that
+//      makes old captures wrong (a new level), call scene_changed().
+//
 // The model (2008 thesis §3.1.1 and §2.7, extended):
 // - Groups. Surfaces whose planes agree (normals within coplanar_angle_deg, d within
 //   coplanar_offset_m) share one capture. Surfaces are taken in id order; each joins the first

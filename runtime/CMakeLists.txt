@@ -62,6 +62,7 @@ add_library(tarn_world STATIC
   world/picking.cpp
   world/prop_assets.cpp
   world/water_simulation.cpp
+  world/water_sleep.cpp
   world/world.cpp)
 target_link_libraries(tarn_world PUBLIC tarn_level tarn_sim tarn_reflect tarn_assets
   PRIVATE tarn_warnings)

@@ -183,6 +183,15 @@ struct RenderSettings {
   bool operator==(const RenderSettings&) const = default;
 };
 
+// How much water is stepped (docs/simulation.md, "Sleeping surfaces"): surfaces farther from
+// the camera than wake_distance_m, or out of view, sleep; of the rest the nearest are stepped
+// until max_cells_per_step is spent. The defaults keep the sample levels' water all awake.
+struct SimulationSettings {
+  double wake_distance_m = 2000.0;  // from the camera to a surface's box
+  int max_cells_per_step = 0;       // cells of the awake surfaces' grids together; 0 = no budget
+  bool operator==(const SimulationSettings&) const = default;
+};
+
 struct CameraKey {
   double t_s = 0.0;
   glm::dvec3 position_m{0.0};
@@ -205,6 +214,7 @@ struct Level {
   std::vector<Prop> props;
   ScheduleSettings schedule;
   RenderSettings render;
+  SimulationSettings simulation;
   std::map<std::string, CameraPath> cameras;  // sorted by name, so saves are stable
   bool operator==(const Level&) const = default;
 };

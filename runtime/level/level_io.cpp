@@ -256,6 +256,15 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
   return s;
 }
 
+SimulationSettings parse_simulation(const json& j, const std::string& at, const std::string& file) {
+  ObjectReader r(j, at, file);
+  SimulationSettings s;
+  r.number("wake_distance_m", s.wake_distance_m);
+  r.integer("max_cells_per_step", s.max_cells_per_step);
+  r.finish();
+  return s;
+}
+
 CameraPath parse_camera(const json& j, const std::string& at, const std::string& file) {
   ObjectReader r(j, at, file);
   CameraPath path;
@@ -316,6 +325,8 @@ Level parse_level(const json& root, const std::string& file) {
   }
   if (r.has("schedule")) level.schedule = parse_schedule(r.required("schedule"), "schedule", file);
   if (r.has("render")) level.render = parse_render(r.required("render"), "render", file);
+  if (r.has("simulation"))
+    level.simulation = parse_simulation(r.required("simulation"), "simulation", file);
   if (r.has("cameras")) {
     const json& cameras = r.required("cameras");
     if (!cameras.is_object()) r.fail("cameras", "must be an object of named camera paths");
@@ -637,6 +648,11 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
     root["render"] = {{"effects", effects},
                       {"fresnel_exponent", level.render.fresnel_exponent},
                       {"distortion", level.render.distortion}};
+  }
+  // Likewise: old levels keep their bytes.
+  if (level.simulation != SimulationSettings{}) {
+    root["simulation"] = {{"wake_distance_m", level.simulation.wake_distance_m},
+                          {"max_cells_per_step", level.simulation.max_cells_per_step}};
   }
   ordered_json cameras = ordered_json::object();
   for (const auto& [name, path] : level.cameras) {

@@ -173,6 +173,11 @@ void check_render(const Checker& c, const RenderSettings& r) {
   c.in(kDistortionRange, r.distortion, "render.distortion");
 }
 
+void check_simulation(const Checker& c, const SimulationSettings& s) {
+  c.in(kWakeDistanceRangeM, s.wake_distance_m, "simulation.wake_distance_m");
+  c.in(kMaxCellsPerStepRange, s.max_cells_per_step, "simulation.max_cells_per_step");
+}
+
 void check_camera(const Checker& c, const std::string& name, const CameraPath& path) {
   if (name.empty()) c.fail("cameras", "a camera path needs a name");
   const std::string at = field_place("cameras", name);
@@ -278,6 +283,10 @@ Status validate_render(const RenderSettings& render, const std::string& file) {
   return run(file, [&](const Checker& c) { check_render(c, render); });
 }
 
+Status validate_simulation(const SimulationSettings& simulation, const std::string& file) {
+  return run(file, [&](const Checker& c) { check_simulation(c, simulation); });
+}
+
 Status validate_camera(const std::string& name, const CameraPath& path, const std::string& file) {
   return run(file, [&](const Checker& c) { check_camera(c, name, path); });
 }
@@ -306,6 +315,7 @@ Status validate_fields(const Level& level, const std::string& file) {
       check_prop(c, level.props[i], index("props", i));
     check_schedule(c, level.schedule);
     check_render(c, level.render);
+    check_simulation(c, level.simulation);
     for (const auto& [name, path] : level.cameras)
       check_camera(c, name, path);
   });

@@ -90,6 +90,12 @@ inline constexpr Range kFresnelExponentRange{0.5, 16.0};
 inline constexpr Range kDistortionRange{0.0, 0.25};
 inline constexpr Range kFieldOfViewRangeDeg{1.0, 179.0};
 
+// --- simulation budget (SimulationSettings) ---
+inline constexpr Range kWakeDistanceRangeM{0.0, 1.0e6};
+// Cells stepped per step; 0 is no budget, and more than every grid together is no budget
+// either, so the range ends at kMaxSimulationCells.
+inline constexpr Range kMaxCellsPerStepRange{0.0, static_cast<double>(kMaxSimulationCells)};
+
 // The image formats a level may name, by extension (lower case, with the dot): the heightmap
 // PNG, TIFF or OpenEXR, the water mask PNG. The loader also checks the file's first bytes.
 enum class ImageFormat { kPng, kTiff, kOpenExr };
@@ -124,6 +130,7 @@ Status validate_surfaces(const std::vector<WaterSurface>& surfaces, const std::s
 Status validate_prop(const Prop& prop, const std::string& place, const std::string& file);
 Status validate_schedule(const ScheduleSettings& schedule, const std::string& file);
 Status validate_render(const RenderSettings& render, const std::string& file);
+Status validate_simulation(const SimulationSettings& simulation, const std::string& file);
 Status validate_camera(const std::string& name, const CameraPath& path, const std::string& file);
 // Everything above for a whole level, plus the rules between sections (file names).
 Status validate_fields(const Level& level, const std::string& file);

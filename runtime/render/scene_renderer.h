@@ -70,6 +70,7 @@ class SceneRenderer {
   // The water pass's benchmark queries (off by default) and the last frame's results, read
   // waiting for the GPU.
   void set_water_probes(WaterPassProbes probes) { water_.set_probes(probes); }
+  const WaterRenderer& water() const { return water_; }
   WaterPassMeasurement read_water_probes() const { return water_.read_probes(); }
   void set_markers(std::vector<Marker> markers) { markers_ = std::move(markers); }
   const reflect::ReflectionViewOptions& reflection_view_options() const { return mirror_; }

@@ -44,10 +44,14 @@ Status WaterHeights::sync(const world::FrameState& frame) {
         it->second.gpu->add_drop(d.point_m, d.radius_m, d.amplitude_m);
     }
   };
+  const auto asleep = [&](int id) {
+    return std::find(work.asleep_surface_ids.begin(), work.asleep_surface_ids.end(), id) !=
+           work.asleep_surface_ids.end();
+  };
   for (size_t step = 0; step < work.steps_s.size(); ++step) {
     drop_before(step);
     for (auto& [id, entry] : entries_) {
-      if (entry.gpu) entry.gpu->step(work.steps_s[step]);
+      if (entry.gpu && !asleep(id)) entry.gpu->step(work.steps_s[step]);
     }
   }
   drop_before(work.steps_s.size());
@@ -74,6 +78,14 @@ std::vector<float> WaterHeights::gpu_heights(int surface_id) const {
   const auto it = entries_.find(surface_id);
   if (it == entries_.end() || !it->second.gpu) return {};
   return it->second.gpu->download_heights();
+}
+
+size_t WaterHeights::gpu_bytes(int surface_id) const {
+  const auto it = entries_.find(surface_id);
+  if (it == entries_.end()) return 0;
+  const size_t texture_bytes =
+      static_cast<size_t>(it->second.width) * it->second.height * sizeof(float);
+  return it->second.gpu ? 5 * texture_bytes : texture_bytes;
 }
 
 }  // namespace tarn::render

@@ -26,6 +26,9 @@ class WaterHeights {
   GLuint texture(const world::WaterSimulation& water, size_t index);
   // The GPU-simulated heights of a surface, read back (empty when it is not on the GPU).
   std::vector<float> gpu_heights(int surface_id) const;
+  // Bytes of GPU textures surface `surface_id` holds: one R32F heights texture on the CPU
+  // path; on the GPU path heights and velocities, each a ping-pong pair, and the free mask.
+  size_t gpu_bytes(int surface_id) const;
 
  private:
   struct Entry {

@@ -118,7 +118,6 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
   program.set("u_terrain_size_m", terrain_size_m_);
   program.set("u_mask", static_cast<int>(kMaskUnit));
   program.set("u_heights", static_cast<int>(kHeightsUnit));
-  program.set("u_displacement", settings_.effects.displacement ? 1 : 0);
   glBindTextureUnit(kMaskUnit, mask_.get());
   glBindVertexArray(vao_.get());
   const std::array<glm::vec4, 6> planes = reflect::frustum_planes(view.view_projection);
@@ -132,6 +131,8 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
     if (!reflect::box_intersects_frustum(planes, bounds)) continue;
     glBindTextureUnit(kHeightsUnit, heights_.texture(water, k));
     set_grid_uniforms(program, s);
+    // A sleeping surface is drawn still (detail normals only) until it wakes with its state.
+    program.set("u_displacement", settings_.effects.displacement && !water.asleep(k) ? 1 : 0);
     if (k < reflections.size()) {
       const SurfaceReflection& r = reflections[k];
       program.set("u_fog_color", s.fog_color);
@@ -224,6 +225,14 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   if (timed_) glEndQuery(GL_TIME_ELAPSED);
   for (GLuint unit = kSceneColorUnit; unit <= kReflectionDepthBUnit; ++unit)
     glBindTextureUnit(unit, 0);
+}
+
+size_t WaterRenderer::gpu_bytes(int surface_id) const {
+  size_t bytes = heights_.gpu_bytes(surface_id);
+  const auto grid = grids_.find(surface_id);
+  if (grid != grids_.end())
+    bytes += static_cast<size_t>(grid->second.index_count) * sizeof(uint32_t);
+  return bytes;
 }
 
 WaterPassMeasurement WaterRenderer::read_probes() const {

@@ -92,6 +92,9 @@ class WaterRenderer {
             const WaterPassInputs& inputs, std::span<const SurfaceReflection> reflections);
   // The GPU-simulated heights of a surface (see WaterHeights::gpu_heights).
   std::vector<float> gpu_heights(int surface_id) const { return heights_.gpu_heights(surface_id); }
+  // Bytes of GPU memory surface `surface_id`'s water holds: its height textures and its share
+  // of the grid index buffers.
+  size_t gpu_bytes(int surface_id) const;
   // A debug view: each surface coloured by its simulated height instead of shaded, grey at
   // the still level, full red (above) or blue (below) at saturate_m; 0 turns it off.
   void set_heights_view(float saturate_m) { heights_view_m_ = saturate_m; }

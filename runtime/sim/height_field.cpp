@@ -381,6 +381,17 @@ glm::vec3 HeightField::normal_at(glm::vec2 point_m) const {
   return glm::normalize(glm::mix(top, bottom, fz));
 }
 
+size_t HeightField::memory_bytes() const {
+  size_t bytes =
+      (u_.capacity() + v_.capacity() + u_next_.capacity() + v_next_.capacity() + free_.capacity()) *
+          sizeof(float) +
+      pinned_.capacity() + runs_.capacity() * sizeof(runs_[0]) +
+      run_start_.capacity() * sizeof(size_t);
+  for (const std::vector<float>& band : band_scratch_)
+    bytes += band.capacity() * sizeof(float);
+  return bytes;
+}
+
 double HeightField::energy() const {
   // The quadratic form of the wave model's own 9-point operator L = a + b, so that what the
   // undamped step conserves (up to O(dt) wobble) is what is measured.

@@ -75,6 +75,8 @@ class HeightField {
   // Sum over free cells of 0.5 v^2 - 0.5 (c/h)^2 u L(u), L the 9-point operator (per unit mass):
   // the quantity damping removes and the undamped wave model keeps nearly constant.
   double energy() const;
+  // Bytes the field holds on the heap (its state, masks, runs and scratch), for reports.
+  size_t memory_bytes() const;
 
  private:
   HeightField(int width, int height, const SimParams& params, glm::vec2 origin_m);

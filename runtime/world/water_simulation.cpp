@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "level/water_bounds.h"
 #include "sim/surface_domain.h"
 #include "sim/thread_pool.h"
+#include "world/water_sleep.h"
 
 namespace tarn::world {
 
@@ -18,6 +20,8 @@ struct WaterSimulation::State {
     sim::HeightField field;
     sim::RippleLayer ripples;
     bool on_gpu = false;
+    bool awake = true;
+    double last_in_view_s = 0.0;  // when it was last in view, for the sleeping rule
     uint64_t version = 1;
     mutable uint64_t display_version = 0;  // the version display_heights holds
     mutable std::vector<float> display;
@@ -26,21 +30,24 @@ struct WaterSimulation::State {
   std::unique_ptr<sim::ThreadPool> pool;  // made on, and used from, the caller's thread
   std::optional<sim::PropMotion> props;
   WaterSimOptions options;
+  SimulationSettings settings;  // the level's: the sleeping rule's distance and budget
   GpuWork gpu_work;
   double time_s = 0.0;
   uint64_t next_layout_version = 1;
 
-  // The surfaces as the props see them (all of them, or only those listed).
-  std::vector<sim::SurfaceWater> prop_water(const std::vector<Surface>& surfaces,
+  // The surfaces as the props see them (all of them, or only those listed). When stepping,
+  // a sleeping surface takes no disturbances; obstacles are pinned on every CPU surface.
+  enum class Use { kPinning, kStepping };
+  std::vector<sim::SurfaceWater> prop_water(const std::vector<Surface>& surfaces, Use use,
                                             std::span<const size_t> only = {}) {
     std::vector<sim::SurfaceWater> water;
     for (size_t k = 0; k < domains.size(); ++k) {
       if (!only.empty() && std::find(only.begin(), only.end(), k) == only.end()) continue;
-      // A GPU surface's field holds its geometry and still heights: props float on it
-      // without disturbing it.
-      const bool on_cpu = !domains[k].on_gpu;
+      // A GPU surface's field holds its geometry and still heights, a sleeping one's its
+      // state as it fell asleep: props float on them without disturbing them.
+      const bool disturbed = !domains[k].on_gpu && (domains[k].awake || use == Use::kPinning);
       water.push_back({surfaces[k].id, surfaces[k].level_m, &domains[k].field,
-                       on_cpu ? &domains[k].ripples : nullptr, on_cpu});
+                       disturbed ? &domains[k].ripples : nullptr, disturbed});
     }
     return water;
   }
@@ -103,6 +110,7 @@ Result<WaterSimulation> WaterSimulation::create(const Level& level,
 }
 
 Status WaterSimulation::rebuild_surfaces(const Level& level, std::span<const int> surface_ids) {
+  state_->settings = level.simulation;
   const std::vector<MaskBounds> bounds = painted_bounds(level.water);
   std::vector<Surface> surfaces;
   std::vector<State::Domain> domains;
@@ -126,6 +134,8 @@ Status WaterSimulation::rebuild_surfaces(const Level& level, std::span<const int
         describe(level, s, *field, bounds[n], on_gpu, state_->next_layout_version++));
     State::Domain domain(std::move(*field));
     domain.on_gpu = on_gpu;
+    // Never in view yet: out of view it sleeps at the first plan, with no grace.
+    domain.last_in_view_s = -std::numeric_limits<double>::infinity();
     domain.version = state_->next_layout_version++;
     domains.push_back(std::move(domain));
     rebuilt.push_back(domains.size() - 1);
@@ -133,7 +143,8 @@ Status WaterSimulation::rebuild_surfaces(const Level& level, std::span<const int
   surfaces_ = std::move(surfaces);
   state_->domains = std::move(domains);
   if (state_->props && !rebuilt.empty()) {
-    std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_, rebuilt);
+    std::vector<sim::SurfaceWater> water =
+        state_->prop_water(surfaces_, State::Use::kPinning, rebuilt);
     state_->props->pin_obstacles(water);
   }
   return Ok{};
@@ -147,7 +158,7 @@ std::optional<size_t> WaterSimulation::index_of(int id) const {
 }
 
 void WaterSimulation::set_props(sim::PropMotion props) {
-  std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_);
+  std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_, State::Use::kPinning);
   props.pin_obstacles(water);
   for (State::Domain& d : state_->domains)
     ++d.version;
@@ -165,7 +176,7 @@ double WaterSimulation::time_s() const {
 void WaterSimulation::step(double dt_s) {
   if (state_->props) {
     // Rigid bodies step at 60 Hz at most, whatever the frame step (a headless --dt 0.1 too).
-    std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_);
+    std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_, State::Use::kStepping);
     const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s * 60.0 - 1e-9)));
     const double h_s = dt_s / substeps;
     for (int k = 0; k < substeps; ++k) {
@@ -176,6 +187,7 @@ void WaterSimulation::step(double dt_s) {
   bool any_on_gpu = false;
   for (State::Domain& d : state_->domains) {
     d.ripples.expire(state_->time_s);
+    if (!d.awake) continue;  // its state waits, unchanged, for it to wake
     if (d.on_gpu) {
       any_on_gpu = true;
     } else {
@@ -253,7 +265,47 @@ uint64_t WaterSimulation::heights_version(size_t index) const {
 GpuWork WaterSimulation::take_gpu_work() {
   GpuWork work = std::move(state_->gpu_work);
   state_->gpu_work = {};
+  for (size_t k = 0; k < surfaces_.size(); ++k)
+    if (state_->domains[k].on_gpu && !state_->domains[k].awake)
+      work.asleep_surface_ids.push_back(surfaces_[k].id);
   return work;
+}
+
+void WaterSimulation::plan_sleep(const CameraState& camera, double time_s) {
+  std::vector<SleepCandidate> candidates;
+  candidates.reserve(surfaces_.size());
+  for (size_t k = 0; k < surfaces_.size(); ++k) {
+    const Surface& s = surfaces_[k];
+    const State::Domain& d = state_->domains[k];
+    candidates.push_back({s.outer_m, s.level_m, static_cast<long long>(s.width) * s.height, d.awake,
+                          d.last_in_view_s});
+  }
+  const SleepDecision decision = decide_sleep(candidates, camera, time_s, state_->settings);
+  for (size_t k = 0; k < surfaces_.size(); ++k) {
+    State::Domain& d = state_->domains[k];
+    // Falling asleep or waking changes how the surface is drawn (still, or its state).
+    if (d.awake != decision.awake[k]) ++d.version;
+    d.awake = decision.awake[k];
+    d.last_in_view_s = decision.last_in_view_s[k];
+  }
+}
+
+bool WaterSimulation::asleep(size_t index) const {
+  return !state_->domains[index].awake;
+}
+
+long long WaterSimulation::awake_cells() const {
+  long long cells = 0;
+  for (size_t k = 0; k < surfaces_.size(); ++k)
+    if (state_->domains[k].awake)
+      cells += static_cast<long long>(surfaces_[k].width) * surfaces_[k].height;
+  return cells;
+}
+
+size_t WaterSimulation::state_bytes(size_t index) const {
+  const State::Domain& d = state_->domains[index];
+  return d.field.memory_bytes() + d.ripples.size() * sizeof(sim::Ripple) +
+         d.display.capacity() * sizeof(float);
 }
 
 }  // namespace tarn::world

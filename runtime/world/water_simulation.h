@@ -14,6 +14,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/camera.h"
 #include "core/error.h"
 #include "level/level.h"
 #include "sim/height_field.h"
@@ -38,6 +39,8 @@ struct GpuWork {
   };
   std::vector<double> steps_s;
   std::vector<Drop> drops;
+  // Surfaces asleep during these steps (WaterSimulation::plan_sleep): they are not stepped.
+  std::vector<int> asleep_surface_ids;
   bool empty() const { return steps_s.empty() && drops.empty(); }
 };
 
@@ -106,6 +109,19 @@ class WaterSimulation {
   uint64_t heights_version(size_t index) const;
   // The GPU's steps and drops since the last call (none unless wave_surfaces_on_gpu).
   GpuWork take_gpu_work();
+
+  // Decides which surfaces the following steps advance, by the level's simulation settings
+  // and water_sleep.h's rule, for a camera at time_s. Until the first call every surface is
+  // awake. A sleeping surface keeps its state and is not stepped; props float on it without
+  // disturbing it (no footprints, no wake ripples: those of the time it slept are not made up
+  // later); drops still land on it.
+  void plan_sleep(const CameraState& camera, double time_s);
+  bool asleep(size_t index) const;
+  // Cells the awake surfaces' grids hold together: what one step costs.
+  long long awake_cells() const;
+  // Bytes of CPU memory surface `index`'s simulation holds: its field, ripples and drawn
+  // heights.
+  size_t state_bytes(size_t index) const;
 
  private:
   struct State;

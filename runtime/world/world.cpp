@@ -163,6 +163,8 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
   frame.mask = &level_->water.mask;
   frame.mask_version = mask_version_;
   frame.gpu_work = water_.take_gpu_work();
+  // The steps taken so far were planned by the last frame; this camera plans the next ones.
+  water_.plan_sleep(camera, time_s);
   frame.prop_poses = prop_poses_;
   return frame;
 }

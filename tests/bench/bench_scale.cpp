@@ -1,10 +1,12 @@
 // tarn-bench scale: how frame cost grows with the level, in one run. The same landscape (the
 // big sample level, runtime/apps/levelgen/big_level.h) is generated at 513², 1025², 2049² and
 // 4097² samples and drawn from the same camera with the terrain LOD on (the default error
-// bound) and off (the full mesh); then, at 1025², with 16 up to all of its surfaces. Each row:
-// terrain_samples, surfaces, frame_ms, main_ms, capture_ms, sim_ms, triangles, rss_mb; main_ms
-// times each frame again with the reflection effect off (no captures), capture_ms is the
-// difference.
+// bound) and off (the full mesh); then, at 1025², with 16 up to 256 surfaces (the level's 138
+// and hill tarns beyond them), most of them asleep by the level's simulation settings. Each
+// row: terrain_samples, surfaces, frame_ms, main_ms, capture_ms, sim_ms, triangles, rss_mb,
+// awake surfaces and cells, and the water's memory (CPU simulation state, GPU textures and
+// index buffers); main_ms times each frame again with the reflection effect off (no
+// captures), capture_ms is the difference.
 
 #include <epoxy/gl.h>
 
@@ -95,6 +97,9 @@ struct Row {
   double frame_ms = 0.0, main_ms = 0.0, capture_ms = 0.0, sim_ms = 0.0;
   size_t triangles = 0, capture_triangles = 0;
   double rss_mb = 0.0;
+  int awake_surfaces = 0;  // after the last frame's plan
+  long long awake_cells = 0;
+  size_t sim_state_bytes = 0, water_gpu_bytes = 0;  // all surfaces together
 };
 
 // The level's first `surfaces` surfaces (lakes first, then the ponds, then the streams), the
@@ -157,6 +162,13 @@ Result<Row> measure(const Level& level, bool lod, const ScaleOptions& o) {
   row.capture_ms = std::max(0.0, row.frame_ms - row.main_ms);
   row.sim_ms = timing_stats(sim_ms).median_ms;
   row.rss_mb = rss_mb();
+  const world::WaterSimulation& water = world->water();
+  for (size_t k = 0; k < water.surfaces().size(); ++k) {
+    if (!water.asleep(k)) ++row.awake_surfaces;
+    row.sim_state_bytes += water.state_bytes(k);
+    row.water_gpu_bytes += renderer->water().gpu_bytes(water.surfaces()[k].id);
+  }
+  row.awake_cells = water.awake_cells();
   return row;
 }
 
@@ -170,7 +182,11 @@ nlohmann::ordered_json to_json(const Row& r) {
           {"sim_ms", r.sim_ms},
           {"triangles", r.triangles},
           {"capture_triangles", r.capture_triangles},
-          {"rss_mb", r.rss_mb}};
+          {"rss_mb", r.rss_mb},
+          {"awake_surfaces", r.awake_surfaces},
+          {"awake_cells", r.awake_cells},
+          {"sim_state_bytes", r.sim_state_bytes},
+          {"water_gpu_bytes", r.water_gpu_bytes}};
 }
 
 // gnuplot: main-pass ms over terrain samples (LOD on and off), frame ms over surfaces.
@@ -212,7 +228,7 @@ Status plot(const std::vector<Row>& rows, size_t terrain_rows, const std::string
 
 int run_scale(ScaleOptions o) {
   std::vector<int> sizes = {513, 1025, 2049, 4097};
-  std::vector<int> surface_counts = {16, 32, 64, 128, 138};
+  std::vector<int> surface_counts = {16, 32, 64, 128, 138, 192, 256};
   int sweep_size = 1025;
   if (o.quick) {
     o.width = 160;
@@ -229,17 +245,23 @@ int run_scale(ScaleOptions o) {
   std::vector<Row> rows;
   std::ostringstream md;
   md << "| terrain samples | surfaces | LOD | frame ms | main ms | capture ms | sim ms | "
-        "triangles (main) | RSS MiB |\n|---|---|---|---|---|---|---|---|---|\n";
+        "triangles (main) | RSS MiB | awake | awake cells | sim KiB/surface | GPU KiB/surface "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto add = [&](const Level& level, bool lod) -> Status {
     std::fprintf(stderr, "%d² samples, %zu surfaces, LOD %s\n", level.terrain.heightmap.width,
                  level.water.surfaces.size(), lod ? "on" : "off");
     auto row = measure(level, lod, o);
     if (!row) return row.error();
     rows.push_back(*row);
-    char line[256];
-    std::snprintf(line, sizeof line, "| %d² | %d | %s | %.1f | %.1f | %.1f | %.2f | %zu | %.0f |\n",
+    char line[320];
+    const double per_surface_kib = 1.0 / 1024.0 / std::max(1, row->surfaces);
+    std::snprintf(line, sizeof line,
+                  "| %d² | %d | %s | %.1f | %.1f | %.1f | %.2f | %zu | %.0f | %d | %lld | %.0f | "
+                  "%.0f |\n",
                   row->samples, row->surfaces, lod ? "on" : "off", row->frame_ms, row->main_ms,
-                  row->capture_ms, row->sim_ms, row->triangles, row->rss_mb);
+                  row->capture_ms, row->sim_ms, row->triangles, row->rss_mb, row->awake_surfaces,
+                  row->awake_cells, static_cast<double>(row->sim_state_bytes) * per_surface_kib,
+                  static_cast<double>(row->water_gpu_bytes) * per_surface_kib);
     md << line;
     return Ok{};
   };
@@ -249,11 +271,16 @@ int run_scale(ScaleOptions o) {
       if (Status s = add(level, lod); !s) return fail(s.error().message());
   }
   // The rows of each size, LOD on then off, above; the surface sweep below.
-  const Level sweep_level = levelgen::make_big_valley(sweep_size);
+  const Level sweep_level = levelgen::make_big_valley(sweep_size, surface_counts.back());
   for (const int surfaces : surface_counts)
     if (Status s = add(with_surfaces(sweep_level, surfaces), true); !s)
       return fail(s.error().message());
 
+  const auto frame_ms_with = [&](int surfaces) {
+    for (size_t k = 2 * sizes.size(); k < rows.size(); ++k)
+      if (rows[k].surfaces == surfaces) return rows[k].frame_ms;
+    return 0.0;
+  };
   const auto main_ms_at = [&](int samples, bool lod) {
     for (const Row& r : rows)
       if (r.samples == samples && r.lod == lod) return r.main_ms;
@@ -264,11 +291,14 @@ int run_scale(ScaleOptions o) {
                 "\nBig Valley resampled, camera 'valley' at t = %.0f s, %dx%d, median of %d frames "
                 "after %d, LOD at %.1f px; main ms = the same frame without reflections (no "
                 "captures), capture ms = frame - main. Main pass at %d² "
-                "over %d²: %.2fx with the LOD, %.2fx without. %s\n",
+                "over %d²: %.2fx with the LOD, %.2fx without. Frame with %d surfaces over %d: "
+                "%.2fx. %s\n",
                 o.camera_t_s, o.width, o.height, o.frames, o.warmup_frames, kDefaultTerrainErrorPx,
                 sizes.back(), sizes.front(),
                 main_ms_at(sizes.back(), true) / main_ms_at(sizes.front(), true),
                 main_ms_at(sizes.back(), false) / main_ms_at(sizes.front(), false),
+                surface_counts.back(), surface_counts.front(),
+                frame_ms_with(surface_counts.back()) / frame_ms_with(surface_counts.front()),
                 gl::describe_current_context().c_str());
   md << line;
   std::printf("%s", md.str().c_str());

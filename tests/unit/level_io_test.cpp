@@ -76,6 +76,19 @@ TEST(LevelIo, RenderSettingsRoundTripAndDefaultsAreNotWritten) {
   EXPECT_TRUE(loaded->level.render.effects.reflection);
 }
 
+TEST(LevelIo, SimulationSettingsRoundTripAndDefaultsAreNotWritten) {
+  ScratchDir plain, budgeted;
+  Level level = make_small_level();
+  ASSERT_TRUE(save_level(level, plain.path()).ok());
+  EXPECT_EQ(read_text(plain / "level.json").find("\"simulation\""), std::string::npos);
+  level.simulation.wake_distance_m = 250.0;
+  level.simulation.max_cells_per_step = 40000;
+  ASSERT_TRUE(save_level(level, budgeted.path()).ok());
+  auto loaded = load_level(budgeted.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level.simulation, level.simulation);
+}
+
 TEST(LevelIo, PropPathAndDensityRoundTripAndDefaultsAreNotWritten) {
   ScratchDir plain, boat;
   Level level = make_small_level();

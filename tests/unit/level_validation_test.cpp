@@ -219,6 +219,24 @@ TEST_F(LevelValidation, FresnelExponentOutOfRange) {
   expect_refused("level.json", "render.fresnel_exponent", "must be in");
 }
 
+TEST_F(LevelValidation, SimulationBudgetOutOfRangeOrUnknownIsRefused) {
+  json j = read_json();
+  j["simulation"]["max_cells_per_step"] = -1;
+  write_json(j);
+  expect_refused("level.json", "simulation.max_cells_per_step", "must be in");
+  j["simulation"]["max_cells_per_step"] = 1.5;
+  write_json(j);
+  expect_refused("level.json", "simulation.max_cells_per_step", "must be an integer");
+  j["simulation"]["max_cells_per_step"] = 1000;
+  j["simulation"]["wake_distance_m"] = -3.0;
+  write_json(j);
+  expect_refused("level.json", "simulation.wake_distance_m", "must be in");
+  j["simulation"].erase("wake_distance_m");
+  j["simulation"]["sleep"] = true;
+  write_json(j);
+  expect_refused("level.json", "simulation.sleep", "is not a known field");
+}
+
 TEST_F(LevelValidation, MissingRequiredField) {
   json j = read_json();
   j["terrain"].erase("heightmap");

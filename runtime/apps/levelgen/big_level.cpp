@@ -116,7 +116,7 @@ WaterSurface surface_named(int id, const std::string& name) {
 
 // The bodies, placed on the landscape as a function (not the grid), so every resolution gets
 // the same water at the same levels.
-std::vector<Body> place_bodies() {
+std::vector<Body> place_bodies(int surfaces) {
   std::vector<Body> bodies;
   int id = 1;
   // Lakes on the valley sides and in side basins.
@@ -174,6 +174,24 @@ std::vector<Body> place_bodies() {
     if (steps.empty()) throw std::logic_error("stream " + std::to_string(s + 1) + " finds no room");
     bodies.insert(bodies.end(), steps.begin(), steps.end());
     id += static_cast<int>(steps.size());
+  }
+  // Hill tarns, as many as asked beyond the 138: discs of 4-8 m at the points of a
+  // low-discrepancy (R2) sequence over the level, each kept where it touches no other body.
+  constexpr double kR2X = 0.7548776662466927, kR2Z = 0.5698402909980532;
+  for (int k = 0; static_cast<int>(bodies.size()) < surfaces; ++k) {
+    if (k > 100000) throw std::logic_error("no room for " + std::to_string(surfaces) + " bodies");
+    const double fx = std::fmod(0.5 + kR2X * k, 1.0), fz = std::fmod(0.5 + kR2Z * k, 1.0);
+    Body tarn;
+    tarn.a_m = tarn.b_m = {60.0 + fx * (kSizeM.x - 120.0), 60.0 + fz * (kSizeM.y - 120.0)};
+    tarn.shore_m = 4.0 + 4.0 * std::fmod(0.37 * k, 1.0);
+    tarn.depth_m = 1.0;
+    tarn.bank_m = 2.0;
+    if (std::any_of(bodies.begin(), bodies.end(),
+                    [&](const Body& other) { return too_close(tarn, other); }))
+      continue;
+    tarn.surface = surface_named(id, "hill tarn " + std::to_string(id - kBigValleySurfaces));
+    ++id;
+    bodies.push_back(tarn);
   }
   // Each level: the lowest natural ground along the body's centre line, less a little, to
   // 1 cm, so the water sits in the ground and the rim holds it where the ground falls away.
@@ -302,14 +320,14 @@ void add_props(Level& level, const std::vector<Body>& bodies) {
 
 }  // namespace
 
-Level make_big_valley(int samples) {
+Level make_big_valley(int samples, int surfaces) {
   Grid grid{samples, kSizeM.x / (samples - 1), {}, {}};
   grid.heights_m.resize(static_cast<size_t>(samples) * samples);
   grid.owner.assign(grid.heights_m.size(), -1);
   for (int j = 0; j < samples; ++j)
     for (int i = 0; i < samples; ++i)
       grid.at(i, j) = ground_m(i * grid.spacing_m, j * grid.spacing_m);
-  const std::vector<Body> bodies = place_bodies();
+  const std::vector<Body> bodies = place_bodies(surfaces);
 
   Level level;
   level.name = "Big Valley";
@@ -320,6 +338,10 @@ Level make_big_valley(int samples) {
   for (const Body& body : bodies)
     level.water.surfaces.push_back(body.surface);
   level.schedule.captures_per_frame = 4;
+  // Most of the valley's water is far from any one view: it sleeps beyond 400 m and out of
+  // view, and a step advances at most 64 Ki cells (the nearest surfaces first).
+  level.simulation.wake_distance_m = 400.0;
+  level.simulation.max_cells_per_step = 65536;
   add_cameras(level, bodies);
   add_props(level, bodies);
   return level;

@@ -45,6 +45,7 @@ struct ScaleOptions {
   int warmup_frames = 2;
   double camera_t_s = 18.0;  // where on the level's "valley" path the camera stands
   bool quick = false;        // 160x90, 257² and 513², 8 and 16 surfaces, 1 + 1 frames
+  bool sweep_only = false;   // only the surface sweep (no terrain rows)
   std::optional<std::string> json_file, markdown_file, plot_file;
 };
 
@@ -56,6 +57,8 @@ void declare(CLI::App& app, ScaleOptions& o) {
                    "a whole number of frames", "untimed frames before them (default 2)");
   apps::add_flag(app, "--quick", o.quick,
                  "160x90, 257 and 513 samples, 8 and 16 surfaces, 1 frame (a smoke run)");
+  apps::add_flag(app, "--sweep-only", o.sweep_only,
+                 "only the rows over 16..256 surfaces, not the terrain sizes");
   apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
                  "write {\"rows\": [...]} as JSON");
   apps::add_text(app, "--markdown", "FILE", o.markdown_file, "needs a file name",
@@ -239,6 +242,7 @@ int run_scale(ScaleOptions o) {
     surface_counts = {8, 16};
     sweep_size = 257;
   }
+  if (o.sweep_only) sizes.clear();
   auto context = gl::HeadlessContext::create();
   if (!context) return fail(context.error().message());
 
@@ -271,13 +275,14 @@ int run_scale(ScaleOptions o) {
       if (Status s = add(level, lod); !s) return fail(s.error().message());
   }
   // The rows of each size, LOD on then off, above; the surface sweep below.
+  const size_t terrain_rows = rows.size();
   const Level sweep_level = levelgen::make_big_valley(sweep_size, surface_counts.back());
   for (const int surfaces : surface_counts)
     if (Status s = add(with_surfaces(sweep_level, surfaces), true); !s)
       return fail(s.error().message());
 
   const auto frame_ms_with = [&](int surfaces) {
-    for (size_t k = 2 * sizes.size(); k < rows.size(); ++k)
+    for (size_t k = terrain_rows; k < rows.size(); ++k)
       if (rows[k].surfaces == surfaces) return rows[k].frame_ms;
     return 0.0;
   };
@@ -286,20 +291,23 @@ int run_scale(ScaleOptions o) {
       if (r.samples == samples && r.lod == lod) return r.main_ms;
     return 0.0;
   };
+  if (sizes.empty()) sizes = {sweep_size};  // --sweep-only: no terrain ratios (0)
+  const auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
   char line[512];
-  std::snprintf(line, sizeof line,
-                "\nBig Valley resampled, camera 'valley' at t = %.0f s, %dx%d, median of %d frames "
-                "after %d, LOD at %.1f px; main ms = the same frame without reflections (no "
-                "captures), capture ms = frame - main. Main pass at %d² "
-                "over %d²: %.2fx with the LOD, %.2fx without. Frame with %d surfaces over %d: "
-                "%.2fx. %s\n",
-                o.camera_t_s, o.width, o.height, o.frames, o.warmup_frames, kDefaultTerrainErrorPx,
-                sizes.back(), sizes.front(),
-                main_ms_at(sizes.back(), true) / main_ms_at(sizes.front(), true),
-                main_ms_at(sizes.back(), false) / main_ms_at(sizes.front(), false),
-                surface_counts.back(), surface_counts.front(),
-                frame_ms_with(surface_counts.back()) / frame_ms_with(surface_counts.front()),
-                gl::describe_current_context().c_str());
+  std::snprintf(
+      line, sizeof line,
+      "\nBig Valley resampled, camera 'valley' at t = %.0f s, %dx%d, median of %d frames "
+      "after %d, LOD at %.1f px; main ms = the same frame without reflections (no "
+      "captures), capture ms = frame - main. Main pass at %d² "
+      "over %d²: %.2fx with the LOD, %.2fx without. Frame with %d surfaces over %d: "
+      "%.2fx. %s\n",
+      o.camera_t_s, o.width, o.height, o.frames, o.warmup_frames, kDefaultTerrainErrorPx,
+      sizes.back(), sizes.front(),
+      o.sweep_only ? 0.0 : ratio(main_ms_at(sizes.back(), true), main_ms_at(sizes.front(), true)),
+      o.sweep_only ? 0.0 : ratio(main_ms_at(sizes.back(), false), main_ms_at(sizes.front(), false)),
+      surface_counts.back(), surface_counts.front(),
+      ratio(frame_ms_with(surface_counts.back()), frame_ms_with(surface_counts.front())),
+      gl::describe_current_context().c_str());
   md << line;
   std::printf("%s", md.str().c_str());
 
@@ -322,7 +330,7 @@ int run_scale(ScaleOptions o) {
     if (!out) return fail(*o.json_file + ": could not be written");
   }
   if (o.plot_file) {
-    if (Status plotted = plot(rows, 2 * sizes.size(), *o.plot_file); !plotted)
+    if (Status plotted = plot(rows, terrain_rows, *o.plot_file); !plotted)
       return fail(plotted.error().message());
   }
   if (Status clean = gl::check_no_gl_errors((*context)->gl_errors()); !clean) {

@@ -61,6 +61,7 @@ target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE tarn_warnings nlohm
 add_library(tarn_world STATIC
   world/picking.cpp
   world/prop_assets.cpp
+  world/water_lod.cpp
   world/water_simulation.cpp
   world/water_sleep.cpp
   world/world.cpp)

@@ -26,6 +26,7 @@ add_executable(tarn_unit_tests
   terrain_mesh_test.cpp
   tool_options_test.cpp
   viewer_options_test.cpp
+  water_lod_test.cpp
   water_sleep_test.cpp
   world_test.cpp)
 target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_commands tarn_editor_launcher tarn_editor_model tarn_editor_options tarn_editor_state tarn_level tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_tool_cli tarn_viewer_options tarn_world tarn_warnings GTest::gtest_main

@@ -68,7 +68,9 @@ target_link_libraries(tarn_reflect PUBLIC tarn_level PRIVATE $<BUILD_INTERFACE:t
 add_library(tarn_world STATIC
   world/picking.cpp
   world/prop_assets.cpp
+  world/water_lod.cpp
   world/water_simulation.cpp
+  world/water_sleep.cpp
   world/world.cpp)
 target_link_libraries(tarn_world PUBLIC tarn_level tarn_sim tarn_reflect tarn_assets
   PRIVATE $<BUILD_INTERFACE:tarn_warnings>)

@@ -1,10 +1,12 @@
 // tarn-bench scale: how frame cost grows with the level, in one run. The same landscape (the
 // big sample level, runtime/apps/levelgen/big_level.h) is generated at 513², 1025², 2049² and
 // 4097² samples and drawn from the same camera with the terrain LOD on (the default error
-// bound) and off (the full mesh); then, at 1025², with 16 up to all of its surfaces. Each row:
-// terrain_samples, surfaces, frame_ms, main_ms, capture_ms, sim_ms, triangles, rss_mb; main_ms
-// times each frame again with the reflection effect off (no captures), capture_ms is the
-// difference.
+// bound) and off (the full mesh); then, at 1025², with 16 up to 256 surfaces (the level's 138
+// and hill tarns beyond them), most of them asleep by the level's simulation settings. Each
+// row: terrain_samples, surfaces, frame_ms, main_ms, capture_ms, sim_ms, triangles, rss_mb,
+// awake surfaces and cells, and the water's memory (CPU simulation state, GPU textures and
+// index buffers); main_ms times each frame again with the reflection effect off (no
+// captures), capture_ms is the difference.
 
 #include <epoxy/gl.h>
 
@@ -43,6 +45,7 @@ struct ScaleOptions {
   int warmup_frames = 2;
   double camera_t_s = 18.0;  // where on the level's "valley" path the camera stands
   bool quick = false;        // 160x90, 257² and 513², 8 and 16 surfaces, 1 + 1 frames
+  bool sweep_only = false;   // only the surface sweep (no terrain rows)
   std::optional<std::string> json_file, markdown_file, plot_file;
 };
 
@@ -54,6 +57,8 @@ void declare(CLI::App& app, ScaleOptions& o) {
                    "a whole number of frames", "untimed frames before them (default 2)");
   apps::add_flag(app, "--quick", o.quick,
                  "160x90, 257 and 513 samples, 8 and 16 surfaces, 1 frame (a smoke run)");
+  apps::add_flag(app, "--sweep-only", o.sweep_only,
+                 "only the rows over 16..256 surfaces, not the terrain sizes");
   apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
                  "write {\"rows\": [...]} as JSON");
   apps::add_text(app, "--markdown", "FILE", o.markdown_file, "needs a file name",
@@ -90,6 +95,9 @@ struct Row {
   double frame_ms = 0.0, main_ms = 0.0, capture_ms = 0.0, sim_ms = 0.0;
   size_t triangles = 0, capture_triangles = 0;
   double rss_mb = 0.0;
+  int awake_surfaces = 0;  // after the last frame's plan
+  long long awake_cells = 0;
+  size_t sim_state_bytes = 0, water_gpu_bytes = 0;  // all surfaces together
 };
 
 // The level's first `surfaces` surfaces (lakes first, then the ponds, then the streams), the
@@ -152,6 +160,13 @@ Result<Row> measure(const Level& level, bool lod, const ScaleOptions& o) {
   row.capture_ms = std::max(0.0, row.frame_ms - row.main_ms);
   row.sim_ms = timing_stats(sim_ms).median_ms;
   row.rss_mb = rss_mb();
+  const world::WaterSimulation& water = world->water();
+  for (size_t k = 0; k < water.surfaces().size(); ++k) {
+    if (!water.asleep(k)) ++row.awake_surfaces;
+    row.sim_state_bytes += water.state_bytes(k);
+    row.water_gpu_bytes += renderer->water().gpu_bytes(water.surfaces()[k].id);
+  }
+  row.awake_cells = water.awake_cells();
   return row;
 }
 
@@ -165,7 +180,11 @@ nlohmann::ordered_json to_json(const Row& r) {
           {"sim_ms", r.sim_ms},
           {"triangles", r.triangles},
           {"capture_triangles", r.capture_triangles},
-          {"rss_mb", r.rss_mb}};
+          {"rss_mb", r.rss_mb},
+          {"awake_surfaces", r.awake_surfaces},
+          {"awake_cells", r.awake_cells},
+          {"sim_state_bytes", r.sim_state_bytes},
+          {"water_gpu_bytes", r.water_gpu_bytes}};
 }
 
 // gnuplot: main-pass ms over terrain samples (LOD on and off), frame ms over surfaces.
@@ -207,7 +226,7 @@ Status plot(const std::vector<Row>& rows, size_t terrain_rows, const std::string
 
 int run_scale(ScaleOptions o) {
   std::vector<int> sizes = {513, 1025, 2049, 4097};
-  std::vector<int> surface_counts = {16, 32, 64, 128, 138};
+  std::vector<int> surface_counts = {16, 32, 64, 128, 138, 192, 256};
   int sweep_size = 1025;
   if (o.quick) {
     o.width = 160;
@@ -218,23 +237,30 @@ int run_scale(ScaleOptions o) {
     surface_counts = {8, 16};
     sweep_size = 257;
   }
+  if (o.sweep_only) sizes.clear();
   auto context = gl::HeadlessContext::create();
   if (!context) return apps::report(context.error());
 
   std::vector<Row> rows;
   std::ostringstream md;
   md << "| terrain samples | surfaces | LOD | frame ms | main ms | capture ms | sim ms | "
-        "triangles (main) | RSS MiB |\n|---|---|---|---|---|---|---|---|---|\n";
+        "triangles (main) | RSS MiB | awake | awake cells | sim KiB/surface | GPU KiB/surface "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   const auto add = [&](const Level& level, bool lod) -> Status {
     std::fprintf(stderr, "%d² samples, %zu surfaces, LOD %s\n", level.terrain.heightmap.width,
                  level.water.surfaces.size(), lod ? "on" : "off");
     auto row = measure(level, lod, o);
     if (!row) return row.error();
     rows.push_back(*row);
-    char line[256];
-    std::snprintf(line, sizeof line, "| %d² | %d | %s | %.1f | %.1f | %.1f | %.2f | %zu | %.0f |\n",
+    char line[320];
+    const double per_surface_kib = 1.0 / 1024.0 / std::max(1, row->surfaces);
+    std::snprintf(line, sizeof line,
+                  "| %d² | %d | %s | %.1f | %.1f | %.1f | %.2f | %zu | %.0f | %d | %lld | %.0f | "
+                  "%.0f |\n",
                   row->samples, row->surfaces, lod ? "on" : "off", row->frame_ms, row->main_ms,
-                  row->capture_ms, row->sim_ms, row->triangles, row->rss_mb);
+                  row->capture_ms, row->sim_ms, row->triangles, row->rss_mb, row->awake_surfaces,
+                  row->awake_cells, static_cast<double>(row->sim_state_bytes) * per_surface_kib,
+                  static_cast<double>(row->water_gpu_bytes) * per_surface_kib);
     md << line;
     return Ok{};
   };
@@ -244,27 +270,39 @@ int run_scale(ScaleOptions o) {
       if (Status s = add(level, lod); !s) return apps::report(s.error());
   }
   // The rows of each size, LOD on then off, above; the surface sweep below.
-  const Level sweep_level = levelgen::make_big_valley(sweep_size);
+  const size_t terrain_rows = rows.size();
+  const Level sweep_level = levelgen::make_big_valley(sweep_size, surface_counts.back());
   for (const int surfaces : surface_counts)
     if (Status s = add(with_surfaces(sweep_level, surfaces), true); !s)
       return apps::report(s.error());
 
+  const auto frame_ms_with = [&](int surfaces) {
+    for (size_t k = terrain_rows; k < rows.size(); ++k)
+      if (rows[k].surfaces == surfaces) return rows[k].frame_ms;
+    return 0.0;
+  };
   const auto main_ms_at = [&](int samples, bool lod) {
     for (const Row& r : rows)
       if (r.samples == samples && r.lod == lod) return r.main_ms;
     return 0.0;
   };
+  if (sizes.empty()) sizes = {sweep_size};  // --sweep-only: no terrain ratios (0)
+  const auto ratio = [](double a, double b) { return b > 0.0 ? a / b : 0.0; };
   char line[512];
-  std::snprintf(line, sizeof line,
-                "\nBig Valley resampled, camera 'valley' at t = %.0f s, %dx%d, median of %d frames "
-                "after %d, LOD at %.1f px; main ms = the same frame without reflections (no "
-                "captures), capture ms = frame - main. Main pass at %d² "
-                "over %d²: %.2fx with the LOD, %.2fx without. %s\n",
-                o.camera_t_s, o.width, o.height, o.frames, o.warmup_frames, kDefaultTerrainErrorPx,
-                sizes.back(), sizes.front(),
-                main_ms_at(sizes.back(), true) / main_ms_at(sizes.front(), true),
-                main_ms_at(sizes.back(), false) / main_ms_at(sizes.front(), false),
-                gl::describe_current_context().c_str());
+  std::snprintf(
+      line, sizeof line,
+      "\nBig Valley resampled, camera 'valley' at t = %.0f s, %dx%d, median of %d frames "
+      "after %d, LOD at %.1f px; main ms = the same frame without reflections (no "
+      "captures), capture ms = frame - main. Main pass at %d² "
+      "over %d²: %.2fx with the LOD, %.2fx without. Frame with %d surfaces over %d: "
+      "%.2fx. %s\n",
+      o.camera_t_s, o.width, o.height, o.frames, o.warmup_frames, kDefaultTerrainErrorPx,
+      sizes.back(), sizes.front(),
+      o.sweep_only ? 0.0 : ratio(main_ms_at(sizes.back(), true), main_ms_at(sizes.front(), true)),
+      o.sweep_only ? 0.0 : ratio(main_ms_at(sizes.back(), false), main_ms_at(sizes.front(), false)),
+      surface_counts.back(), surface_counts.front(),
+      ratio(frame_ms_with(surface_counts.back()), frame_ms_with(surface_counts.front())),
+      gl::describe_current_context().c_str());
   md << line;
   std::printf("%s", md.str().c_str());
 
@@ -287,7 +325,7 @@ int run_scale(ScaleOptions o) {
     if (!out) return apps::report(Error{*o.json_file, "", "could not be written"});
   }
   if (o.plot_file) {
-    if (Status plotted = plot(rows, 2 * sizes.size(), *o.plot_file); !plotted)
+    if (Status plotted = plot(rows, terrain_rows, *o.plot_file); !plotted)
       return apps::report(plotted.error());
   }
   return exit_code_after_gl_errors(**context);

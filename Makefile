@@ -40,7 +40,7 @@ test-asan: $(DEPS_STAMP)
 # clang 14. `make test` runs each for a fixed number of runs from its corpus; `make fuzz` runs
 # each for FUZZ_SECONDS, keeping what it finds in build-fuzz/found/NAME/ (crashes beside it).
 FUZZ_SECONDS ?= 60
-FUZZERS := level_json
+FUZZERS := level_json level_images gltf_asset tool_options
 
 fuzz-build: $(DEPS_STAMP)
 	@cmake --preset fuzz >/dev/null
@@ -52,6 +52,7 @@ test-fuzz: fuzz-build
 fuzz: fuzz-build
 	@for f in $(FUZZERS); do \
 	  mkdir -p build-fuzz/found/$$f build-fuzz/crashes/$$f && \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/unit/lsan.supp:print_suppressions=0 \
 	  build-fuzz/bin/$$f -max_total_time=$(FUZZ_SECONDS) -timeout=60 -rss_limit_mb=2048 \
 	    -artifact_prefix=build-fuzz/crashes/$$f/ build-fuzz/found/$$f tests/fuzz/corpus/$$f || exit 1; \
 	done

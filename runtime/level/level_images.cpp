@@ -4,7 +4,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 #include <optional>
@@ -106,6 +109,69 @@ std::vector<unsigned char> read_head(const fs::path& path, size_t count) {
   return head;
 }
 
+// OpenEXR (3.1) allocates each header attribute at the size the file declares before reading
+// it, and its line-offset table from the data window: a 765-byte file declaring a 2 GB string
+// attribute took a minute and gigabytes (found by the level_images fuzz harness). So the header
+// is walked here first: every attribute must lie inside the file and the data window within the
+// image side limits. Empty: fine; else the reason.
+std::string exr_header_problem(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return "cannot be read";
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  const off_t file_size = ::lseek(fd, 0, SEEK_END);
+  off_t at = 8;  // magic and version
+  unsigned char version[4] = {};
+  if (file_size < 8 || ::pread(fd, version, 4, 4) != 4) return "EXR file shorter than its header";
+  const bool multipart = (version[1] & 0x10) != 0;  // bit 12 of the version field
+  // A null-terminated name of at most 255 characters (long names) at `at`; none past the file.
+  auto read_name = [&](std::string& name) {
+    char text[256];
+    const ssize_t got = ::pread(fd, text, sizeof text, at);
+    if (got <= 0) return false;
+    const void* end = std::memchr(text, '\0', static_cast<size_t>(got));
+    if (!end) return false;
+    name.assign(text, static_cast<size_t>(static_cast<const char*>(end) - text));
+    at += static_cast<off_t>(name.size() + 1);
+    return true;
+  };
+  for (int header = 0;; ++header) {
+    bool empty_header = true;
+    for (;;) {
+      std::string name, type;
+      if (!read_name(name)) return "EXR header attribute name runs past the file";
+      if (name.empty()) break;  // the end of this header
+      empty_header = false;
+      if (!read_name(type)) return "EXR header attribute type runs past the file";
+      int32_t size = 0;
+      if (::pread(fd, &size, 4, at) != 4) return "EXR header runs past the file";
+      at += 4;
+      if (size < 0 || size > file_size - at) {
+        return "EXR header attribute \"" + schema::printable(name) + "\" declares " +
+               std::to_string(size) + " bytes, more than the file holds";
+      }
+      if (name == "dataWindow" && type == "box2i" && size == 16) {
+        int32_t box[4];
+        if (::pread(fd, box, 16, at) != 16) return "EXR header runs past the file";
+        const int64_t width = int64_t{box[2]} - box[0] + 1, height = int64_t{box[3]} - box[1] + 1;
+        if (width < schema::kMinImageSide || height < schema::kMinImageSide ||
+            width > schema::kMaxImageSide || height > schema::kMaxImageSide) {
+          return "EXR data window " + std::to_string(width) + "x" + std::to_string(height) +
+                 " is outside " + std::to_string(schema::kMinImageSide) + ".." +
+                 std::to_string(schema::kMaxImageSide) + " per side";
+        }
+      }
+      at += size;
+    }
+    // A single-part file has one header; a multi-part one ends with an empty header.
+    if (!multipart || empty_header) break;
+    if (header > 64) return "EXR file with more than 64 parts";
+  }
+  return "";
+}
+
 std::string format_names(std::span<const schema::ImageFormat> formats) {
   std::string names;
   for (const schema::ImageFormat f : formats)
@@ -136,6 +202,10 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_checked(
     return Error{shown, "image",
                  std::string("does not start like a ") + schema::to_string(*format) +
                      " file (its first bytes do not match the extension)"};
+  }
+  if (*format == schema::ImageFormat::kOpenExr) {
+    if (const std::string problem = exr_header_problem(path); !problem.empty())
+      return Error{shown, "image", problem};
   }
   // A PNG's colour type is byte 25 (in IHDR, the first chunk). A palette has no heights or
   // ids to read, and an index past its PLTE would be decoded as something: refused.
@@ -218,6 +288,18 @@ Result<Heightmap> read_heightmap(const fs::path& path, const std::string& shown)
   // error state set (an LZW TIFF cut short reads as zeros).
   if (!read || in->has_error()) {
     return Error{shown, "pixels", one_line(in->geterror())};
+  }
+  // A float or half sample may hold NaN or an infinity, which no height is: refused here,
+  // where the samples are read, so no NaN reaches the terrain (found by the level_images
+  // fuzz harness).
+  const auto bad =
+      std::find_if(map.values.begin(), map.values.end(), [](float v) { return !std::isfinite(v); });
+  if (bad != map.values.end()) {
+    const size_t at = static_cast<size_t>(bad - map.values.begin());
+    return Error{shown,
+                 "pixel (" + std::to_string(at % static_cast<size_t>(map.width)) + ", " +
+                     std::to_string(at / static_cast<size_t>(map.width)) + ")",
+                 "is not a finite number"};
   }
   return map;
 }

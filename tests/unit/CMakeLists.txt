@@ -9,6 +9,7 @@ add_executable(tarn_unit_tests
   editor_options_test.cpp
   editor_shortcuts_test.cpp
   editor_state_test.cpp
+  fuzz_regressions_test.cpp
   gltf_asset_test.cpp
   level_fixture.cpp
   level_io_test.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/parse_number.h"
+#include "level/level_schema.h"
 
 namespace tarn::apps {
 
@@ -135,15 +136,17 @@ Status parse_args(const ToolText& text, bool keeps_rest,
   if (keeps_rest) {
     parsed.rest = std::move(left);
     if (!parsed.rest.empty() && parsed.rest.front().starts_with("-") && parsed.rest.front() != "-")
-      return Error{"", parsed.rest.front(), "unknown option (see --help)"};
+      return Error{"", schema::printable(parsed.rest.front()), "unknown option (see --help)"};
   } else if (!left.empty()) {
+    // Echoed quoted and escaped when it is not plain text (a line break, an escape sequence).
     const std::string& extra = left.front();
+    const std::string shown = schema::printable(extra);
     if (extra.starts_with("-") && extra.size() > 1)
-      return Error{"", extra, "unknown option (see --help)"};
+      return Error{"", shown, "unknown option (see --help)"};
     const auto positionals =
         app->get_options([](const CLI::Option* o) { return o->get_positional(); });
-    if (positionals.empty()) return Error{"", extra, "unexpected argument (see --help)"};
-    return Error{"", extra, "only one " + positionals.front()->get_name() + " may be given"};
+    if (positionals.empty()) return Error{"", shown, "unexpected argument (see --help)"};
+    return Error{"", shown, "only one " + positionals.front()->get_name() + " may be given"};
   }
   return after(parsed);
 }
@@ -278,7 +281,8 @@ void add_size_option(CLI::App& app, int& width, int& height, const std::string& 
   add_value(app, "--size", "WxH", help, [&width, &height](const std::string& text) {
     const auto size = parse_pixel_size(text);
     if (!size) {
-      return "expected WxH like 1280x720, each side between 16 and 8192 pixels, got '" + text + "'";
+      return "expected WxH like 1280x720, each side between 16 and 8192 pixels, got " +
+             schema::json_literal(text);
     }
     width = size->width;
     height = size->height;

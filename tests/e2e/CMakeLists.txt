@@ -5,6 +5,13 @@ add_test(NAME e2e.viewer_controls
 # Alone: a busy llvmpipe beside it makes frames slow and input timing loose.
 set_tests_properties(e2e.viewer_controls PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 
+# A short soak: 1500 frames headless at 160x90, resident memory growth after the warm-up at most
+# 5 % and zero GL errors (docs/reliability.md has the 20,000-frame run).
+add_test(NAME e2e.viewer_soak
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_soak.sh $<TARGET_FILE_DIR:tarn-viewer>
+          ${PROJECT_SOURCE_DIR} 1500 5)
+set_tests_properties(e2e.viewer_soak PROPERTIES TIMEOUT 600)
+
 # The editor: a stroke, save, undo, save, quit; and a SIGKILL in the middle of a save.
 if(TARGET tarn-editor)
   add_test(NAME e2e.editor_edit_save
@@ -41,4 +48,10 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_save_full_disk.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tarn_full_disk_shim>)
   set_tests_properties(e2e.editor_save_full_disk PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  # The viewer's --screenshot and --sequence onto the same full disk: one error line, exit 1,
+  # no truncated or 0-byte PNG left (headless, no X server).
+  add_test(NAME e2e.viewer_outputs_full_disk
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_outputs_full_disk.sh
+            $<TARGET_FILE_DIR:tarn-viewer> ${PROJECT_SOURCE_DIR} $<TARGET_FILE:tarn_full_disk_shim>)
+  set_tests_properties(e2e.viewer_outputs_full_disk PROPERTIES TIMEOUT 180)
 endif()

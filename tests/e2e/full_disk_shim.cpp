@@ -1,8 +1,9 @@
-// LD_PRELOAD shim for tests/e2e/editor_save_full_disk.sh: while the file named by
-// TARN_TEST_FULL_DISK_FLAG exists, write(2) and fwrite(3) into files under the folder
-// TARN_TEST_FULL_DISK_DIR fail with ENOSPC, as on a full disk. Everything else passes through
-// untouched. (OpenImageIO's PNG writer does not reach either through the dynamic linker, so in a
-// save it is level.json's write that fails: after the images, before the backups.)
+// LD_PRELOAD shim for tests/e2e/editor_save_full_disk.sh and viewer_outputs_full_disk.sh: while
+// the file named by TARN_TEST_FULL_DISK_FLAG exists, write(2), pwrite(2) and fwrite(3) into
+// files under the folder TARN_TEST_FULL_DISK_DIR fail with ENOSPC, as on a full disk.
+// Everything else passes through untouched. (OpenImageIO's own file output writes with
+// pwrite(2), through libOpenImageIO_Util, which is why a shim of write and fwrite alone never
+// saw a PNG being written; tarn now encodes images in memory and writes them with write(2).)
 
 #include <dlfcn.h>
 #include <unistd.h>
@@ -38,6 +39,16 @@ extern "C" ssize_t write(int fd, const void* data, size_t size) {
     return -1;
   }
   return real(fd, data, size);
+}
+
+extern "C" ssize_t pwrite(int fd, const void* data, size_t size, off_t offset) {
+  using Pwrite = ssize_t (*)(int, const void*, size_t, off_t);
+  static const Pwrite real = reinterpret_cast<Pwrite>(::dlsym(RTLD_NEXT, "pwrite"));
+  if (disk_full_for(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return real(fd, data, size, offset);
 }
 
 extern "C" size_t fwrite(const void* data, size_t size, size_t count, FILE* stream) {

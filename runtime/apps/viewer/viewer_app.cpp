@@ -1,6 +1,7 @@
 #include "viewer/viewer_app.h"
 
 #include <epoxy/gl.h>
+#include <unistd.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
@@ -15,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
 
 #include "common/shared_options.h"
 #include "gl/gl_context.h"
@@ -42,6 +44,56 @@ constexpr float kDropAmplitudeM = 0.8f;
 constexpr world::ViewId kView = 0;
 // A left press and release that moved at most this far is a click, not a drag.
 constexpr double kClickSlopPx = 3.0;
+
+// Resident memory in bytes: the second field of /proc/self/statm, in pages. 0 if unreadable.
+size_t resident_bytes() {
+  std::FILE* statm = std::fopen("/proc/self/statm", "r");
+  if (!statm) return 0;
+  unsigned long total_pages = 0, resident_pages = 0;
+  const int read = std::fscanf(statm, "%lu %lu", &total_pages, &resident_pages);
+  std::fclose(statm);
+  return read == 2
+             ? static_cast<size_t>(resident_pages) * static_cast<size_t>(::sysconf(_SC_PAGESIZE))
+             : 0;
+}
+
+// --memory-report: resident memory once the warm-up (the first tenth of the frames) is over,
+// then every kEveryFrames frames and at the end; the report is the largest growth over the
+// warm-up's sample, so a leak shows even if the last sample happens to be low.
+class MemoryReport {
+ public:
+  static constexpr int kEveryFrames = 100;
+  explicit MemoryReport(int frames) : warm_up_frames_(std::max(1, frames / 10)) {}
+  // Called before frame `frame` is drawn, and with the frame count after the last.
+  void sample(int frame) {
+    if (frame < warm_up_frames_) return;
+    const bool end_of_warm_up = frame == warm_up_frames_;
+    if (!end_of_warm_up && (frame - warm_up_frames_) % kEveryFrames != 0 && frame != last_) return;
+    const size_t now = resident_bytes();
+    if (end_of_warm_up) warm_bytes_ = now;
+    peak_bytes_ = std::max(peak_bytes_, now);
+    end_bytes_ = now;
+    last_frame_ = frame;
+  }
+  void set_last(int frames) { last_ = frames; }
+  std::string line() const {
+    auto mb = [](size_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); };
+    const double growth = warm_bytes_ > 0 ? 100.0 * (mb(peak_bytes_) / mb(warm_bytes_) - 1.0) : 0.0;
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "resident memory: %.1f MB after %d warm-up frame(s), %.1f MB at frame %d, "
+                  "largest %.1f MB: growth %+.2f %%",
+                  mb(warm_bytes_), warm_up_frames_, mb(end_bytes_), last_frame_, mb(peak_bytes_),
+                  growth);
+    return text;
+  }
+
+ private:
+  int warm_up_frames_;
+  int last_ = -1;
+  int last_frame_ = 0;
+  size_t warm_bytes_ = 0, peak_bytes_ = 0, end_bytes_ = 0;
+};
 
 // The overlay's memory of recent frames, for its plots and capture flashes.
 struct OverlayHistory {
@@ -210,7 +262,10 @@ int Viewer::run_headless() {
   const auto start = std::chrono::steady_clock::now();
   drop_initial_ripples(*world);
   std::ostringstream trace;
+  MemoryReport memory(frames);
+  memory.set_last(frames);
   for (int frame = 0; frame < frames; ++frame) {
+    if (options_.memory_report) memory.sample(frame);
     const double t_s = frame * dt_s;   // fixed steps: the same command gives the same image
     if (frame > 0) world->step(dt_s);  // frame k shows the water after k steps
     if (Status drawn =
@@ -236,6 +291,10 @@ int Viewer::run_headless() {
               frames, options_.width, options_.height, total_ms / frames,
               gl::describe_current_context().c_str(),
               gl::describe_gl_errors((*context)->gl_errors()).c_str());
+  if (options_.memory_report) {
+    memory.sample(frames);
+    std::printf("%s\n", memory.line().c_str());
+  }
   if (Status clean = gl::check_no_gl_errors((*context)->gl_errors()); !clean) {
     return report(clean.error());
   }

@@ -106,11 +106,17 @@ void declare(CLI::App& app, ViewerOptions& o) {
       "how the water finds its reflection in a capture: project the\nwater point (plain, the "
       "default) or march the reflected ray\nthrough the capture's depth (right parallax for a "
       "stale capture)");
+  apps::add_flag(app, "--memory-report", o.memory_report,
+                 "headless: print resident memory after the warm-up (the first\ntenth of the "
+                 "frames) and its largest growth after it");
 }
 
 Status check(const ViewerOptions& o, const apps::OptionGiven& given) {
   if (given("--sequence-every") && !o.sequence_dir) {
     return Error{"", "--sequence-every", "needs --sequence DIR to say where the frames go"};
+  }
+  if (o.memory_report && !o.headless) {
+    return Error{"", "--memory-report", "works with --headless only"};
   }
   if (!o.check_asset_path && o.level_path.empty()) {
     return Error{"", "LEVEL", "missing: give a level folder or its level.json (see --help)"};

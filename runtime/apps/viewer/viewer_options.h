@@ -51,6 +51,10 @@ struct ViewerOptions {
   // --reflection-lookup march: each capture's reflection found by marching the reflected ray
   // through the capture's depth instead of projecting the water point (plain, the default).
   bool reflection_march = false;
+  // --memory-report (headless): resident memory sampled from /proc/self/statm after the warm-up
+  // (the first tenth of the frames) and every 100 frames after it; one line with its largest
+  // growth over the warm-up's (the soak test reads it).
+  bool memory_report = false;
 };
 
 // "all", "none", or a comma-separated list of reflection, refraction, fresnel, fog, specular,

@@ -11,6 +11,10 @@
 #   stroke Y                 a left drag across the viewport at height Y (the Paint tool is on)
 #   quit_and_expect_exit WHAT     Ctrl+Q, then the editor must exit 0 within 10 s
 #   replace_field_text TEXT  Ctrl+A in the focused text field, then types TEXT over it
+#   open_and_paint LEVEL ARGS...  start_editor on the folder LEVEL (named "level"), waits for
+#                            it to open, paints a stroke and waits for the `*`
+#   expect_save_failed_intact LEVEL ORIGINAL  after a failed Ctrl+S: the title keeps its `*` and
+#                            the folder LEVEL is byte for byte the copy ORIGINAL
 scratch=$(mktemp -d)
 editor_pid='' viewer_pid='' xvfb_pid=''
 editor_env=()
@@ -82,4 +86,20 @@ replace_field_text() {
   sleep 0.2
   xdotool type --window "$window" --delay 30 "$1"
   sleep 0.2
+}
+open_and_paint() {
+  local level=$1
+  shift
+  start_editor "$level" "$@"
+  until_title '^tarn-editor — level$' "the level did not open"
+  frame_wait
+  stroke 300
+  until_title '^tarn-editor — level \*$' "the stroke did not make the level dirty"
+  frame_wait
+}
+expect_save_failed_intact() {
+  sleep 1
+  [[ $(title) == 'tarn-editor — level *' ]] || fail "the failed save changed the title: '$(title)'"
+  diff -r "$1" "$2" >/dev/null ||
+    fail "the failed save changed the level folder: $(diff -r "$1" "$2" 2>&1 | head -5)"
 }

@@ -15,22 +15,13 @@ touch "$scratch/disk-full"
 editor_env=(LD_PRELOAD="$shim" TARN_TEST_FULL_DISK_FLAG="$scratch/disk-full"
   TARN_TEST_FULL_DISK_DIR="$scratch/level")
 cd "$scratch"
-start_editor "$scratch/level" --size 960x540 --autosave 0
-
-until_title '^tarn-editor — level$' "the level did not open"
-frame_wait
-stroke 300
-until_title '^tarn-editor — level \*$' "the stroke did not make the level dirty"
-frame_wait
+open_and_paint "$scratch/level" --size 960x540 --autosave 0
 
 xdotool key --window "$window" ctrl+s
 for _ in $(seq 100); do grep -q '^error:' "$scratch/stderr" && break; sleep 0.1; done
 [[ $(grep -c '^error:' "$scratch/stderr") -eq 1 ]] || fail "the failed save did not give one error line"
 grep -q 'No space left on device' "$scratch/stderr" || fail "the error does not say the disk is full"
-sleep 1
-[[ $(title) == 'tarn-editor — level *' ]] || fail "the failed save changed the title: '$(title)'"
-diff -r "$scratch/level" "$scratch/level-original" >/dev/null ||
-  fail "the failed save changed the level folder: $(diff -r "$scratch/level" "$scratch/level-original" 2>&1 | head -5)"
+expect_save_failed_intact "$scratch/level" "$scratch/level-original"
 
 # Room again: the error box closes with Esc, and Ctrl+S writes the work.
 xdotool key --window "$window" Escape

@@ -23,22 +23,14 @@ else
 fi
 cp -r "$scratch/level" "$scratch/level-original"
 cd "$scratch"
-start_editor "$scratch/level" --size 960x540 --autosave 0
-
-until_title '^tarn-editor — level$' "the level did not open"
-frame_wait
-stroke 300
-until_title '^tarn-editor — level \*$' "the stroke did not make the level dirty"
-frame_wait
+open_and_paint "$scratch/level" --size 960x540 --autosave 0
 
 xdotool key --window "$window" ctrl+s
 for _ in $(seq 100); do grep -q 'not writable' "$scratch/stderr" && break; sleep 0.1; done
 grep -qx "error: $scratch/level: folder is not writable" "$scratch/stderr" ||
   fail "Ctrl+S into a folder that is not writable did not say so in one line"
 grep -q 'tmp-' "$scratch/stderr" && fail "the error names a temporary file"
-sleep 1
-[[ $(title) == 'tarn-editor — level *' ]] || fail "the failed save changed the title: '$(title)'"
-diff -r "$scratch/level" "$scratch/level-original" >/dev/null || fail "the failed save changed the level folder"
+expect_save_failed_intact "$scratch/level" "$scratch/level-original"
 import -window root "$scratch/not-writable.png"
 if [[ -n ${SHOTS_DIR:-} ]]; then cp "$scratch/not-writable.png" "$SHOTS_DIR/"; fi
 

@@ -169,6 +169,10 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   inputs.time_s = frame.time_s;
   const std::vector<SurfaceReflection> reflections = surface_reflections(frame, captures);
   water_.draw(main_view, lighting_, frame, inputs, reflections);
+  if (frame.measure_visible_px && frame.frame_index > 0) {
+    report.visible_px =
+        water_.take_visible_px(frame.view, frame.frame_index - 1, occlusion_readback_waits_);
+  }
   glDisable(GL_DEPTH_TEST);
   tone_mapper_.draw(*hdr_, target, lighting_.exposure);
   return report;

@@ -43,7 +43,9 @@ class SceneRenderer {
   }
 
   // Carries out the frame's captures and GPU water work, renders into an RGBA16F target of
-  // target's size, then tone-maps into target. Returns the capture timings that arrived.
+  // target's size, then tone-maps into target. Returns the capture timings that arrived and,
+  // when the frame asks for occlusion, the visible water pixels of the view's previous frame
+  // (read after this frame is drawn, without waiting unless set_occlusion_readback_waits).
   // Fails only when the GPU water cannot be set up.
   Result<world::FrameReport> render(const world::FrameState& frame, const gl::RenderTarget& target);
   // GPU milliseconds of the captures whose timings the last render() returned, summed; 0
@@ -71,6 +73,12 @@ class SceneRenderer {
   // waiting for the GPU.
   void set_water_probes(WaterPassProbes probes) { water_.set_probes(probes); }
   WaterPassMeasurement read_water_probes() const { return water_.read_probes(); }
+  // Whether the previous frame's visible-pixel counts are waited for when they have not
+  // arrived yet. Off (windows, the editor), a late count is skipped and the world plans that
+  // frame by the bounds: nothing stalls, but the plans depend on the GPU's timing. On (headless
+  // renders, tests), the same command gives the same plans; the wait is for a frame the GPU has
+  // had a whole frame's time to finish.
+  void set_occlusion_readback_waits(bool wait) { occlusion_readback_waits_ = wait; }
   void set_markers(std::vector<Marker> markers) { markers_ = std::move(markers); }
   const reflect::ReflectionViewOptions& reflection_view_options() const { return mirror_; }
   // The last render()'s water mask, one byte per pixel (non-zero where water is the nearest
@@ -109,6 +117,7 @@ class SceneRenderer {
   std::map<world::ViewId, ReflectionCaptures> captures_;  // each view's own
   double last_capture_gpu_ms_ = 0.0;
   double terrain_error_px_ = kDefaultTerrainErrorPx;
+  bool occlusion_readback_waits_ = false;
   size_t last_main_terrain_triangles_ = 0;
   size_t last_capture_terrain_triangles_ = 0;
 

@@ -148,16 +148,22 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
       glBindTextureUnit(kReflectionDepthAUnit, r.depth_a);
       glBindTextureUnit(kReflectionDepthBUnit, r.depth_b);
     }
-    const bool count_pixels = count_visible_px && probes_.visible_pixels;
-    if (count_pixels) {
-      gl::Query& query = visible_px_queries_[s.id];
-      if (!query) query = gl::make_query(GL_SAMPLES_PASSED);
-      glBeginQuery(GL_SAMPLES_PASSED, query.get());
-      probed_surfaces_.push_back(s.id);
+    GLuint query = 0;
+    if (count_visible_px) {
+      gl::Query counter;
+      if (spare_queries_.empty()) {
+        counter = gl::make_query(GL_SAMPLES_PASSED);
+      } else {
+        counter = std::move(spare_queries_.back());
+        spare_queries_.pop_back();
+      }
+      query = counter.get();
+      pending_visible_px_[frame.view].back().queries.emplace_back(s.id, std::move(counter));
+      glBeginQuery(GL_SAMPLES_PASSED, query);
     }
     glVertexArrayElementBuffer(vao_.get(), grid.indices.get());
     glDrawElements(GL_TRIANGLES, grid.index_count, GL_UNSIGNED_INT, nullptr);
-    if (count_pixels) glEndQuery(GL_SAMPLES_PASSED);
+    if (query != 0) glEndQuery(GL_SAMPLES_PASSED);
   }
 }
 
@@ -173,7 +179,7 @@ void WaterRenderer::draw_cutoff(const RenderView& view, const world::FrameState&
 void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
                          const world::FrameState& frame, const WaterPassInputs& inputs,
                          std::span<const SurfaceReflection> reflections) {
-  probed_surfaces_.clear();
+  last_counted_ = nullptr;
   timed_ = false;
   if (grids_.empty()) return;
   const gl::ShaderProgram& p = shade_;
@@ -212,7 +218,6 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   glBindTextureUnit(kSceneDepthUnit, inputs.scene_depth);
   glBindTextureUnit(kCutoffUnit, inputs.cutoff);
   glBindTextureUnit(kDetailUnit, detail_slopes_.get());
-  probed_surfaces_.clear();
   timed_ = probes_.gpu_time;
   if (timed_) {
     if (!time_query_) time_query_ = gl::make_query(GL_TIME_ELAPSED);
@@ -220,7 +225,17 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   }
   // Depth writes on: the scene's depth was copied already, and where surfaces overlap on
   // screen the nearer one must win.
-  draw_grids(p, view, frame, reflections, true);
+  const bool count_visible_px = frame.measure_visible_px || probes_.visible_pixels;
+  if (count_visible_px) {
+    std::deque<VisiblePxQueries>& pending = pending_visible_px_[frame.view];
+    while (pending.size() >= kMaxPendingFrames) {
+      recycle(pending.front());
+      pending.pop_front();
+    }
+    pending.push_back({frame.frame_index, {}});
+  }
+  draw_grids(p, view, frame, reflections, count_visible_px);
+  if (count_visible_px) last_counted_ = &pending_visible_px_[frame.view].back();
   if (timed_) glEndQuery(GL_TIME_ELAPSED);
   for (GLuint unit = kSceneColorUnit; unit <= kReflectionDepthBUnit; ++unit)
     glBindTextureUnit(unit, 0);
@@ -233,11 +248,52 @@ WaterPassMeasurement WaterRenderer::read_probes() const {
     glGetQueryObjectui64v(time_query_.get(), GL_QUERY_RESULT, &elapsed_ns);
     out.gpu_ms = static_cast<double>(elapsed_ns) * 1e-6;
   }
-  for (int id : probed_surfaces_) {
-    GLuint64 samples = 0;
-    glGetQueryObjectui64v(visible_px_queries_.at(id).get(), GL_QUERY_RESULT, &samples);
-    out.visible_px[id] = samples;
+  if (probes_.visible_pixels && last_counted_) {
+    for (const auto& [id, query] : last_counted_->queries) {
+      GLuint64 samples = 0;
+      glGetQueryObjectui64v(query.get(), GL_QUERY_RESULT, &samples);
+      out.visible_px[id] = samples;
+    }
   }
+  return out;
+}
+
+void WaterRenderer::recycle(VisiblePxQueries& frame) {
+  if (last_counted_ == &frame) last_counted_ = nullptr;
+  for (auto& [id, query] : frame.queries)
+    spare_queries_.push_back(std::move(query));
+  frame.queries.clear();
+}
+
+std::optional<world::MeasuredVisiblePx> WaterRenderer::take_visible_px(world::ViewId view,
+                                                                       uint64_t frame_index,
+                                                                       bool wait) {
+  const auto found = pending_visible_px_.find(view);
+  if (found == pending_visible_px_.end()) return std::nullopt;
+  std::deque<VisiblePxQueries>& pending = found->second;
+  while (!pending.empty() && pending.front().frame_index < frame_index) {
+    recycle(pending.front());
+    pending.pop_front();
+  }
+  if (pending.empty() || pending.front().frame_index != frame_index) return std::nullopt;
+  VisiblePxQueries& counted = pending.front();
+  if (!wait) {
+    // Results arrive in submission order: the last query's being ready means all are.
+    GLint ready = 1;
+    if (!counted.queries.empty()) {
+      glGetQueryObjectiv(counted.queries.back().second.get(), GL_QUERY_RESULT_AVAILABLE, &ready);
+    }
+    if (!ready) return std::nullopt;
+  }
+  world::MeasuredVisiblePx out;
+  out.frame_index = frame_index;
+  for (const auto& [id, query] : counted.queries) {
+    GLuint64 samples = 0;
+    glGetQueryObjectui64v(query.get(), GL_QUERY_RESULT, &samples);
+    out.px_by_surface[id] = static_cast<double>(samples);
+  }
+  recycle(counted);
+  pending.pop_front();
   return out;
 }
 

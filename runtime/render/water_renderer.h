@@ -4,7 +4,9 @@
 // reflection, refraction, Fresnel, depth fog and the sun's highlight (shaders/water.frag).
 // It draws what it is handed: the scene copy, the cut-off mask and each surface's captures.
 
+#include <deque>
 #include <map>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -47,11 +49,13 @@ struct ReflectionMarch {
   float thickness_m = 2.0f;
 };
 
-// Queries the water pass can make for benchmarks; off, none are made. Their results are read
-// with WaterRenderer::read_probes, which waits for the GPU.
+// Queries the water pass can make for benchmarks; off, none are made for them. Their results
+// are read with WaterRenderer::read_probes, which waits for the GPU. The visible-pixel queries
+// are the same ones a frame's occlusion measurement makes (FrameState::measure_visible_px,
+// WaterRenderer::take_visible_px): one GL_SAMPLES_PASSED query per surface drawn.
 struct WaterPassProbes {
   bool gpu_time = false;        // one GL_TIME_ELAPSED query around the whole water pass
-  bool visible_pixels = false;  // one GL_SAMPLES_PASSED query per surface drawn
+  bool visible_pixels = false;  // the per-surface visible-pixel counts, whatever the frame asks
   bool operator==(const WaterPassProbes&) const = default;
 };
 
@@ -104,6 +108,12 @@ class WaterRenderer {
   void set_probes(WaterPassProbes probes) { probes_ = probes; }
   // The last draw()'s probe results; waits for the GPU to finish that pass.
   WaterPassMeasurement read_probes() const;
+  // The visible-pixel counts `view`'s frame `frame_index` made (FrameState::measure_visible_px
+  // or the visible_pixels probe), once they have arrived: without waiting for the GPU unless
+  // `wait`. Counts of earlier frames of that view are dropped unread; none (and nothing
+  // dropped) while that frame's counts are still on their way.
+  std::optional<world::MeasuredVisiblePx> take_visible_px(world::ViewId view, uint64_t frame_index,
+                                                          bool wait);
 
  private:
   // A surface's triangles over its cells (they depend only on its size in cells).
@@ -137,10 +147,20 @@ class WaterRenderer {
   ReflectionLookup lookup_ = ReflectionLookup::kPlain;
   ReflectionMarch march_;
   WaterPassProbes probes_;
-  gl::Query time_query_;                         // made when the probe is first on
-  std::map<int, gl::Query> visible_px_queries_;  // by surface id, likewise
-  std::vector<int> probed_surfaces_;             // surfaces the last draw counted
-  bool timed_ = false;                           // the last draw was timed
+  gl::Query time_query_;  // made when the probe is first on
+  bool timed_ = false;    // the last draw was timed
+  // A frame's visible-pixel queries, (surface id, query) in drawing order.
+  struct VisiblePxQueries {
+    uint64_t frame_index = 0;
+    std::vector<std::pair<int, gl::Query>> queries;
+  };
+  // Per view, the frames whose counts are not read yet, oldest first (a few at most: the
+  // oldest are dropped beyond kMaxPendingFrames).
+  std::map<world::ViewId, std::deque<VisiblePxQueries>> pending_visible_px_;
+  static constexpr size_t kMaxPendingFrames = 4;
+  std::vector<gl::Query> spare_queries_;            // read or dropped, for reuse
+  const VisiblePxQueries* last_counted_ = nullptr;  // the last draw()'s, if it counted
+  void recycle(VisiblePxQueries& frame);
 };
 
 }  // namespace tarn::render

@@ -6,6 +6,8 @@
 // (FrameReport) for the world's scheduler.
 
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -34,6 +36,11 @@ struct CaptureRequest {
 
 struct FrameState {
   ViewId view = 0;
+  uint64_t frame_index =
+      0;  // 0, 1, 2, ... per view: what measurements of this frame are tagged with
+  // Count each surface's water pixels that pass the depth test (GPU occlusion queries) and hand
+  // them back in a later FrameReport: the world plans with them (World::set_measured_occlusion).
+  bool measure_visible_px = false;
   CameraState camera;
   double time_s =
       0.0;  // the frame's time: captures are stamped with it, the shading animates by it
@@ -49,9 +56,19 @@ struct FrameState {
   std::vector<glm::mat4> prop_poses;  // per level prop: asset frame to world, scale included
 };
 
+// One frame's occlusion measurement: per surface id, its water pixels that passed the depth
+// test in the main pass (a surface the renderer culled from the view is absent: none).
+struct MeasuredVisiblePx {
+  uint64_t frame_index = 0;  // the frame measured (FrameState::frame_index)
+  std::map<int, double> px_by_surface;
+};
+
 // What the renderer measured while drawing frames, for the world's scheduler.
 struct FrameReport {
   std::vector<std::pair<int, double>> capture_gpu_ms;  // (group, GPU ms) of finished captures
+  // The visible water pixels of an earlier frame (the one before this, read without waiting
+  // unless the renderer is told to), if they were asked for and have arrived.
+  std::optional<MeasuredVisiblePx> visible_px;
 };
 
 }  // namespace tarn::world

@@ -134,10 +134,27 @@ void World::step(double dt_s) {
 FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s,
                         glm::ivec2 view_px) {
   View& view = views_[view_id];
-  for (size_t k = 0; k < reflective_surfaces_.size(); ++k)
-    reflective_surfaces_[k].capture_px = reflect::capture_px(view_px, reflection_scale_[k]);
+  const uint64_t frame_index = view.next_frame_index++;
+  // The count of the frame kMeasuredOcclusionLagFrames ago, or none: the scheduler's re-test
+  // covers exactly that lag, so an older count would miss water that came into view since.
+  const MeasuredVisiblePx* measured = measured_occlusion_ && view.visible_px &&
+                                              frame_index - view.visible_px->frame_index <=
+                                                  static_cast<uint64_t>(kMeasuredOcclusionLagFrames)
+                                          ? &*view.visible_px
+                                          : nullptr;
+  for (size_t k = 0; k < reflective_surfaces_.size(); ++k) {
+    reflect::ReflectiveSurface& surface = reflective_surfaces_[k];
+    surface.capture_px = reflect::capture_px(view_px, reflection_scale_[k]);
+    surface.visible_px.reset();
+    if (measured) {
+      const auto px = measured->px_by_surface.find(surface.id);
+      surface.visible_px = px != measured->px_by_surface.end() ? px->second : 0.0;
+    }
+  }
   FrameState frame;
   frame.view = view_id;
+  frame.frame_index = frame_index;
+  frame.measure_visible_px = measured_occlusion_;
   frame.camera = camera;
   frame.time_s = time_s;
   frame.render = render_;
@@ -171,6 +188,10 @@ void World::report(ViewId view, const FrameReport& report) {
   View& v = views_[view];
   for (const auto& [group, ms] : report.capture_gpu_ms)
     v.scheduler.report_capture_ms(group, ms);
+  if (report.visible_px &&
+      (!v.visible_px || report.visible_px->frame_index > v.visible_px->frame_index)) {
+    v.visible_px = report.visible_px;
+  }
 }
 
 const reflect::CapturePlan* World::last_plan(ViewId view) const {

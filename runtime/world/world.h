@@ -70,8 +70,20 @@ class World {
   // unknown, a fixed guess per capture).
   FrameState frame(ViewId view, const CameraState& camera, double time_s,
                    glm::ivec2 view_px = {0, 0});
-  // The renderer's measurements, for `view`'s scheduler (its cost model).
+  // The renderer's measurements, for `view`'s scheduler: capture times (its cost model) and
+  // visible water pixels (occlusion).
   void report(ViewId view, const FrameReport& report);
+  // Occlusion from the GPU (on by default): frames ask the renderer to count each surface's
+  // water pixels that pass the depth test, and each plan takes, as the surfaces' visible_px,
+  // the count of the frame kMeasuredOcclusionLagFrames before it (absent surfaces: 0). A plan
+  // with no count that recent (the first frames, a count that has not arrived) plans by the
+  // bounds alone. Off: always by the bounds.
+  void set_measured_occlusion(bool on) { measured_occlusion_ = on; }
+  bool measured_occlusion() const { return measured_occlusion_; }
+  // How many frames late a measured count reaches a plan: the renderer reads frame N's
+  // queries after drawing frame N + 1, and frame N + 2 plans with them. The schedulers'
+  // re-test window (SchedulerTuning::occlusion_lag_frames) is this.
+  static constexpr int kMeasuredOcclusionLagFrames = 2;
   // The plan `view`'s last frame() made (the one that was drawn), if any.
   const reflect::CapturePlan* last_plan(ViewId view) const;
 
@@ -95,9 +107,13 @@ class World {
   std::vector<reflect::ReflectiveSurface> reflective_surfaces_;
   std::vector<double> reflection_scale_;  // per reflective surface, its capture resolution
   struct View {
-    reflect::ReflectionScheduler scheduler;
+    reflect::ReflectionScheduler scheduler{
+        reflect::SchedulerTuning{.occlusion_lag_frames = kMeasuredOcclusionLagFrames}};
     reflect::CapturePlan last_plan;
+    uint64_t next_frame_index = 0;
+    std::optional<MeasuredVisiblePx> visible_px;  // the latest measurement reported
   };
+  bool measured_occlusion_ = true;
   std::map<ViewId, View> views_;
 };
 

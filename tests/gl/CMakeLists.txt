@@ -2,6 +2,7 @@
 add_executable(tarn_gl_tests
   gl_error_log_test.cpp
   gpu_wave_sim_test.cpp
+  occlusion_test.cpp
   pool_level.cpp
   reflection_march_test.cpp
   terrain_cracks_test.cpp

@@ -289,6 +289,51 @@ TEST(World, AnEditedLevelShowsEachGroupsNextCaptureAtOnce) {
   EXPECT_TRUE(alone(world.frame(0, camera, 12 / 60.0)));
 }
 
+// GPU occlusion: the renderer reports frame N's visible water pixels after drawing frame N + 1,
+// and frame N + 2 plans with them (a surface absent from the count: 0); a count older than that
+// lag is not used (the re-test could miss water that came into view since), nor any with
+// measured occlusion off.
+TEST(World, PlansWithTheVisiblePixelsMeasuredTwoFramesBefore) {
+  PropAssets assets;
+  World world = make_world(assets);
+  const CameraState camera = over_the_terrain(world);
+  ASSERT_GE(world.level().water.surfaces.size(), 2u);
+  const int first = world.level().water.surfaces[0].id;
+  auto visible_px = [&](const FrameState& f, int id) {
+    const auto s = std::find_if(f.plan.surfaces.begin(), f.plan.surfaces.end(),
+                                [&](const auto& p) { return p.id == id; });
+    EXPECT_NE(s, f.plan.surfaces.end());
+    return s->visible_px;
+  };
+  const FrameState f0 = world.frame(0, camera, 0.0);
+  EXPECT_EQ(f0.frame_index, 0u);
+  EXPECT_TRUE(f0.measure_visible_px);
+  EXPECT_FALSE(visible_px(f0, first)) << "nothing measured yet: the bounds";
+  world.report(0, {});
+  world.frame(0, camera, 1 / 60.0);
+  FrameReport counted;
+  counted.visible_px = MeasuredVisiblePx{0, {{first, 1234.0}}};  // frame 0's, read after frame 1
+  world.report(0, counted);
+  const FrameState f2 = world.frame(0, camera, 2 / 60.0);
+  EXPECT_EQ(f2.frame_index, 2u);
+  EXPECT_EQ(visible_px(f2, first), 1234.0);
+  for (const auto& s : f2.plan.surfaces) {
+    if (s.id == first) continue;
+    EXPECT_EQ(s.visible_px, 0.0) << "surface " << s.id << " was not drawn";
+  }
+  world.report(0, {});
+  const FrameState f3 = world.frame(0, camera, 3 / 60.0);  // frame 0's count is 3 frames old
+  EXPECT_FALSE(visible_px(f3, first));
+
+  world.set_measured_occlusion(false);
+  FrameReport late;
+  late.visible_px = MeasuredVisiblePx{f3.frame_index - 1, {{first, 5.0}}};
+  world.report(0, late);
+  const FrameState off = world.frame(0, camera, 4 / 60.0);
+  EXPECT_FALSE(off.measure_visible_px);
+  EXPECT_FALSE(visible_px(off, first));
+}
+
 TEST(World, FloatingPropsMoveTheirPoseWhenStepped) {
   PropAssets assets;
   World world = make_world(assets);

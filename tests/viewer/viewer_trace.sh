@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # tarn-viewer --trace writes the scheduler's plan of every rendered frame in tarn-schedule's
-# format: with no time budget (so measured GPU times cannot change the plan) the two traces
-# of the same camera path are the same, line for line. The viewer has no occlusion measure yet
-# (GPU queries are to come), so tarn-schedule runs without its heightmap estimate here.
+# format: with no time budget (so measured GPU times cannot change the plan) and no occlusion
+# (the viewer counts visible pixels on the GPU, tarn-schedule estimates them) the two traces
+# of the same camera path are the same, line for line.
 # usage: viewer_trace.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
 bin=$1 src=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 for policy in graded every-frame; do
-  "$bin/tarn-viewer" "$src/levels/terraces" --headless --size 320x180 --camera walk --frames 12 \
+  "$bin/tarn-viewer" "$src/levels/terraces" --headless --size 320x180 --camera walk --frames 12 --no-occlusion \
     --policy "$policy" --captures 2 --budget-ms 0 --trace "$scratch/viewer.jsonl" >/dev/null
   "$bin/tarn-schedule" "$src/levels/terraces" --size 320x180 --camera walk --frames 12 --no-occlusion \
     --policy "$policy" --captures 2 --budget-ms 0 --trace "$scratch/schedule.jsonl"

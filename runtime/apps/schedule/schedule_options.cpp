@@ -19,7 +19,7 @@ void declare(CLI::App& app, ScheduleToolOptions& o) {
   apps::add_size_option(app, o.width, o.height, "the view planned for (default 1280x720)");
   apps::add_flag(app, "--no-occlusion", o.no_occlusion,
                  "no occlusion estimate: visibility and area from the surfaces' bounds alone\n"
-                 "(what tarn-viewer plans with until it measures occlusion on the GPU)");
+                 "(tarn-viewer counts the visible pixels on the GPU instead)");
   apps::add_text(app, "--trace", "FILE.jsonl", o.trace_file, "needs a FILE.jsonl path",
                  "where the trace goes");
 }

@@ -125,6 +125,9 @@ class Viewer {
     scene.set_exposure(options_.exposure);
     scene.set_terrain_error_px(options_.terrain_error_px);
     world.set_schedule(options_.schedule.applied_to(world.schedule()));
+    world.set_measured_occlusion(!options_.no_occlusion);
+    // Headless runs are repeatable: the occlusion counts a plan uses are waited for.
+    scene.set_occlusion_readback_waits(options_.headless);
     RenderSettings settings = world.render_settings();
     if (options_.effects) settings.effects = *options_.effects;
     world.set_render_settings(settings);

@@ -84,6 +84,9 @@ void declare(CLI::App& app, ViewerOptions& o) {
                  "load one .gltf/.glb, print a summary line (triangles, bounds,\nmaterials) and "
                  "exit; no LEVEL needed");
   apps::add_schedule_options(app, o.schedule);
+  apps::add_flag(app, "--no-occlusion", o.no_occlusion,
+                 "plan reflections by the surfaces' bounds, not by the water pixels\n"
+                 "the GPU counted on screen (occlusion)");
   apps::add_text(app, "--trace", "FILE.jsonl", o.trace_jsonl, "needs a FILE.jsonl path",
                  "write the reflection plan of every frame, as tarn-schedule does");
   apps::add_value(app, "--effects", "LIST",

@@ -40,7 +40,10 @@ struct ViewerOptions {
   double terrain_error_px = kDefaultTerrainErrorPx;
   // --check-asset FILE: load one glTF/GLB, print its summary and exit (no LEVEL needed).
   std::optional<std::string> check_asset_path;
-  reflect::ScheduleOverrides schedule;     // of the level's, as tarn-schedule takes them
+  reflect::ScheduleOverrides schedule;  // of the level's, as tarn-schedule takes them
+  // --no-occlusion: plan the reflections by the surfaces' bounds, not by the visible water
+  // pixels the GPU counted (as tarn-schedule --no-occlusion does without the estimate).
+  bool no_occlusion = false;
   std::optional<std::string> trace_jsonl;  // --trace: one JSON line per rendered frame
   // --effects: which water effects are on, replacing the level's; absent = the level's.
   std::optional<WaterEffects> effects;

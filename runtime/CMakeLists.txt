@@ -48,6 +48,7 @@ target_link_libraries(tarn_assets PUBLIC tarn_core PRIVATE tarn_warnings TinyGLT
 
 # The reflection scheduler: grading, priorities, budgets, coplanar groups and blend states.
 add_library(tarn_reflect STATIC
+  reflect/capture_sharing.cpp
   reflect/level_surfaces.cpp
   reflect/mirror.cpp
   reflect/occlusion.cpp

@@ -138,6 +138,9 @@ struct ScheduleSettings {
   double budget_ms = 0.0;  // 0 = no time budget, only the capture count
   ScheduleWeights weights;
   bool interpolate = true;
+  // Near-level sharing's error bound, screen pixels: a group may show the capture of a parallel
+  // plane at another height when that is off by at most this much (0 = never share).
+  double share_px = 1.0;
   bool operator==(const ScheduleSettings&) const = default;
 };
 

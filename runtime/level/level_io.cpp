@@ -237,6 +237,7 @@ ScheduleSettings parse_schedule(const json& j, const std::string& at, const std:
     w.finish();
   }
   r.boolean("interpolate", s.interpolate);
+  r.number("share_px", s.share_px);
   r.finish();
   return s;
 }
@@ -628,6 +629,8 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
                         {"area", s.weights.area},
                         {"staleness", s.weights.staleness}}},
                       {"interpolate", s.interpolate}};
+  // Written only when set, so levels that keep the default keep their bytes.
+  if (s.share_px != ScheduleSettings{}.share_px) root["schedule"]["share_px"] = s.share_px;
   // Written only when it differs from the defaults, so levels that never touch it stay as
   // they were.
   if (level.render != RenderSettings{}) {

@@ -166,6 +166,7 @@ void check_schedule(const Checker& c, const ScheduleSettings& s) {
   c.in(kScheduleWeightRange, s.weights.angle, "schedule.weights.angle");
   c.in(kScheduleWeightRange, s.weights.area, "schedule.weights.area");
   c.in(kScheduleWeightRange, s.weights.staleness, "schedule.weights.staleness");
+  c.in(kSharePxRange, s.share_px, "schedule.share_px");
 }
 
 void check_render(const Checker& c, const RenderSettings& r) {

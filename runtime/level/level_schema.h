@@ -86,6 +86,7 @@ inline constexpr int kMinCapturesPerFrame = 0;
 inline constexpr int kMaxCapturesPerFrame = 64;
 inline constexpr Range kBudgetRangeMs{0.0, 1000.0};
 inline constexpr Range kScheduleWeightRange{0.0, 1000.0};
+inline constexpr Range kSharePxRange{0.0, 64.0};  // near-level sharing's bound, screen pixels
 inline constexpr Range kFresnelExponentRange{0.5, 16.0};
 inline constexpr Range kDistortionRange{0.0, 0.25};
 inline constexpr Range kFieldOfViewRangeDeg{1.0, 179.0};

@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 
+#include "reflect/capture_sharing.h"
 #include "reflect/view_geometry.h"
 
 namespace tarn::reflect {
@@ -112,6 +113,32 @@ std::vector<size_t> fit_budget(const std::vector<size_t>& order,
   return chosen;
 }
 
+// Near-level sharing (header: Sharing): per group, the index of the group whose capture it
+// shows. Sharers are served this frame: their priority is reset as a capture would.
+std::vector<size_t> share_captures(std::vector<FrameGroup>& groups, const CameraState& camera,
+                                   glm::ivec2 view_px, const ScheduleOptions& options,
+                                   const SchedulerTuning& tuning) {
+  std::vector<SharingCandidate> candidates;
+  std::vector<size_t> candidate_group;
+  for (size_t gi = 0; gi < groups.size(); ++gi) {
+    if (!groups[gi].visible) continue;
+    candidates.push_back(
+        {groups[gi].id, groups[gi].plane, groups[gi].distance_m, groups[gi].state->b.has_value()});
+    candidate_group.push_back(gi);
+  }
+  const std::vector<size_t> chosen = choose_capture_sources(
+      candidates, options.share_px, focal_length_px(camera.projection(), view_px.y),
+      tuning.coplanar_angle_deg);
+  std::vector<size_t> source(groups.size());
+  std::iota(source.begin(), source.end(), size_t{0});
+  for (size_t k = 0; k < chosen.size(); ++k) {
+    if (chosen[k] == k) continue;
+    source[candidate_group[k]] = candidate_group[chosen[k]];
+    groups[candidate_group[k]].state->priority = 0.0;
+  }
+  return source;
+}
+
 }  // namespace
 
 ScheduleOptions options_from(const ScheduleSettings& settings) {
@@ -124,6 +151,7 @@ ScheduleOptions options_from(const ScheduleSettings& settings) {
   options.weights.area = settings.weights.area;
   options.weights.staleness = settings.weights.staleness;
   options.interpolate = settings.interpolate;
+  options.share_px = settings.share_px;
   return options;
 }
 
@@ -169,7 +197,8 @@ void ReflectionScheduler::scene_changed() {
 
 CapturePlan ReflectionScheduler::plan(const CameraState& camera,
                                       std::span<const ReflectiveSurface> surfaces,
-                                      const ScheduleOptions& options, double now_s) {
+                                      const ScheduleOptions& options, double now_s,
+                                      glm::ivec2 view_px) {
   State& s = *state_;
   const SchedulerTuning& tuning = s.tuning;
   assert(options.budget.captures_per_frame >= 0);
@@ -324,10 +353,12 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     g.state->priority += std::max(g.grade, tuning.min_grade);
   }
 
-  // Selection.
+  const std::vector<size_t> source = share_captures(groups, camera, view_px, options, tuning);
+
+  // Selection, among the groups that show their own captures.
   std::vector<size_t> visible;  // indices into groups, ascending id
   for (size_t gi = 0; gi < groups.size(); ++gi) {
-    if (groups[gi].visible) visible.push_back(gi);
+    if (groups[gi].visible && source[gi] == gi) visible.push_back(gi);
   }
   std::vector<size_t> chosen;
   switch (options.policy) {
@@ -402,6 +433,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     const FrameGroup& g = groups[gi];
     GroupPlan out;
     out.id = g.id;
+    out.source = groups[source[gi]].id;
     out.plane = g.plane;
     for (size_t i : g.members)
       out.surface_ids.push_back(surfaces[i].id);
@@ -410,7 +442,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     out.grade = g.grade;
     out.priority = g.state->priority;
     out.predicted_ms = g.predicted_ms;
-    out.blend = blends[gi];
+    out.blend = blends[source[gi]];
     plan.groups.push_back(std::move(out));
   }
   plan.surfaces.reserve(surfaces.size());
@@ -419,6 +451,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     SurfacePlan out;
     out.id = surfaces[i].id;
     out.group = g.id;
+    out.source = g.source;
     out.visible = surface_visible[i];
     out.grade = g.grade;
     out.priority = g.priority;

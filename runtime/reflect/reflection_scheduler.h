@@ -78,6 +78,23 @@
 //   than blend_max_age_s (back in view after long: B shows another view, and nothing of the
 //   group was on screen to keep continuous); or the scene changed since B (scene_changed(): a
 //   rebuilt level). With no capture at all the sky fallback shows (w = 0, no A, no B).
+// - Sharing (near-level surfaces, 2008 thesis §5.2; reflect/capture_sharing.h). A group whose
+//   plane is parallel to another's (normals within coplanar_angle_deg) but at another height
+//   may show that group's capture instead of its own. The error: with the plain lookup the
+//   water at height h2 projects through a capture mirrored in the plane at h1, in which the
+//   mirror image of everything reflected lies 2|h1 - h2| further along the normal; seen from
+//   distance r that is about 2|h1 - h2| / r radians, times the projection's focal length in
+//   pixels (projection[1][1] * view height / 2) on screen. r is the eye's distance to the
+//   nearest point of the group's visible surfaces' bounds (the largest error over its water).
+//   Each frame, after the grades: visible groups by that distance (nearest first, ties to the
+//   smaller id) each show the first host (a group showing its own capture, taken in that order)
+//   that is parallel, already has a capture and lies within options.share_px of it; otherwise
+//   it is a host. A group showing another's capture (a sharer) is not captured this frame, its
+//   priority is reset to 0 as if it were (it is served), and its surfaces' plans name the host
+//   as their source and carry the host's blend state. The view's pixel height comes with the
+//   plan (view_px); without it, or with share_px = 0, nothing is shared. A sharer that stops
+//   sharing (the camera came near) shows its own captures again, old ones until the grade
+//   picks it.
 
 #include <cstdint>
 #include <memory>
@@ -127,6 +144,7 @@ struct ScheduleOptions {
   Budget budget;
   GradeWeights weights;
   bool interpolate = true;
+  double share_px = 1.0;  // near-level sharing's error bound, pixels; 0 = no sharing
   bool operator==(const ScheduleOptions&) const = default;
 };
 
@@ -134,19 +152,21 @@ struct ScheduleOptions {
 // keeps its default.
 ScheduleOptions options_from(const ScheduleSettings& settings);
 
-// What a command line may change of a level's schedule (tarn-schedule and tarn-viewer take the
-// same four options); unset fields keep the level's.
+// What a command line may change of a level's schedule (tarn-schedule, tarn-viewer and
+// tarn-bench take the same options); unset fields keep the level's.
 struct ScheduleOverrides {
   std::optional<SchedulePolicy> policy;
   std::optional<int> captures_per_frame;
   std::optional<double> budget_ms;
   bool no_interp = false;
+  std::optional<double> share_px;
 
   ScheduleOptions applied_to(ScheduleOptions options) const {
     if (policy) options.policy = *policy;
     if (captures_per_frame) options.budget.captures_per_frame = *captures_per_frame;
     if (budget_ms) options.budget.budget_ms = *budget_ms;
     if (no_interp) options.interpolate = false;
+    if (share_px) options.share_px = *share_px;
     return options;
   }
 };
@@ -194,6 +214,7 @@ struct BlendState {
 
 struct GroupPlan {
   int id = 0;                    // smallest surface id in the group
+  int source = 0;                // the group whose capture it shows: id, or a host's (Sharing)
   glm::vec4 plane{0, 1, 0, 0};   // the plane of that surface, the one captures mirror in
   std::vector<int> surface_ids;  // ascending
   bool visible = false;
@@ -201,17 +222,18 @@ struct GroupPlan {
   double grade = 0.0;
   double priority = 0.0;      // after this frame's growth and reset
   double predicted_ms = 0.0;  // cost model's capture time
-  BlendState blend;
+  BlendState blend;           // of the source's captures: what the group shows
   bool operator==(const GroupPlan&) const = default;
 };
 
 struct SurfacePlan {
   int id = 0;
   int group = 0;
+  int source = 0;        // the group whose capture it shows (its group's, or a host's)
   bool visible = false;  // this surface itself; its group may be visible through another one
   double grade = 0.0;    // the group's
   double priority = 0.0;
-  BlendState blend;
+  BlendState blend;                  // of the source's captures
   std::optional<double> visible_px;  // as given
   bool operator==(const SurfacePlan&) const = default;
 };
@@ -233,9 +255,10 @@ class ReflectionScheduler {
 
   // Plans one frame at time now_s (seconds, non-decreasing from call to call) and records the
   // captures it chooses as made. Surface ids must be unique; plane normals non-zero (they are
-  // normalised). Groups that vanish from the input lose their state.
+  // normalised). Groups that vanish from the input lose their state. view_px, the size the
+  // view is drawn at, sizes sharing's error bound in pixels ({0, 0}: unknown, no sharing).
   CapturePlan plan(const CameraState& camera, std::span<const ReflectiveSurface> surfaces,
-                   const ScheduleOptions& options, double now_s);
+                   const ScheduleOptions& options, double now_s, glm::ivec2 view_px = {0, 0});
 
   // A measured GPU time for one capture of `group` (a group id from a plan). Values that are
   // negative or not finite are ignored.

@@ -22,7 +22,8 @@ std::string trace_line(int frame, double t_s, const CapturePlan& plan) {
                         {"priority", s.priority},
                         {"w", s.blend.w},
                         {"visible_px", s.visible_px ? nlohmann::ordered_json(*s.visible_px)
-                                                    : nlohmann::ordered_json(nullptr)}});
+                                                    : nlohmann::ordered_json(nullptr)},
+                        {"source", s.source}});
   }
   line["surfaces"] = surfaces;
   return line.dump();

@@ -80,8 +80,10 @@ std::vector<SurfaceReflection> SceneRenderer::surface_reflections(
     const auto surface = std::find_if(plan.surfaces.begin(), plan.surfaces.end(),
                                       [&](const reflect::SurfacePlan& p) { return p.id == s.id; });
     if (surface != plan.surfaces.end() && surface->blend.b) {
-      const auto b = captures.find(surface->group, surface->blend.b->sequence);
-      const auto a = surface->blend.a ? captures.find(surface->group, surface->blend.a->sequence)
+      // The source group's captures (its own, or a near-level host's), each with the
+      // view-projection it was taken with.
+      const auto b = captures.find(surface->source, surface->blend.b->sequence);
+      const auto a = surface->blend.a ? captures.find(surface->source, surface->blend.a->sequence)
                                       : std::optional<ReflectionCaptures::Capture>();
       if (b) {
         r.texture_b = b->texture;

@@ -158,7 +158,7 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
   frame.camera = camera;
   frame.time_s = time_s;
   frame.render = render_;
-  frame.plan = view.scheduler.plan(camera, reflective_surfaces_, schedule_, time_s);
+  frame.plan = view.scheduler.plan(camera, reflective_surfaces_, schedule_, time_s, view_px);
   view.last_plan = frame.plan;
   if (render_.effects.reflection) {
     for (const int group : frame.plan.captured_groups) {

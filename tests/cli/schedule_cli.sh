@@ -10,7 +10,7 @@ source "$(dirname "$0")/refusals.sh"
 
 "$bin/tarn-schedule" "$src/levels/terraces/level.json" --camera walk --frames 30 --captures 2 --trace "$scratch/t.jsonl"
 [[ $(wc -l <"$scratch/t.jsonl") -eq 30 ]] && ok "one line per frame" || bad "one line per frame"
-head -1 "$scratch/t.jsonl" | grep -Eq '^\{"frame":0,"t":0\.0,"captured":\[[0-9,]*\],"surfaces":\[\{"id":1,"group":[0-9]+,"visible":(true|false),"grade":[-0-9.e]+,"priority":[-0-9.e]+,"w":[-0-9.e]+,"visible_px":([-0-9.e]+|null)\}' \
+head -1 "$scratch/t.jsonl" | grep -Eq '^\{"frame":0,"t":0\.0,"captured":\[[0-9,]*\],"surfaces":\[\{"id":1,"group":[0-9]+,"visible":(true|false),"grade":[-0-9.e]+,"priority":[-0-9.e]+,"w":[-0-9.e]+,"visible_px":([-0-9.e]+|null),"source":[0-9]+\}' \
   && ok "line shape" || bad "line shape: $(head -c 300 "$scratch/t.jsonl")"
 ! grep -Eq '"captured":\[[0-9]+,[0-9]+,[0-9]+' "$scratch/t.jsonl" && ok "never more than 2 captures" || bad "budget of 2 exceeded"
 

@@ -2,6 +2,7 @@ add_executable(tarn_unit_tests
   atomic_file_test.cpp
   buoyancy_test.cpp
   camera_path_test.cpp
+  capture_sharing_test.cpp
   document_recovery_test.cpp
   editor_commands_test.cpp
   editor_edits_save_test.cpp

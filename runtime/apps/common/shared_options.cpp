@@ -18,6 +18,10 @@ void add_schedule_options(CLI::App& app, reflect::ScheduleOverrides& schedule) {
              "predicted capture milliseconds per frame, 0 = none\n(default: the level's)");
   add_flag(app, "--no-interp", schedule.no_interp,
            "show each surface's newest capture only, no blending (w = 1)");
+  add_number(app, "--share-px", "PX", schedule.share_px,
+             NumberRange{schema::kSharePxRange.min, schema::kSharePxRange.max}, "pixels",
+             "near-level sharing: show a parallel plane's capture when off by at most\n"
+             "PX pixels, 0 = never (default: the level's)");
 }
 
 void add_camera_option(CLI::App& app, std::optional<std::string>& camera, const std::string& help) {

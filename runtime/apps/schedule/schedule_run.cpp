@@ -48,7 +48,8 @@ int run_schedule(const ScheduleToolOptions& o) {
       for (size_t k = 0; k < surfaces.size(); ++k)
         surfaces[k].visible_px = visible_px[k];
     }
-    const reflect::CapturePlan plan = scheduler.plan(camera, surfaces, options, t_s);
+    const reflect::CapturePlan plan =
+        scheduler.plan(camera, surfaces, options, t_s, glm::ivec2(o.width, o.height));
     trace << reflect::trace_line(frame, t_s, plan) << "\n";
     for (const reflect::GroupPlan& group : plan.groups) {
       if (!group.captured) continue;

@@ -80,8 +80,10 @@ std::vector<SurfaceReflection> SceneRenderer::surface_reflections(
     const auto surface = std::find_if(plan.surfaces.begin(), plan.surfaces.end(),
                                       [&](const reflect::SurfacePlan& p) { return p.id == s.id; });
     if (surface != plan.surfaces.end() && surface->blend.b) {
-      const auto b = captures.find(surface->group, surface->blend.b->sequence);
-      const auto a = surface->blend.a ? captures.find(surface->group, surface->blend.a->sequence)
+      // The source group's captures (its own, or a near-level host's), each with the
+      // view-projection it was taken with.
+      const auto b = captures.find(surface->source, surface->blend.b->sequence);
+      const auto a = surface->blend.a ? captures.find(surface->source, surface->blend.a->sequence)
                                       : std::optional<ReflectionCaptures::Capture>();
       if (b) {
         r.texture_b = b->texture;
@@ -169,6 +171,10 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   inputs.time_s = frame.time_s;
   const std::vector<SurfaceReflection> reflections = surface_reflections(frame, captures);
   water_.draw(main_view, lighting_, frame, inputs, reflections);
+  if (frame.measure_visible_px && frame.frame_index > 0) {
+    report.visible_px =
+        water_.take_visible_px(frame.view, frame.frame_index - 1, occlusion_readback_waits_);
+  }
   glDisable(GL_DEPTH_TEST);
   tone_mapper_.draw(*hdr_, target, lighting_.exposure);
   return report;

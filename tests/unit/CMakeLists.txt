@@ -6,6 +6,7 @@ add_executable(tarn_unit_tests
   document_recovery_test.cpp
   editor_commands_test.cpp
   editor_edits_save_test.cpp
+  editor_model_property_test.cpp
   editor_model_test.cpp
   editor_options_test.cpp
   editor_shortcuts_test.cpp

@@ -55,6 +55,10 @@ class RandomEdits {
         return stroke(BrushMode::kErase);
       case 4: {
         const tarn::WaterSurface* s = editor_.selected_surface();
+        if (pick(2) == 0) {
+          editor_.fill_to_spill(point(), pick(2) == 0);
+          return "fill to spill";
+        }
         editor_.flood_fill(point(), (s ? s->level_m : 20.0) + uniform(-5.0, 5.0));
         return "fill";
       }
@@ -228,8 +232,10 @@ TEST(EditorModelProperty, AnyEditsThenFullUndoGiveTheOriginalBytesAndFullRedoThe
         << "after " << undos << " undo(s)";
     EXPECT_TRUE(editor.level() == original);
 
+    // Redo as many steps as were undone (the sequence may have left steps to redo of its own,
+    // past the edited state).
     int redos = 0;
-    while (editor.redo())
+    while (redos < undos && editor.redo())
       ++redos;
     EXPECT_EQ(redos, undos);
     EXPECT_EQ(saved_bytes(editor.level(), scratch / "redone"), edited_bytes)

@@ -110,9 +110,30 @@ refused "export: missing OUT" "OUT: missing" export "$src/levels/terraces"
 refused "export: bad level" ".*/broken/level.json: water.surfaces\[0\].level_m" export "$scratch/broken" "$scratch/x.glb"
 [[ ! -e "$scratch/x.glb" ]] && ok "refused exports wrote nothing" || bad "a refused export wrote x.glb"
 
+# --- fill ---
+# Terraces' first pond sits in a hollow whose brim is 52.02 m (the editor shows the same);
+# the pond's own water is another surface's, so the plain fill refuses, and
+# --into-other-surfaces takes it over.
+cp -r "$src/levels/terraces" "$scratch/hollow"
+hollow_before=$(fingerprint "$scratch/hollow")
+hollow_untouched() { [[ $(fingerprint "$scratch/hollow") == "$hollow_before" ]] && ok "  ... level untouched" || bad "  ... level changed"; }
+refused "fill: in another surface's water" ".*/hollow/level.json: --at: \(26.3, 16.3\) is in another surface's water \(--into-other-surfaces takes it over\)$" fill "$scratch/hollow" --at 26.3,16.3; hollow_untouched
+refused "fill: no hollow" ".*/hollow/level.json: --at: \(169, 190.3\) is in no hollow: the water runs off the terrain's edge$" fill "$scratch/hollow" --at 169,190.3; hollow_untouched
+refused "fill: off the terrain" ".*/hollow/level.json: --at: \(-5, 3\) is off the terrain$" fill "$scratch/hollow" --at -5,3; hollow_untouched
+refused "fill: bad --at" "--at: needs X,Z: two finite numbers in metres$" fill "$scratch/hollow" --at 1,nan; hollow_untouched
+refused "fill: no --at" "--at: missing: the terrain point X,Z to fill from$" fill "$scratch/hollow"; hollow_untouched
+"$tool" fill "$scratch/hollow" --at 26.3,16.3 --into-other-surfaces --name "Brim pond" >"$scratch/out" 2>"$scratch/err" &&
+  [[ ! -s "$scratch/err" ]] && ok "fill runs" || bad "fill: $(cat "$scratch/err")"
+tr -d ' \n' <"$scratch/out" >"$scratch/fill.flat"
+grep -Eq '^\{"cells":[0-9]+,"id":25,"level_m":52\.0[0-9]*,"spills_off_edge":false\}$' "$scratch/fill.flat" &&
+  ok "fill: prints id, level_m at the brim, cells" || bad "fill output: $(cat "$scratch/fill.flat")"
+"$tool" validate "$scratch/hollow" >/dev/null && "$tool" info "$scratch/hollow" | tr -d ' \n' |
+  grep -Eq '"id":25,"level_m":52\.0[0-9]*,"name":"Brimpond"' && ok "fill: saved, the new surface in info" ||
+  bad "fill: not saved: $("$tool" info "$scratch/hollow" | tr -d ' \n' | grep -o '"id":25[^}]*')"
+
 # --- the subcommand table ---
 refused "no subcommand" "SUBCOMMAND: missing: name one \(see --help\)$"
-refused "unknown subcommand" "fill: unknown subcommand \(see --help\)$" fill "$src/levels/terraces" --at 1,2
+refused "unknown subcommand" "flood: unknown subcommand \(see --help\)$" flood "$src/levels/terraces" --at 1,2
 refused "unknown option" "--warp: unknown option \(see --help\)$" info "$src/levels/terraces" --warp
 refused "two levels" "" info "$src/levels/terraces" "$src/levels/twin-lakes"
 

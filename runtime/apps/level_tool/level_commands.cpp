@@ -10,10 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/command_line.h"
+#include "core/parse_number.h"
 #include "level/level_io.h"
 #include "level/surface_settings.h"
+#include "level/terrain_grid.h"
 #include "level/water_outline.h"
 #include "level_tool/gltf_export.h"
+#include "model/level_editor.h"
 
 namespace tarn::level_tool {
 
@@ -247,6 +250,86 @@ Status export_gltf(const ExportOptions& o, const LoadedLevel& loaded) {
   return Ok{};
 }
 
+// --- fill ---
+
+struct FillOptions {
+  std::string level_path;
+  std::optional<glm::dvec2> at_m;  // world x, z
+  std::string name;
+  bool into_other_surfaces = false;
+};
+
+const apps::ToolInterface<FillOptions> kFillCommandLine{
+    .usage = "tarn-level fill LEVEL --at X,Z [--name NAME] [--into-other-surfaces]",
+    .about =
+        "Fills the hollow under the terrain point X,Z (metres) up to its spill level, the\n"
+        "lowest pass out of it, as the editor's Fill tool does (runtime/level/spill_basin.h):\n"
+        "a new surface at that level, saved with the atomic save every tool uses. Prints\n"
+        "{\"id\", \"level_m\", \"cells\"}. Ground that drains off the terrain's edge is no\n"
+        "hollow: refused, the level untouched.",
+    .declare =
+        [](CLI::App& app, FillOptions& o) {
+          add_level(app, o.level_path);
+          apps::add_value(app, "--at", "X,Z", "the terrain point to fill from, metres",
+                          [&o](const std::string& text) -> std::string {
+                            const size_t comma = text.find(',');
+                            const auto x = parse_number<double>(text.substr(0, comma));
+                            const auto z = comma == std::string::npos
+                                               ? std::nullopt
+                                               : parse_number<double>(text.substr(comma + 1));
+                            if (!x || !z) return "needs X,Z: two finite numbers in metres";
+                            o.at_m = glm::dvec2(*x, *z);
+                            return "";
+                          });
+          apps::add_text(app, "--name", "NAME", o.name, "needs a name",
+                         "the new surface's name (default \"Water <id>\")");
+          apps::add_flag(app, "--into-other-surfaces", o.into_other_surfaces,
+                         "let the water run into other surfaces' samples (taken over)");
+        },
+    .check = [](const FillOptions& o, const apps::OptionGiven&) -> Status {
+      if (Status level = needs_level(o.level_path); !level) return level;
+      if (!o.at_m) return Error{"", "--at", "missing: the terrain point X,Z to fill from"};
+      return Ok{};
+    },
+};
+
+Status fill(const FillOptions& o, const LoadedLevel& loaded) {
+  const std::string file = (loaded.folder / "level.json").string();
+  editor::LevelEditor editor(loaded.level);
+  editor.select_surface(0);  // always a new surface, as a click on dry ground in the editor
+  char at[64];
+  std::snprintf(at, sizeof at, "(%g, %g)", o.at_m->x, o.at_m->y);
+  const auto preview = editor.preview_spill(*o.at_m, o.into_other_surfaces);
+  if (!on_terrain(loaded.level.terrain, *o.at_m)) {
+    return Error{file, "--at", std::string(at) + " is off the terrain"};
+  }
+  if (!preview) {
+    return Error{
+        file, "--at",
+        std::string(at) + " is in another surface's water (--into-other-surfaces takes it over)"};
+  }
+  if (preview->basin.empty()) {
+    return Error{
+        file, "--at",
+        std::string(at) + " is in no hollow" +
+            (preview->basin.spills_off_edge ? ": the water runs off the terrain's edge" : "")};
+  }
+  const auto filled = editor.fill_to_spill(*o.at_m, o.into_other_surfaces);
+  if (!filled) {
+    return Error{file, "--at",
+                 "the fill would take the level past its simulation cell budget or its "
+                 "surface count"};
+  }
+  if (!o.name.empty()) editor.rename_surface(filled->surface_id, o.name);
+  if (Status valid = validate_level(editor.level(), file); !valid) return valid;
+  if (Status saved = save_level(editor.level(), loaded.folder); !saved) return saved;
+  print_json({{"id", filled->surface_id},
+              {"level_m", filled->basin.spill_level_m},
+              {"cells", filled->samples_changed},
+              {"spills_off_edge", filled->basin.spills_off_edge}});
+  return Ok{};
+}
+
 // A subcommand's main: parses `args` with `tool`, loads the level its options name and runs
 // `body` on it; every refusal is run_tool's one error: line.
 template <typename Options, Status (*body)(const Options&, const LoadedLevel&)>
@@ -259,7 +342,7 @@ int run_on_level(const apps::ToolInterface<Options>& tool, std::span<const std::
                         });
 }
 
-constexpr std::array<LevelSubcommand, 4> kLevelSubcommands = {{
+constexpr std::array<LevelSubcommand, 5> kLevelSubcommands = {{
     {"info", "a JSON summary: surfaces (id, name, level, area, cells), props, cameras",
      [](std::span<const std::string> args) {
        return run_on_level<LevelOnly, info>(kInfoCommandLine, args);
@@ -276,10 +359,10 @@ constexpr std::array<LevelSubcommand, 4> kLevelSubcommands = {{
      [](std::span<const std::string> args) {
        return run_on_level<ExportOptions, export_gltf>(kExportCommandLine, args);
      }},
-    // Fill to spill (issue 15) goes here: a row {"fill", ...} running
-    // run_on_level<FillOptions, fill>(kFillCommandLine, args), with
-    // `tarn-level fill LEVEL --at X,Z [--name NAME]` declared in its own ToolInterface like
-    // those above.
+    {"fill", "fill the hollow under a point to its spill level, as a new surface",
+     [](std::span<const std::string> args) {
+       return run_on_level<FillOptions, fill>(kFillCommandLine, args);
+     }},
 }};
 
 // The subcommand and its own arguments, which the subcommand parses.

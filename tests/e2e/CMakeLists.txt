@@ -28,6 +28,10 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_save_as_replace.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_save_as_replace PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  add_test(NAME e2e.editor_export
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_export.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_export PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
   add_test(NAME e2e.editor_normal_exit
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_normal_exit.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})

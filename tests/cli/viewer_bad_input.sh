@@ -116,6 +116,15 @@ d=$(fresh hls-playlist); printf '#EXTM3U\n#EXT-X-TARGETDURATION:1\n#EXTINF:1,\n/
 edit_json "$d" 's/"terrain.png"/"terrain.mp4"/'
 expect hls-heightmap ".*/level.json: terrain.heightmap: must be a .png, .tif, .tiff or .exr image" -- "$bin" "$d" --headless
 
+# A JPEG heightmap, whole or cut to 3000 bytes (a cut one once loaded as zeros): not a format
+# the level format documents, so refused by its name before any reader opens it.
+for cut in whole cut; do
+  d=$(fresh jpeg-$cut); oiiotool --pattern fill:top=0:bottom=1 64x64 1 -o "$d/terrain.jpg"
+  [[ $cut == cut ]] && truncate -s 3000 "$d/terrain.jpg"
+  edit_json "$d" 's/"terrain.png"/"terrain.jpg"/'
+  expect jpeg-heightmap-$cut ".*/level.json: terrain.heightmap: must be a .png, .tif, .tiff or .exr image" -- "$bin" "$d" --headless
+done
+
 d=$(fresh playlist-as-png); printf '#EXTM3U\n#EXTINF:1,\n/etc/passwd\n' >"$d/terrain.png"
 expect playlist-as-png ".*/terrain.png: image: does not start like a png file" -- "$bin" "$d" --headless
 
@@ -142,6 +151,14 @@ expect repeated-option "--camera: given more than once$" -- "$bin" "$d" --headle
 expect missing-value "--exposure: needs a value E$" -- "$bin" "$d" --headless --exposure
 expect two-levels "other: only one LEVEL may be given$" -- "$bin" "$d" other --headless
 expect bad-sequence-every "--sequence-every: needs a whole number" -- "$bin" "$d" --headless --sequence-every 0
+# Outputs that exist and are not regular files are never replaced (issue 14, writes outside):
+# a device as the trace, a FIFO as the screenshot; an escape in --camera is quoted.
+expect trace-to-a-device "/dev/full: is a character device, not a file: it is not replaced$" -- "$bin" "$d" --headless --size 32x32 --frames 2 --trace /dev/full
+mkfifo "$scratch/pipe.png"
+expect screenshot-to-a-fifo ".*/pipe.png: is a FIFO, not a file: it is not replaced$" -- "$bin" "$d" --headless --size 32x32 --screenshot "$scratch/pipe.png"
+[[ -p "$scratch/pipe.png" ]] && { echo "ok   screenshot-to-a-fifo: the FIFO is still there"; passes=$((passes + 1)); } ||
+  { echo "FAIL screenshot-to-a-fifo: the FIFO was replaced"; failures=$((failures + 1)); }
+expect escape-in-camera '.*/level.json: --camera "walk\\u001b\[31mred": no camera path of that name' -- "$bin" "$d" --headless --camera $'walk\x1b[31mred'
 
 echo "$passes passed, $failures failed"
 [[ $failures -eq 0 ]]

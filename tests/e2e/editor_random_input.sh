@@ -34,7 +34,7 @@ expect_clean_exit() {
   wait "$editor_pid" || rc=$?
   editor_pid=''
   [[ $rc -eq 0 ]] || fail "the editor exited with $rc (seed $seed, after $actions actions)"
-  tail -n 1 "$scratch/stdout" | grep -q ', 0 GL errors$' ||
+  tail -n 1 "$scratch/stdout" | grep -Eq '[;,] 0 GL errors$' ||
     fail "the editor's exit line does not report 0 GL errors: $(tail -n 1 "$scratch/stdout")"
 }
 calm() {  # closes whatever popup or modal a random action opened
@@ -173,7 +173,10 @@ for _ in 1 2 3; do
   calm  # a question (unsaved changes after all): Cancel, save again, quit again
   save
 done
-kill -0 "$editor_pid" 2>/dev/null && fail "Ctrl+Q did not quit at the end"
+if kill -0 "$editor_pid" 2>/dev/null; then
+  import -window root "${SHOTS_DIR:-$scratch}/random-input-no-quit.png" || true
+  fail "Ctrl+Q did not quit at the end (title '$(title)')"
+fi
 expect_clean_exit
 grep -q '^error:' "$scratch/stderr" && fail "the run printed an error: $(grep '^error:' "$scratch/stderr" | head -3)"
 

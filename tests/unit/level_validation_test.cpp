@@ -729,3 +729,23 @@ TEST_F(HostileLevel, HeightmapsCutShortAreRefused) {
 
 }  // namespace
 }  // namespace tarn
+
+namespace tarn {
+namespace {
+
+// Issue 14's "traces print "grade": null for importance or weights of 1e308": such a level is
+// refused at load, naming the field, so no plan ever multiplies them.
+TEST_F(LevelValidation, ImportanceOrAWeightOf1e308IsRefused) {
+  json j = read_json();
+  j["water"]["surfaces"][0]["reflection"]["importance"] = 1e308;
+  write_json(j);
+  expect_refused("level.json", "water.surfaces[0].reflection.importance", "must be in");
+  j = read_json();
+  j["water"]["surfaces"][0]["reflection"]["importance"] = 1.0;
+  j["schedule"]["weights"]["distance"] = 1e308;
+  write_json(j);
+  expect_refused("level.json", "schedule.weights.distance", "must be in");
+}
+
+}  // namespace
+}  // namespace tarn

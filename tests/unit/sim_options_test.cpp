@@ -74,9 +74,14 @@ TEST(SimOptions, RefusesWhatCanNeverWork) {
   expect_refused(with({"--c", "0"}), "--c", "above 0");
   expect_refused(with({"--c", "nan"}), "--c", "finite");
   expect_refused(with({"--h", "-2"}), "--h", "above 0");
+  // The cases: each once overflowed the sub-step count and wrote NaN, exit 0.
+  expect_refused(with({"--c", "1e12"}), "--c", "[0.01, 100]");
+  expect_refused(with({"--h", "1e-30"}), "--h", "[0.05, 1000]");
   expect_refused(with({"--damping", "1.5"}), "--damping", "(0, 1]");
   expect_refused(with({"--impulse", "1,2"}), "--impulse", "X,Y,AMP");
   expect_refused(with({"--impulse", "8,2,1"}), "--impulse", "outside");
+  // 1e38 m once made an EXR of 1.6e35 values (and Inf after a few steps), exit 0.
+  expect_refused(with({"--impulse", "1,2,1e38"}), "--impulse", "within");
   expect_refused(with({"--backend", "tpu"}), "--backend", "cpu, gpu or all");
   expect_refused({"--model", "wave", "--size", "8", "--steps", "1"}, "--out", "missing");
   expect_refused({"--model", "sph", "--size", "8"}, "--model", "wave or columns");

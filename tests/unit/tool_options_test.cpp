@@ -182,6 +182,17 @@ Outcome run_demo(std::vector<std::string> args, Run run) {
   return {exit_code, out, err, ran};
 }
 
+TEST(ToolOptions, AnUnknownCameraIsQuotedNotEchoedRaw) {
+  Level level;
+  level.cameras["walk"] = CameraPath{};
+  const auto found = find_camera_path(level, "lvl", "walk\x1b[31mred\nnext");
+  ASSERT_FALSE(found);
+  const std::string message = found.error().message();
+  EXPECT_EQ(message.find('\x1b'), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_NE(message.find("\\u001b[31mred\\nnext"), std::string::npos) << message;
+}
+
 TEST(ToolOptions, RunToolPrintsHelpToStdoutWithExitCode0) {
   const Outcome help = run_demo({"--help"}, [](const DemoOptions&) { return 3; });
   EXPECT_EQ(help.exit_code, 0);

@@ -1,6 +1,7 @@
 #include "common/shared_options.h"
 
 #include "level/level_io.h"
+#include "level/level_schema.h"
 
 namespace tarn::apps {
 
@@ -34,9 +35,10 @@ Result<const CameraPath*> find_camera_path(const Level& level, const std::string
   if (path != level.cameras.end()) return &path->second;
   std::string names;
   for (const auto& [known, unused] : level.cameras)
-    names += (names.empty() ? "" : ", ") + known;
+    names += (names.empty() ? "" : ", ") + schema::printable(known);
+  // The name as typed may hold a newline or an escape sequence: quoted, never echoed raw.
   return Error{
-      level_json_path(level_path).string(), "--camera " + name,
+      level_json_path(level_path).string(), "--camera " + schema::printable(name),
       "no camera path of that name (the level has: " + (names.empty() ? "none" : names) + ")"};
 }
 

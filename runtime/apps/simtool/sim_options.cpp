@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <cmath>
 #include <sstream>
 
 #include "core/parse_number.h"
@@ -10,6 +11,9 @@
 namespace tarn::simtool {
 
 namespace {
+
+// The largest impulse amplitude, metres (see --impulse).
+constexpr float kMaxImpulseM = 1000.0f;
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -47,7 +51,7 @@ void declare(CLI::App& app, SimOptions& o) {
                    "damping per step (default 0.99)");
   apps::add_value(
       app, "--impulse", "X,Y,AMP",
-      "add AMP metres to u at column X, row Y before the first step\n(repeatable)",
+      "add AMP metres (within ±1000) to u at column X, row Y before the first\nstep (repeatable)",
       [&o](const std::string& text) {
         const std::vector<std::string> parts = split(text, ',');
         std::optional<int> x, y;
@@ -58,6 +62,9 @@ void declare(CLI::App& app, SimOptions& o) {
           amplitude = parse_number<float>(parts[2]);
         }
         if (!x || !y || !amplitude) return std::string("needs X,Y,AMP (column, row, metres)");
+        // An amplitude the float field can carry through the steps without overflowing.
+        if (!(std::abs(*amplitude) <= kMaxImpulseM))
+          return std::string("AMP must be within ±1000 m");
         o.impulses.push_back({*x, *y, *amplitude});
         return std::string();
       },

@@ -55,6 +55,8 @@ struct ReflectionsOptions {
   bool quick = false;  // 160x90, 16 frames, warm-up 4, whatever else is given
   std::vector<render::ReflectionLookup> lookups{render::ReflectionLookup::kPlain};
   bool sweep = false;  // the level cut to its first 16/32/64/128 surfaces, one set of runs each
+  std::optional<double>
+      share_px;  // near-level sharing's bound for the sharing runs (default: the level's)
   std::optional<std::string> json_file, markdown_file, plot_file;
 };
 
@@ -62,6 +64,7 @@ struct Run {
   std::string label;
   SchedulePolicy policy = SchedulePolicy::kGraded;
   bool interpolate = true;
+  bool share = true;  // near-level sharing on (the level's bound or --share-px), else 0 px
   render::ReflectionLookup lookup = render::ReflectionLookup::kPlain;
   size_t reference = 0;  // index of the run this one is scored against (every-frame, same lookup)
   std::unique_ptr<world::World> world;
@@ -108,6 +111,9 @@ void declare(CLI::App& app, ReflectionsOptions& o) {
       app, "--sweep", o.sweep,
       "cut the level to its first 16, 32, 64 and 128 surfaces (the\ncounts below its own, then "
       "the whole level if it has at most 128),\none set of policies each, in one run");
+  apps::add_number(app, "--share-px", "PX", o.share_px, apps::NumberRange{0.0, 64.0}, "pixels",
+                   "near-level sharing's bound for every run but \"graded, own\" "
+                   "(default: the\nlevel's schedule.share_px); \"graded, own\" never shares");
   apps::add_flag(app, "--quick", o.quick,
                  "160x90, 16 frames, warm-up 4 (a smoke run; numbers mean little)");
   apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
@@ -225,12 +231,16 @@ int run_reflections(ReflectionsOptions o) {
   auto context = gl::HeadlessContext::create();
   if (!context) return apps::report(context.error());
   // Per lookup, the reference first: the others are scored against it frame by frame.
-  const std::tuple<const char*, SchedulePolicy, bool> kPolicies[] = {
-      {"every-frame", SchedulePolicy::kEveryFrame, false},
-      {"graded", SchedulePolicy::kGraded, true},
-      {"graded", SchedulePolicy::kGraded, false},
-      {"round-robin", SchedulePolicy::kRoundRobin, true},
-      {"nearest", SchedulePolicy::kNearest, true}};
+  // "graded, own": graded with near-level sharing off, so the PSNR of shared captures (the
+  // graded row) stands beside that of every group's own; every-frame, the reference, never
+  // shares either.
+  const std::tuple<const char*, SchedulePolicy, bool, bool> kPolicies[] = {
+      {"every-frame", SchedulePolicy::kEveryFrame, false, false},
+      {"graded", SchedulePolicy::kGraded, true, true},
+      {"graded, own", SchedulePolicy::kGraded, true, false},
+      {"graded", SchedulePolicy::kGraded, false, true},
+      {"round-robin", SchedulePolicy::kRoundRobin, true, true},
+      {"nearest", SchedulePolicy::kNearest, true, true}};
   constexpr size_t kPolicyCount = std::size(kPolicies);
   const bool several_lookups = o.lookups.size() > 1;
 
@@ -249,7 +259,7 @@ int run_reflections(ReflectionsOptions o) {
     std::vector<Run> runs(kPolicyCount * o.lookups.size());
     for (size_t r = 0; r < runs.size(); ++r) {
       Run& run = runs[r];
-      std::tie(run.label, run.policy, run.interpolate) = kPolicies[r % kPolicyCount];
+      std::tie(run.label, run.policy, run.interpolate, run.share) = kPolicies[r % kPolicyCount];
       run.lookup = o.lookups[r / kPolicyCount];
       run.reference = r - r % kPolicyCount;
       world::WorldOptions world_options;
@@ -264,6 +274,11 @@ int run_reflections(ReflectionsOptions o) {
       schedule.budget.captures_per_frame =
           run.policy == SchedulePolicy::kEveryFrame ? 64 : o.captures;
       schedule.budget.budget_ms = 0.0;
+      if (!run.share) {
+        schedule.share_px = 0.0;
+      } else if (o.share_px) {
+        schedule.share_px = *o.share_px;
+      }
       run.world->set_schedule(schedule);
     }
     // After the worlds: they load the props' assets the renderer uploads.
@@ -382,6 +397,7 @@ int run_reflections(ReflectionsOptions o) {
       row.wasted = run.wasted;
       row.captures_total = run.captures_total;
       nlohmann::ordered_json json_row = {{"policy", run.label},
+                                         {"share_px", run.world->schedule().share_px},
                                          {"interpolate", run.interpolate},
                                          {"captures_per_frame", row.captures},
                                          {"frame_ms", row.frame_ms}};

@@ -9,7 +9,7 @@ set(json "${bench_json}")
 if(NOT table MATCHES "\\| graded \\| yes \\|")
   message(FATAL_ERROR "no Markdown row for graded with interpolation:\n${table}")
 endif()
-bench_require_fields("${json}" rows 5 policy interpolate captures_per_frame frame_ms psnr_db
+bench_require_fields("${json}" rows 6 policy interpolate captures_per_frame frame_ms psnr_db
   pop_p99 lookup surfaces capture_ms wasted captures_counted water_ms water_px)
 set(count ${bench_count})
 math(EXPR last "${count} - 1")
@@ -29,16 +29,16 @@ foreach(i RANGE ${last})
 endforeach()
 message(STATUS "tarn-bench reflections --quick wrote ${count} rows")
 
-# --sweep with both lookups on terraces (24 surfaces): cuts of 16 and 24, each five policies
+# --sweep with both lookups on terraces (24 surfaces): cuts of 16 and 24, each six policies (graded twice: sharing on and off)
 # per lookup, in one run.
 bench_run(reflections-quick-sweep.json reflections --quick --sweep --lookup both
   --level "${SOURCE_DIR}/levels/terraces")
 set(json "${bench_json}")
-bench_require_fields("${json}" rows 20 surfaces lookup)
+bench_require_fields("${json}" rows 24 surfaces lookup)
 set(count ${bench_count})
 set(expected "16 plain;16 march;24 plain;24 march")
 set(seen "")
-foreach(i RANGE 0 19 5)
+foreach(i RANGE 0 23 6)
   string(JSON surfaces GET "${json}" rows ${i} surfaces)
   string(JSON lookup GET "${json}" rows ${i} lookup)
   list(APPEND seen "${surfaces} ${lookup}")

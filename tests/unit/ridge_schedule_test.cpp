@@ -2,7 +2,8 @@
 // estimate: the ridge hides the northern ponds from the climb until the eye nears the crest.
 // No capture goes to water that is fully hidden, and water that comes into view with nothing
 // recent to show (no capture, or one older than blend_max_age_s) is captured within 2 frames
-// (the urgency rule, runtime/reflect/reflection_scheduler.h).
+// (the urgency rule, runtime/reflect/reflection_scheduler.h), or shown from the capture of a
+// near-level group (sharing, the same header).
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,7 @@ struct TraceFrame {
   double t_s = 0.0;
   std::set<int> captured;
   std::map<int, double> group_visible_px;
+  std::map<int, int> group_source;  // the group whose capture it shows (near-level sharing)
 };
 
 std::vector<TraceFrame> plan_climb(bool occlusion) {
@@ -58,6 +60,7 @@ std::vector<TraceFrame> plan_climb(bool occlusion) {
     for (const auto& s : j.at("surfaces")) {
       const double px = s.at("visible_px").is_null() ? 0.0 : s.at("visible_px").get<double>();
       frame.group_visible_px[s.at("group").get<int>()] += px;
+      frame.group_source[s.at("group").get<int>()] = s.at("source").get<int>();
     }
     frames.push_back(std::move(frame));
   }
@@ -114,10 +117,14 @@ TEST(RidgeSchedule, WaterComingIntoViewIsCapturedWithinTwoFrames) {
       if (!appears || !stale) continue;
       ++arrivals;
       arrived_groups.insert(group);
-      const bool captured = frames[f].captured.count(group) ||
-                            (f + 1 < frames.size() && frames[f + 1].captured.count(group));
+      // Captured itself, or shown from a near-level group's capture (a host has one).
+      auto shown = [&](size_t k) {
+        return frames[k].captured.count(group) || frames[k].group_source.at(group) != group;
+      };
+      const bool captured = shown(f) || (f + 1 < frames.size() && shown(f + 1));
       EXPECT_TRUE(captured) << "group " << group << " came into view at frame " << f << " (t "
-                            << frames[f].t_s << " s) and was not captured by frame " << f + 1;
+                            << frames[f].t_s << " s) and was neither captured nor shown from "
+                            << "a near-level group's capture by frame " << f + 1;
     }
   }
   // The northern ponds (ids 8..19) come into view as the eye nears the crest.

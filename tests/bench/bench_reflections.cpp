@@ -303,7 +303,8 @@ int run_reflections(ReflectionsOptions o) {
         std::optional<world::FrameReport> report;
         Error failure;
         const double ms = time_ms([&] {
-          const world::FrameState state = run.world->frame(run.view, camera, t_s);
+          const world::FrameState state =
+              run.world->frame(run.view, camera, t_s, glm::ivec2(o.width, o.height));
           auto rendered = renderer->render(state, target);
           if (!rendered) {
             failure = rendered.error();

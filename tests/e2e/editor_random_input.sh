@@ -5,8 +5,8 @@
 # the menus, Ctrl+S, Save As into new folders and Ctrl+O of a saved one. Asserts: the editor
 # never crashes (a run it quits itself, from a menu, must have exited 0 and is started again),
 # every exit reports 0 GL errors (the editor prints its KHR_debug count and exits 1 on any), no
-# `error:` line, and every level it saved loads in tarn-viewer. Play (F5) is left out: it
-# starts viewers the run does not own.
+# `error:` line, and every level it saved loads in tarn-viewer. Play (F5) is left out of the
+# keys; a menu click may still start a viewer, which calm() closes.
 # usage: editor_random_input.sh BIN_DIR SOURCE_DIR [SECONDS] [SEED]
 set -euo pipefail
 bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
@@ -38,6 +38,9 @@ expect_clean_exit() {
     fail "the editor's exit line does not report 0 GL errors: $(tail -n 1 "$scratch/stdout")"
 }
 calm() {  # closes whatever popup or modal a random action opened
+  # A menu click can reach File > Play in tarn-viewer: the viewer it starts (the editor's
+  # child) would take the keys meant for the editor. Close it, as a user would.
+  pkill -P "$editor_pid" -f tarn-viewer 2>/dev/null || true
   xdotool key --window "$window" Escape
   sleep 0.2
   xdotool key --window "$window" Escape

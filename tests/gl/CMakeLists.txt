@@ -5,6 +5,7 @@ add_executable(tarn_gl_tests
   occlusion_test.cpp
   pool_level.cpp
   reflection_march_test.cpp
+  reflection_sharing_test.cpp
   terrain_cracks_test.cpp
   water_heights_test.cpp
   water_probes_test.cpp

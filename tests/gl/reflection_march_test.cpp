@@ -14,6 +14,7 @@
 #include "gl_test_context.h"
 #include "level/framing.h"
 #include "pool_level.h"
+#include "water_psnr.h"
 #include "pool_scene.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
@@ -22,22 +23,6 @@ namespace tarn::render {
 namespace {
 
 constexpr int kWidth = 640, kHeight = 360;
-
-// PSNR over the water pixels (mask non-zero) of two RGB8 images; 99 when they are equal.
-double water_psnr_db(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
-                     const std::vector<uint8_t>& water) {
-  double squared = 0.0, n = 0.0;
-  for (size_t p = 0; p < water.size(); ++p) {
-    if (!water[p]) continue;
-    for (size_t c = 0; c < 3; ++c) {
-      const double d = double(a[p * 3 + c]) - double(b[p * 3 + c]);
-      squared += d * d;
-    }
-    n += 3.0;
-  }
-  EXPECT_GT(n, 3.0 * 10000) << "too few water pixels to score";
-  return squared <= 0.0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 * n / squared);
-}
 
 class ReflectionMarch : public testing::GlTest {
  protected:
@@ -117,10 +102,13 @@ TEST_F(ReflectionMarch, StaleCaptureMarchedIsCloserToTheEveryFrameImageThanProje
   const std::vector<uint8_t> stale_plain = stale(ReflectionLookup::kPlain);
   const std::vector<uint8_t> stale_march = stale(ReflectionLookup::kMarch);
 
-  const double plain_db = water_psnr_db(stale_plain, reference_plain, water);
-  const double march_db = water_psnr_db(stale_march, reference_march, water);
+  const double plain_db =
+      testing::water_psnr_db(stale_plain, reference_plain, water, kWidth, 0, kWidth, 10000);
+  const double march_db =
+      testing::water_psnr_db(stale_march, reference_march, water, kWidth, 0, kWidth, 10000);
   // Against one reference for both, so the lookups' own small differences count too.
-  const double march_vs_plain_reference_db = water_psnr_db(stale_march, reference_plain, water);
+  const double march_vs_plain_reference_db =
+      testing::water_psnr_db(stale_march, reference_plain, water, kWidth, 0, kWidth, 10000);
   std::printf(
       "stale capture (5 m aside, 2 m up): plain %.2f dB, march %.2f dB "
       "(%.2f dB against the plain every-frame image)\n",
@@ -136,7 +124,7 @@ TEST_F(ReflectionMarch, CaptureFromThisEyeLooksTheSameMarchedOrProjected) {
   std::vector<uint8_t> water;
   const std::vector<uint8_t> plain = every_frame(ReflectionLookup::kPlain, &water);
   const std::vector<uint8_t> march = every_frame(ReflectionLookup::kMarch, nullptr);
-  const double db = water_psnr_db(march, plain, water);
+  const double db = testing::water_psnr_db(march, plain, water, kWidth, 0, kWidth, 10000);
   std::printf("capture from this eye: march against plain %.2f dB\n", db);
   EXPECT_GT(db, 40.0);
 }

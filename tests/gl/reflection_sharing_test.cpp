@@ -16,6 +16,7 @@
 #include "gl_test_context.h"
 #include "level/framing.h"
 #include "pool_level.h"
+#include "water_psnr.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
 #include "world/world.h"
@@ -43,25 +44,6 @@ Level make_split_pool_level() {
   second.level_m = kSecondLevelM;
   level.water.surfaces.push_back(second);
   return level;
-}
-
-// PSNR over the water pixels of the picture's columns [x0, x1) of two RGB8 images.
-double water_psnr_db(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
-                     const std::vector<uint8_t>& water, int x0, int x1) {
-  double squared = 0.0, n = 0.0;
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const size_t p = static_cast<size_t>(y) * kWidth + x;
-      if (!water[p]) continue;
-      for (size_t c = 0; c < 3; ++c) {
-        const double d = double(a[p * 3 + c]) - double(b[p * 3 + c]);
-        squared += d * d;
-      }
-      n += 3.0;
-    }
-  }
-  EXPECT_GT(n, 3.0 * 5000) << "too few water pixels to score";
-  return squared <= 0.0 ? 99.0 : 10.0 * std::log10(255.0 * 255.0 * n / squared);
 }
 
 class ReflectionSharing : public testing::GlTest {
@@ -139,8 +121,10 @@ TEST_F(ReflectionSharing, ASharerShowsItsHostsCaptureInsteadOfTheSky) {
   // The sharer's half of the picture (a few columns clear of the seam).
   const int x0 = sharer.id == 1 ? 0 : kWidth / 2 + 4;
   const int x1 = sharer.id == 1 ? kWidth / 2 - 4 : kWidth;
-  const double shared_db = water_psnr_db(shared.pixels, reference.pixels, reference.water, x0, x1);
-  const double sky_db = water_psnr_db(sky.pixels, reference.pixels, reference.water, x0, x1);
+  const double shared_db = testing::water_psnr_db(shared.pixels, reference.pixels, reference.water,
+                                                  kWidth, x0, x1, 5000);
+  const double sky_db =
+      testing::water_psnr_db(sky.pixels, reference.pixels, reference.water, kWidth, x0, x1, 5000);
   std::printf("sharer (surface %d) against every-frame: shared %.2f dB, no capture (sky) %.2f dB\n",
               sharer.id, shared_db, sky_db);
   // The host's plane is 10 cm off the sharer's: its capture is close, not exact.

@@ -80,7 +80,8 @@ target_link_libraries(tarn_world PUBLIC tarn_level tarn_sim tarn_reflect tarn_as
 # schedule and camera options). GL-free: the option parsers built on it are unit-tested.
 add_library(tarn_tool_cli STATIC
   apps/common/command_line.cpp
-  apps/common/shared_options.cpp)
+  apps/common/shared_options.cpp
+  apps/common/subcommands.cpp)
 target_include_directories(tarn_tool_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/apps
   PRIVATE ${PROJECT_BINARY_DIR}/generated)  # core/version.h, for --version
 target_link_libraries(tarn_tool_cli PUBLIC tarn_reflect CLI11::CLI11 PRIVATE tarn_warnings)

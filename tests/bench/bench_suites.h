@@ -1,7 +1,7 @@
 #pragma once
 // The suites of tarn-bench. Each suite lives in its own bench_<name>.cpp, parses its own
 // options and prints a Markdown table to stdout (and JSON with --json FILE); add a suite by
-// writing its file and one line in kBenchSuites (tarn_bench_main.cpp).
+// writing its file and one row in kBenchSuites (tarn_bench_main.cpp, an apps::Subcommand table).
 
 #include <span>
 #include <string>
@@ -19,16 +19,6 @@ inline int exit_code_after_gl_errors(const gl::HeadlessContext& context) {
   }
   return 0;
 }
-
-// Runs with the arguments after the suite name; returns the process exit code (0 ok, 1 bad
-// input, with a one-line `error: ...` on stderr).
-using SuiteMain = int (*)(std::span<const std::string> args);
-
-struct BenchSuite {
-  const char* name;     // the subcommand: `tarn-bench <name> ...`
-  const char* summary;  // one line for --help
-  SuiteMain run;
-};
 
 // bench_paint.cpp: the editor's brush on a big mask, stroke commits and undo memory.
 int run_paint_suite(std::span<const std::string> args);

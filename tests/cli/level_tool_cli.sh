@@ -132,7 +132,7 @@ grep -Eq '^\{"cells":[0-9]+,"id":25,"level_m":52\.0[0-9]*,"spills_off_edge":fals
   bad "fill: not saved: $("$tool" info "$scratch/hollow" | tr -d ' \n' | grep -o '"id":25[^}]*')"
 
 # --- the subcommand table ---
-refused "no subcommand" "SUBCOMMAND: missing: name one \(see --help\)$"
+refused "no subcommand" "SUBCOMMAND: missing: name a subcommand \(see --help\)$"
 refused "unknown subcommand" "flood: unknown subcommand \(see --help\)$" flood "$src/levels/terraces" --at 1,2
 refused "unknown option" "--warp: unknown option \(see --help\)$" info "$src/levels/terraces" --warp
 refused "two levels" "" info "$src/levels/terraces" "$src/levels/twin-lakes"

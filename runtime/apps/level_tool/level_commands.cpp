@@ -342,7 +342,7 @@ int run_on_level(const apps::ToolInterface<Options>& tool, std::span<const std::
                         });
 }
 
-constexpr std::array<LevelSubcommand, 5> kLevelSubcommands = {{
+constexpr std::array<apps::Subcommand, 5> kLevelSubcommands = {{
     {"info", "a JSON summary: surfaces (id, name, level, area, cells), props, cameras",
      [](std::span<const std::string> args) {
        return run_on_level<LevelOnly, info>(kInfoCommandLine, args);
@@ -365,47 +365,18 @@ constexpr std::array<LevelSubcommand, 5> kLevelSubcommands = {{
      }},
 }};
 
-// The subcommand and its own arguments, which the subcommand parses.
-struct LevelCommand {
-  std::vector<std::string> subcommand_and_args;
-};
-
-std::string subcommand_list() {
-  std::string list = "\nsubcommands (tarn-level SUB --help for its options):\n";
-  for (const LevelSubcommand& sub : kLevelSubcommands) {
-    std::string name = sub.name;
-    name.resize(std::max<size_t>(name.size(), 10), ' ');
-    list += "  " + name + " " + sub.summary + "\n";
-  }
-  return list;
-}
-
-int dispatch(const LevelCommand& command) {
-  const std::vector<std::string>& words = command.subcommand_and_args;
-  if (words.empty()) return apps::report({"", "SUBCOMMAND", "missing: name one (see --help)"});
-  for (const LevelSubcommand& sub : kLevelSubcommands) {
-    if (words.front() == sub.name) return sub.run(std::span<const std::string>(words).subspan(1));
-  }
-  return apps::report({"", schema::printable(words.front()), "unknown subcommand (see --help)"});
-}
-
 }  // namespace
 
-std::span<const LevelSubcommand> level_subcommands() {
+std::span<const apps::Subcommand> level_subcommands() {
   return kLevelSubcommands;
 }
 
 int run_level_tool(const std::vector<std::string>& args) {
-  const std::string footer = subcommand_list();
-  const apps::ToolInterface<LevelCommand> command_line{
-      .usage = "tarn-level SUBCOMMAND LEVEL [options]",
-      .about = "A level from the command line, for pipelines and scripts.",
-      .declare = [](CLI::App&, LevelCommand&) {},
-      .check = nullptr,
-      .footer = footer.c_str(),
-      .rest = &LevelCommand::subcommand_and_args,
-  };
-  return apps::run_tool(command_line, args, dispatch);
+  return apps::run_subcommand_tool(
+      "tarn-level SUBCOMMAND LEVEL [options]",
+      "A level from the command line, for pipelines and scripts.",
+      {"SUBCOMMAND", "subcommand", "subcommands (tarn-level SUB --help for its options):"},
+      kLevelSubcommands, args);
 }
 
 }  // namespace tarn::level_tool

@@ -13,19 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "common/subcommands.h"
+
 namespace tarn::level_tool {
 
-// Runs with the arguments after the subcommand's name; returns the exit code (0 done, 1 refused
-// with one `error:` line on stderr).
-using SubcommandMain = int (*)(std::span<const std::string> args);
-
-struct LevelSubcommand {
-  const char* name;     // `tarn-level <name> ...`
-  const char* summary;  // one line for --help
-  SubcommandMain run;
-};
-
-std::span<const LevelSubcommand> level_subcommands();
+std::span<const apps::Subcommand> level_subcommands();
 
 // The whole tool: argv[1..].
 int run_level_tool(const std::vector<std::string>& args);

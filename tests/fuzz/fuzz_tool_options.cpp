@@ -67,6 +67,9 @@ void parse(const tarn::apps::ToolInterface<Options>& tool, const std::vector<std
     if (tarn::apps::help_text(tool).empty()) std::abort();
     return;
   }
+  // --version prints the version and exits before the options are used (run_tool), so the
+  // options need not be complete: `tarn-schedule --version` names no level.
+  if (line->version) return;
   if (!check(line->options)) std::abort();
 }
 

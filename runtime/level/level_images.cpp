@@ -172,6 +172,38 @@ std::string exr_header_problem(const fs::path& path) {
   return "";
 }
 
+// libpng allocates and clears a buffer of the length each chunk declares before it reads the
+// chunk: a 484-byte file whose chunk declared about 1.9 GB took 25 CPU seconds under ASan and
+// seconds without (found by the level_images fuzz harness's long run). So the chunks are
+// walked here first, by their length fields alone: each must lie inside the file, up to IEND.
+// Empty: fine; else the reason.
+std::string png_chunk_problem(const fs::path& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return "cannot be read";
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  const off_t file_size = ::lseek(fd, 0, SEEK_END);
+  off_t at = 8;  // the signature
+  while (at < file_size) {
+    unsigned char head[8];  // big-endian length, then the type
+    if (::pread(fd, head, sizeof head, at) != static_cast<ssize_t>(sizeof head))
+      return "PNG chunk header runs past the file";
+    const uint32_t length = (uint32_t{head[0]} << 24) | (uint32_t{head[1]} << 16) |
+                            (uint32_t{head[2]} << 8) | uint32_t{head[3]};
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    // The data and its 4-byte CRC.
+    if (off_t{length} + 4 > file_size - at - 8) {
+      return "PNG chunk " + schema::printable(type) + " declares " + std::to_string(length) +
+             " bytes, more than the file holds";
+    }
+    if (type == "IEND") return "";
+    at += 8 + off_t{length} + 4;
+  }
+  return "PNG file ends before its IEND chunk";
+}
+
 std::string format_names(std::span<const schema::ImageFormat> formats) {
   std::string names;
   for (const schema::ImageFormat f : formats)
@@ -205,6 +237,10 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_checked(
   }
   if (*format == schema::ImageFormat::kOpenExr) {
     if (const std::string problem = exr_header_problem(path); !problem.empty())
+      return Error{shown, "image", problem};
+  }
+  if (*format == schema::ImageFormat::kPng) {
+    if (const std::string problem = png_chunk_problem(path); !problem.empty())
       return Error{shown, "image", problem};
   }
   // A PNG's colour type is byte 25 (in IHDR, the first chunk). A palette has no heights or

@@ -51,6 +51,31 @@ TEST(FuzzRegression, AnExrHeaderAttributeLargerThanTheFileIsRefusedBeforeDecodin
     EXPECT_TRUE(tarn::read_heightmap(kCorpus / "level_images" / name, "terrain.exr")) << name;
 }
 
+// level_images: a 484-byte PNG whose chunk declared more bytes than the file holds made libpng
+// allocate and clear that much before reading it (25 CPU seconds under ASan, a fuzzer timeout
+// in the long run); the chunks are now walked before OpenImageIO opens the file.
+TEST(FuzzRegression, APngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  const fs::path slow = kCorpus / "level_images" / "png-chunk-longer-than-file-timeout.png";
+  ASSERT_LT(fs::file_size(slow), 1000u);
+  for (const char* shown : {"terrain.png", "water.png"}) {
+    const auto problem = [&]() -> std::string {
+      if (std::string(shown) == "terrain.png") {
+        auto loaded = tarn::read_heightmap(slow, shown);
+        return loaded ? "" : loaded.error().message();
+      }
+      auto loaded = tarn::read_water_mask(slow, shown);
+      return loaded ? "" : loaded.error().message();
+    }();
+    EXPECT_NE(problem.find("more than the file holds"), std::string::npos) << problem;
+  }
+  // The sample levels' PNGs (16-bit heights, 8-bit masks) still pass the walk.
+  const fs::path levels = fs::path(TARN_SOURCE_DIR) / "levels";
+  for (const char* level : {"twin-lakes", "terraces"}) {
+    EXPECT_TRUE(tarn::read_heightmap(levels / level / "terrain.png", "terrain.png")) << level;
+    EXPECT_TRUE(tarn::read_water_mask(levels / level / "water.png", "water.png")) << level;
+  }
+}
+
 // tool_options: an unknown option or an extra argument was echoed raw, so a control byte (an
 // escape sequence, a line break) reached the terminal inside the error line.
 TEST(FuzzRegression, AnUnknownOptionOrExtraArgumentIsEchoedEscaped) {
@@ -69,6 +94,12 @@ TEST(FuzzRegression, AnUnknownOptionOrExtraArgumentIsEchoedEscaped) {
   EXPECT_FALSE(has_control_character(size.error().message()));
   EXPECT_NE(size.error().message().find("got \"800x-\\u0013\""), std::string::npos)
       << size.error().message();
+  // CLI11's own messages echo what was typed too: a switch given a value (the long run's find:
+  // --headless="\x91\x92\x01...") is shown escaped.
+  auto switch_value = parse_command_line(kViewerCommandLine, {"lvl", "--headless=\x91\x01"});
+  ASSERT_FALSE(switch_value);
+  EXPECT_FALSE(has_control_character(switch_value.error().message()))
+      << switch_value.error().message();
   // Plain text is echoed as it is.
   auto plain = parse_command_line(kViewerCommandLine, {"lvl", "--bogus"});
   ASSERT_FALSE(plain);

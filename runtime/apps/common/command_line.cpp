@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -66,12 +67,24 @@ std::unique_ptr<CLI::App> make_app(const detail::ToolText& text, bool keeps_rest
   return app;
 }
 
+// CLI11 echoes what was typed in some of its messages ("Could not convert: --headless = ..."
+// for a switch given a value): with a control byte or non-ASCII in it, the whole text is shown
+// escaped (a JSON string), so nothing typed reaches the terminal raw.
+std::string escaped_if_unprintable(const std::string& text) {
+  const bool printable_ascii = std::all_of(text.begin(), text.end(), [](char ch) {
+    const auto byte = static_cast<unsigned char>(ch);
+    return byte >= 0x20 && byte < 0x7f;
+  });
+  return printable_ascii ? text : schema::json_literal(text);
+}
+
 // CLI11's errors read "--size: ..." (the option first) for everything the declarations here can
 // raise; the option's own words are kept, CLI11's are replaced by the project's.
 Error from_cli11(const CLI::ParseError& error, const CLI::App& app) {
   const std::string message = on_one_line(error.what());
   const size_t colon = message.find(": ");
-  if (colon == std::string::npos || message.find(' ') < colon) return Error{"", "", message};
+  if (colon == std::string::npos || message.find(' ') < colon)
+    return Error{"", "", escaped_if_unprintable(message)};
   const std::string option = message.substr(0, colon);
   if (dynamic_cast<const CLI::ArgumentMismatch*>(&error)) {
     // The only mismatch a one-value option raises: its value is missing.
@@ -79,7 +92,7 @@ Error from_cli11(const CLI::ParseError& error, const CLI::App& app) {
     const std::string placeholder = declared ? declared->get_type_name() : "";
     return Error{"", option, "needs a value" + (placeholder.empty() ? "" : " " + placeholder)};
   }
-  return Error{"", option, message.substr(colon + 2)};
+  return Error{"", schema::printable(option), escaped_if_unprintable(message.substr(colon + 2))};
 }
 
 }  // namespace

@@ -310,7 +310,7 @@ void EditorSession::draw_modals() {
     ImGui::Text("%s has unsaved changes.", document_ ? document_->display_name().c_str() : "");
     ImGui::TextUnformatted(pending_ == Pending::kQuit ? "Save them before quitting?"
                                                       : "Save them first?");
-    if (ImGui::Button("Save")) {
+    if (ImGui::Button("Save") || enter_pressed_) {  // Enter / Esc as the other questions
       ImGui::CloseCurrentPopup();
       if (save()) continue_pending();  // with no folder yet, Save As asks where, then goes on
     }

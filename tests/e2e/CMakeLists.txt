@@ -32,8 +32,12 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_export.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_export PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
-  # tests/e2e/editor_random_input.sh (random X input from a seed) is run by hand, not here: its
-  # end is not yet reliable (docs/reliability.md, "random editor run").
+  # The editor under 45 s of random X input from seed 14 (longer runs by hand: the script's
+  # SECONDS and SEED); its end saves and quits with retries, so load cannot fail it.
+  add_test(NAME e2e.editor_random_input
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_random_input.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR} 45 14)
+  set_tests_properties(e2e.editor_random_input PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
   add_test(NAME e2e.editor_normal_exit
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_normal_exit.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})

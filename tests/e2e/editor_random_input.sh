@@ -6,12 +6,28 @@
 # never crashes (a run it quits itself, from a menu, must have exited 0 and is started again),
 # every exit reports 0 GL errors (the editor prints its KHR_debug count and exits 1 on any), no
 # `error:` line, and every level it saved loads in tarn-viewer. Play (F5) is left out of the
-# keys; a menu click may still start a viewer, which calm() closes.
+# keys; a menu click may still start a viewer, which calm() closes. The end saves, then quits,
+# retrying with longer waits and answering the quit question with Enter (Save) if it shows.
 # usage: editor_random_input.sh BIN_DIR SOURCE_DIR [SECONDS] [SEED]
 set -euo pipefail
 bin=$(cd "$1" && pwd) src=$(cd "$2" && pwd)
 duration_s=${3:-60} seed=${4:-14}
 source "$src/tests/e2e/editor_driver.sh"
+
+# A random menu click may quit the editor (File > Quit on a clean level): its window goes before
+# its process does, and an xdotool call aimed at the window then fails (BadWindow). That is the
+# editor doing what it was asked, not a fault: wait for the process to end, and the loop checks
+# its exit and starts it again. A call that fails while the editor keeps running fails the run.
+xdotool() {
+  local rc=0
+  command xdotool "$@" || rc=$?
+  ((rc == 0)) && return 0
+  for _ in $(seq 50); do
+    [[ -n ${editor_pid:-} ]] && kill -0 "$editor_pid" 2>/dev/null || return 0
+    sleep 0.1
+  done
+  fail "xdotool $* failed ($rc) while the editor runs (seed $seed, after $actions actions)"
+}
 
 RANDOM=$seed
 pick() { echo $((RANDOM % $1)); }                 # 0 .. N-1
@@ -165,20 +181,33 @@ while ((SECONDS < deadline)); do
   sleep 0.1
 done
 
-# The end: the work saved, a clean quit.
+# The end: the work saved, then a clean quit. Under load a key can land while a modal, a text
+# field or a slow frame has it, so each step is checked and retried with a longer wait:
+# save until the title loses its `*` (Save As into a new folder when it has none of its own),
+# Ctrl+Q, and if the editor is still there the quit question may be up: Enter answers it
+# with Save, after which the quit goes on.
+gone_within() {  # seconds: whether the editor exits within that time
+  local tenths=$(($1 * 10))
+  for _ in $(seq "$tenths"); do kill -0 "$editor_pid" 2>/dev/null || return 0; sleep 0.1; done
+  ! kill -0 "$editor_pid" 2>/dev/null
+}
 kill -0 "$editor_pid" 2>/dev/null || { expect_clean_exit; start; }
-save
-calm
-for _ in 1 2 3; do
+quit_tries=0
+for wait_s in 5 10 15 20 30; do
+  quit_tries=$((quit_tries + 1))
+  calm
+  last_folder=$(folder_of_title)  # where the question's Save would write
+  if [[ $(title) == *' *' ]]; then
+    if [[ -n $(folder_of_title) ]]; then save; else save_as_new; fi
+  fi
   xdotool key --window "$window" ctrl+q
-  for _ in $(seq 50); do kill -0 "$editor_pid" 2>/dev/null || break; sleep 0.1; done
-  kill -0 "$editor_pid" 2>/dev/null || break
-  calm  # a question (unsaved changes after all): Cancel, save again, quit again
-  save
+  gone_within "$wait_s" && break
+  xdotool key --window "$window" Return  # the quit question's Save
+  gone_within "$wait_s" && break
 done
 if kill -0 "$editor_pid" 2>/dev/null; then
   import -window root "${SHOTS_DIR:-$scratch}/random-input-no-quit.png" || true
-  fail "Ctrl+Q did not quit at the end (title '$(title)')"
+  fail "the editor did not quit at the end after $quit_tries tries (title '$(title)')"
 fi
 expect_clean_exit
 # Errors the run's own typing causes are the editor telling the user, not a fault: a path
@@ -189,7 +218,7 @@ faults=$(grep '^error:' "$scratch/stderr" | grep -v ': file: not found' || true)
 
 # Every level it saved loads.
 checked=0
-for folder in "$scratch/saved"/*/ "$current"; do
+for folder in "$scratch/saved"/*/ "$current" ${last_folder:+"$last_folder"}; do
   [[ -d $folder ]] || continue
   "$bin/tarn-viewer" "$folder" --headless --size 64x36 --frames 1 >/dev/null 2>"$scratch/viewer.err" ||
     fail "a level the editor saved does not load ($folder): $(cat "$scratch/viewer.err")"
@@ -197,4 +226,4 @@ for folder in "$scratch/saved"/*/ "$current"; do
 done
 summary=""
 for k in "${!counts[@]}"; do summary+="$k ${counts[$k]}, "; done
-echo "random input, seed $seed, ${duration_s} s: $actions actions ($summary$starts start(s)), $saves save(s) ($save_as Save As), $checked saved level(s) loaded, 0 GL errors"
+echo "random input, seed $seed, ${duration_s} s: $actions actions ($summary$starts start(s)), $saves save(s) ($save_as Save As), $checked saved level(s) loaded, quit in $quit_tries tr(ies), 0 GL errors"

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "level/level_io.h"
+#include "level/level_schema.h"
 #include "sim/disturbances.h"
 #include "sim/height_field.h"
 #include "sim/surface_domain.h"
@@ -185,6 +187,37 @@ TEST(WaveModel, SubStepsWhenTheStepIsTooLong) {
   for (size_t k = 0; k < long_steps.heights().size(); ++k) {
     ASSERT_EQ(long_steps.heights()[k], short_steps.heights()[k]) << k;
   }
+}
+
+// Issue 14's `wave_speed` 1e9: millions of sub-steps per frame. The level refuses that speed,
+// and whatever reaches the step count (a dt of 1e30, NaN, a speed past the schema) is capped at
+// kMaxSubsteps, so one frame does a bounded amount of work.
+TEST(SubStepCap, EveryStepIsBoundedAndTheSchemasRangesStayUnderTheCap) {
+  SimParams huge = wave();
+  huge.wave_speed = 1.0e9f;
+  huge.cell_m = 0.05f;
+  ASSERT_FALSE(validate(huge).ok());  // the level and the editor refuse it by this check
+  EXPECT_FALSE(HeightField::create(8, 8, huge).ok());
+  // 1e9 m/s over 5 cm cells for a 1/60 s frame would need 4.8e8 sub-steps.
+  EXPECT_EQ(substeps_for(huge, 1.0 / 60.0), kMaxSubsteps);
+  for (double dt_s : {1.0e30, std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::quiet_NaN(), -1.0, 0.0}) {
+    const int n = substeps_for(huge, dt_s);
+    EXPECT_GE(n, 1) << dt_s;
+    EXPECT_LE(n, kMaxSubsteps) << dt_s;
+  }
+  // The fastest waves over the finest cells the schema allows: 48 sub-steps for a 1/60 s
+  // frame (level_schema.h), 2858 for the longest step the tools take (1 s), both under the cap.
+  SimParams fastest = wave();
+  fastest.wave_speed = static_cast<float>(schema::kWaveSpeedRangeMPerS.max);
+  fastest.cell_m = static_cast<float>(schema::kCellSizeRangeM.min);
+  ASSERT_TRUE(validate(fastest).ok());
+  EXPECT_EQ(substeps_for(fastest, 1.0 / 60.0), 48);
+  HeightField field = make_field(8, 8, fastest);
+  field.step(1.0);
+  EXPECT_EQ(field.last_substeps(), 2858);
+  field.step(1.0e6);  // past any tool's --dt: the cap, not 2.9e9 sub-steps
+  EXPECT_EQ(field.last_substeps(), kMaxSubsteps);
 }
 
 TEST(WaveModel, ThreadsGiveTheSameResultBitForBit) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "level/level_schema.h"
 #include "level/terrain_grid.h"
 #include "level/water_bounds.h"
 #include "reflect/view_geometry.h"
@@ -83,14 +84,21 @@ OcclusionEstimate::OcclusionEstimate(const Level& level,
     pyramid_.push_back(std::move(up));
   }
 
-  // Each surface's points over its painted bounds.
+  // Each surface's points over its painted bounds, found in one pass over the mask for all of
+  // them (a pass per surface made a level of many small surfaces slow to open).
   const WaterMask& mask = level.water.mask;
+  std::vector<MaskBounds> bounds_by_id(static_cast<size_t>(schema::kMaxSurfaceId) + 1);
+  for (const MaskBounds& b : painted_bounds(level.water)) {
+    if (b.id >= 1 && b.id <= schema::kMaxSurfaceId) bounds_by_id[static_cast<size_t>(b.id)] = b;
+  }
   for (const ReflectiveSurface& s : surfaces) {
     SurfaceGrid grid;
     grid.bounds = {glm::min(s.bounds_min_m, s.bounds_max_m),
                    glm::max(s.bounds_min_m, s.bounds_max_m)};
     grid.plane = s.plane;
-    const MaskBounds b = painted_bounds_of(mask, s.id);
+    const MaskBounds b = s.id >= 1 && s.id <= schema::kMaxSurfaceId
+                             ? bounds_by_id[static_cast<size_t>(s.id)]
+                             : MaskBounds{s.id};
     if (!b.empty()) {
       const float level_m = -s.plane.w / std::max(s.plane.y, 1e-6f);
       for (int j : spread(b.min_j, b.max_j, kOcclusionGrid)) {

@@ -508,6 +508,28 @@ TEST_F(HostileLevel, MoreSurfacesThanTheLimitAreRefused) {
   expect_refused("level.json", "water.surfaces", "more than the limit of 256");
 }
 
+TEST_F(HostileLevel, SixtyFiveThousandOneSampleSurfacesAreRefusedBeforeTheMaskIsRead) {
+  // Issue 14's hang: 65,535 surfaces of one sample each, once a pass over the whole mask per
+  // surface. Generated here: a 256x256 mask holding every id 1..65535 once and a surface for
+  // each. The surface count is refused from level.json alone, before either image is opened.
+  json j = read_json();
+  WaterMask mask{256, 256, std::vector<uint16_t>(256 * 256, 0)};
+  json surfaces = json::array();
+  for (int id = 1; id <= schema::kMaxSurfaceId; ++id) {
+    mask.ids[static_cast<size_t>(id - 1)] = static_cast<uint16_t>(id);
+    surfaces.push_back({{"id", id}, {"name", "s"}, {"level_m", 1.0}});
+  }
+  j["water"]["surfaces"] = surfaces;
+  write_json(j);
+  const fs::path mask_file = dir / j["water"]["mask"].get<std::string>();
+  ASSERT_TRUE(write_water_mask(mask, mask_file, mask_file.filename().string()).ok());
+  expect_refused("level.json", "water.surfaces", "more than the limit of 256");
+  // The same answer with images no reader could take: neither image was read.
+  write_text(mask_file, "not a png");
+  write_text(dir / j["terrain"]["heightmap"].get<std::string>(), "not an image");
+  expect_refused("level.json", "water.surfaces", "more than the limit of 256");
+}
+
 TEST_F(HostileLevel, SimulationOverTheCellBudgetIsRefusedNamingTheFile) {
   // 100 km of terrain at 1 m cells: the upper pond's painted bounds alone need ~2e9 cells.
   set("/terrain/size_m", {100000.0, 100000.0});

@@ -339,21 +339,42 @@ Level parse_level(const json& root, const std::string& file) {
   return level;
 }
 
+// nlohmann ends a syntax error with "; last read: '<the token so far>'", which for an
+// unterminated string is the rest of the file: a megabyte of input on one error line. Keeps
+// the first kMaxLastReadChars bytes of it (never half a UTF-8 character) and says how much
+// was cut.
+constexpr size_t kMaxLastReadChars = 60;
+std::string cut_last_read_excerpt(const std::string& reason) {
+  const std::string marker = "last read: '";
+  const size_t open = reason.find(marker);
+  if (open == std::string::npos) return reason;
+  const size_t from = open + marker.size();
+  const size_t close = reason.rfind('\'');
+  const size_t length =
+      close != std::string::npos && close >= from ? close - from : reason.size() - from;
+  if (length <= kMaxLastReadChars) return reason;
+  size_t keep = kMaxLastReadChars;
+  while (keep > 0 && (static_cast<unsigned char>(reason[from + keep]) & 0xC0) == 0x80)
+    --keep;  // back to the start of a UTF-8 sequence
+  return reason.substr(0, from + keep) + "...' (" + std::to_string(length - keep) +
+         " more bytes not shown)";
+}
+
 std::string parse_error_place(const std::string& what, std::string& reason) {
   // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax ..."
   const std::string marker = "parse error at ";
   const size_t at = what.find(marker);
   if (at == std::string::npos) {
-    reason = what;
+    reason = cut_last_read_excerpt(what);
     return "JSON";
   }
   const std::string rest = what.substr(at + marker.size());
   const size_t colon = rest.find(": ");
   if (colon == std::string::npos) {
-    reason = rest;
+    reason = cut_last_read_excerpt(rest);
     return "JSON";
   }
-  reason = rest.substr(colon + 2);
+  reason = cut_last_read_excerpt(rest.substr(colon + 2));
   return rest.substr(0, colon);
 }
 

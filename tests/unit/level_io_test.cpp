@@ -196,6 +196,31 @@ TEST(LevelIo, JsonNestedDeeperThan64IsRefusedAtOnce) {
   EXPECT_LT(loaded.error().message().size(), 200u);
 }
 
+TEST(LevelIo, ASyntaxErrorQuotesAShortExcerptOfALongToken) {
+  // An unterminated string: nlohmann's "last read" is the whole rest of the file.
+  ScratchDir dir;
+  ASSERT_TRUE(save_level(make_small_level(), dir.path()).ok());
+  // The token is '"', 58 a's, then an é whose two bytes straddle the 60-byte cut.
+  const std::string long_token = std::string(58, 'a') + "\xc3\xa9" + std::string(200000, 'b');
+  testing::write_text(dir / "level.json", "{\"version\": 1, \"name\": \"" + long_token);
+  auto loaded = load_level(dir.path());
+  ASSERT_FALSE(loaded.ok());
+  const std::string message = loaded.error().message();
+  EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+  EXPECT_NE(message.find("line 1, column"), std::string::npos) << message;
+  EXPECT_NE(message.find("last read: '\"aaaa"), std::string::npos) << message;
+  EXPECT_NE(message.find("more bytes not shown"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\xc3'), std::string::npos) << "half a UTF-8 character: " << message;
+  // A short token is quoted whole, as nlohmann gives it.
+  testing::write_text(dir / "level.json", "{\"version\": 1, \"name\": nope}");
+  auto short_token = load_level(dir.path());
+  ASSERT_FALSE(short_token.ok());
+  EXPECT_NE(short_token.error().reason.find("last read: '\"name\": no'"), std::string::npos)
+      << short_token.error().message();
+  EXPECT_EQ(short_token.error().reason.find("not shown"), std::string::npos);
+}
+
 TEST(LevelIo, FailedSaveIntoAFileInsteadOfAFolderReportsIt) {
   ScratchDir dir;
   testing::write_text(dir / "not-a-folder", "x");

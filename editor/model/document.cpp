@@ -357,16 +357,24 @@ Status Document::save_as(const fs::path& folder) {
   editor_.end_stroke();
   std::error_code ec;
   // Props name their assets relative to the level folder: bring the files along first, so the
-  // saved level loads with its props.
+  // saved level loads with its props. A file of the same name already there (the props of a
+  // level this Save As replaces) is replaced when its bytes differ, else the saved level
+  // would show that other asset; like the level's own files it is kept as `<name>.bak`.
   if (has_folder() && normal_absolute(folder) != normal_absolute(folder_)) {
     for (const Prop& prop : editor_.level().props) {
       const fs::path from = folder_ / prop.asset;
       const fs::path to = folder / prop.asset;
-      if (!fs::is_regular_file(from, ec) || fs::exists(to, ec)) continue;
+      if (!fs::is_regular_file(from, ec)) continue;
+      auto bytes = read_file(from);
+      if (!bytes) return bytes.error();
+      if (fs::exists(to, ec)) {
+        if (auto there = read_file(to); there && *there == *bytes) continue;
+      }
       fs::create_directories(to.parent_path(), ec);
       if (ec) return Error{to.parent_path().string(), "create folder", ec.message()};
-      fs::copy_file(from, to, ec);
-      if (ec) return Error{to.string(), "copy prop asset", ec.message()};
+      FileTransaction copy(to.parent_path(), FileTransaction::Backups::kKeep);
+      if (Status staged = copy.stage_bytes(to.filename().string(), *bytes); !staged) return staged;
+      if (Status committed = copy.commit(); !committed) return committed;
     }
   }
   if (Status s = save_into(folder); !s) return s;

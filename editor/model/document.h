@@ -142,8 +142,9 @@ class Document {
   // yet or save_level fails. On success: clean, and the recovery folder is removed.
   Status save();
   // As save(), into `folder` (created if missing); on success folder() becomes `folder`.
-  // Props' asset files that exist beside the old folder and not beside the new one are copied
-  // along (their paths are relative), so the level still loads with its props. It does not
+  // Props' asset files beside the old folder are copied along (their paths are relative), so
+  // the level still loads with its props; a file of the same name already in `folder` with
+  // other bytes is replaced and kept as `<name>.bak`, one with the same bytes left. It does not
   // ask: callers ask first when save_as_replaces_level(folder).
   Status save_as(const std::filesystem::path& folder);
   // Whether save_as(folder) would replace a level other than this document's own: `folder`

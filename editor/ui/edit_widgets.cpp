@@ -1,5 +1,7 @@
 #include "ui/edit_widgets.h"
 
+#include <cstdio>
+
 #include <imgui.h>
 
 namespace tarn::editor {
@@ -14,8 +16,11 @@ void EditCoalescing::end_when_idle() {
   if (!ImGui::IsAnyItemActive()) edit_in_active_item_ = false;
 }
 
-bool drag_double(const char* label, double& value, float speed, double min, double max,
-                 const char* format) {
+bool drag_double(const char* label, double& value, float speed, const schema::Range& range,
+                 int decimals) {
+  const double min = slider_lowest(range, decimals), max = range.max;
+  char format[16];
+  std::snprintf(format, sizeof format, "%%.%df", decimals);
   return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, &min, &max, format,
                            ImGuiSliderFlags_AlwaysClamp);
 }

@@ -6,6 +6,9 @@
 
 #include <glm/glm.hpp>
 
+#include "level/level_schema.h"
+#include "model/slider_range.h"
+
 namespace tarn::editor {
 
 inline ImVec4 imgui_colour(glm::vec3 rgb) {
@@ -25,8 +28,9 @@ class EditCoalescing {
   bool edit_in_active_item_ = false;
 };
 
-// ImGui::DragScalar over a double, clamped to [min, max] also when typed.
-bool drag_double(const char* label, double& value, float speed, double min, double max,
-                 const char* format);
+// ImGui::DragScalar over a double showing `decimals` decimals, clamped also when typed to
+// [slider_lowest(range, decimals), range.max]: never onto a value the range refuses.
+bool drag_double(const char* label, double& value, float speed, const schema::Range& range,
+                 int decimals);
 
 }  // namespace tarn::editor

@@ -140,13 +140,12 @@ void EditorSession::draw_water_rendering_settings() {
     if (ImGui::Checkbox(label.c_str(), &(render.effects.*kWaterEffectFlags[k].flag)))
       changed = true;
   }
-  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f,
-                  schema::kFresnelExponentRange.min, schema::kFresnelExponentRange.max, "%.2f")) {
+  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f, schema::kFresnelExponentRange,
+                  2)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange.min,
-                  schema::kDistortionRange.max, "%.3f")) {
+  if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange, 3)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }

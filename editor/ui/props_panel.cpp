@@ -81,13 +81,11 @@ void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slid
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
-  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, schema::kYawRangeDeg.min,
-                  schema::kYawRangeDeg.max, "%.1f")) {
+  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, schema::kYawRangeDeg, 1)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
-  if (drag_double("Scale", prop.scale, 0.01f, schema::kPropScaleRange.min,
-                  schema::kPropScaleRange.max, "%.2f")) {
+  if (drag_double("Scale", prop.scale, 0.01f, schema::kPropScaleRange, 2)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }

@@ -77,8 +77,7 @@ void draw_schedule_settings(LevelEditor& editor, const SchedulePreview& preview,
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
-  if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, schema::kBudgetRangeMs.min,
-                  schema::kBudgetRangeMs.max, "%.2f")) {
+  if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, schema::kBudgetRangeMs, 2)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
@@ -92,8 +91,7 @@ void draw_schedule_settings(LevelEditor& editor, const SchedulePreview& preview,
                             {"Area weight", &schedule.weights.area},
                             {"Staleness weight", &schedule.weights.staleness}};
   for (const Weight& weight : weights) {
-    if (drag_double(weight.label, *weight.value, 0.01f, schema::kScheduleWeightRange.min,
-                    schema::kScheduleWeightRange.max, "%.2f")) {
+    if (drag_double(weight.label, *weight.value, 0.01f, schema::kScheduleWeightRange, 2)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }

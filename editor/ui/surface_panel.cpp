@@ -10,6 +10,9 @@
 
 namespace tarn::editor {
 
+// How far above (or below) the clicked ground a new surface's level starts, metres.
+constexpr schema::Range kNewSurfaceOffsetRangeM{-20.0, 50.0};
+
 void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
                              SurfaceNameField& name_field, EditCoalescing& slider_edits) {
   // A copy: an edit replaces the level's surface list, which `selected` points into.
@@ -26,8 +29,7 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
   if (ImGui::IsItemDeactivatedAfterEdit() && name_field.text[0] != '\0')
     editor.rename_surface(id, name_field.text);
 
-  if (drag_double("Level (m)", surface.level_m, 0.05f, schema::kHeightRangeM.min,
-                  schema::kHeightRangeM.max, "%.2f"))
+  if (drag_double("Level (m)", surface.level_m, 0.05f, schema::kHeightRangeM, 2))
     editor.set_surface_level(id, surface.level_m, slider_edits.continues_previous());
 
   if (ImGui::CollapsingHeader("Fog", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -40,8 +42,7 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
       changed = true;
     }
     bool coalesce = changed && slider_edits.continues_previous();
-    if (drag_double("Density (/m)", surface.fog.density, 0.002f, schema::kFogDensityRangePerM.min,
-                    schema::kFogDensityRangePerM.max, "%.3f")) {
+    if (drag_double("Density (/m)", surface.fog.density, 0.002f, schema::kFogDensityRangePerM, 3)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
@@ -55,18 +56,16 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
       surface.sim.model = model == 0 ? SimModel::kWave : SimModel::kColumns;
       changed = true;
     }
-    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, schema::kCellSizeRangeM.min,
-                    schema::kCellSizeRangeM.max, "%.2f")) {
+    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, schema::kCellSizeRangeM, 2)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
-    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f,
-                    schema::kWaveSpeedRangeMPerS.min, schema::kWaveSpeedRangeMPerS.max, "%.2f")) {
+    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f, schema::kWaveSpeedRangeMPerS,
+                    2)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
-    if (drag_double("Damping", surface.sim.damping, 0.0005f, schema::kDampingRange.min,
-                    schema::kDampingRange.max, "%.4f")) {
+    if (drag_double("Damping", surface.sim.damping, 0.0005f, schema::kDampingRange, 4)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
@@ -76,13 +75,12 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
 
   if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool changed = false, coalesce = false;
-    if (drag_double("Importance", surface.reflection.importance, 0.01f,
-                    schema::kImportanceRange.min, schema::kImportanceRange.max, "%.2f")) {
+    if (drag_double("Importance", surface.reflection.importance, 0.01f, schema::kImportanceRange,
+                    2)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
-    if (drag_double("Scale", surface.reflection.scale, 0.005f, schema::kReflectionScaleRange.min,
-                    schema::kReflectionScaleRange.max, "%.2f")) {
+    if (drag_double("Scale", surface.reflection.scale, 0.005f, schema::kReflectionScaleRange, 2)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
@@ -119,7 +117,7 @@ void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameFie
     ImGui::SetTooltip("Adds a surface at the clicked ground height plus the offset");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(60.0f);
-  drag_double("offset (m)", tools.new_surface_offset_m, 0.05f, -20.0, 50.0, "%.2f");
+  drag_double("offset (m)", tools.new_surface_offset_m, 0.05f, kNewSurfaceOffsetRangeM, 2);
   if (const WaterSurface* selected = editor.selected_surface()) {
     ImGui::SameLine();
     if (ImGui::Button("Delete")) {

@@ -15,12 +15,14 @@
 
 #include "level/level_images.h"
 #include "level/level_io.h"
+#include "level/level_schema.h"
 #include "document_fixture.h"
 #include "level_fixture.h"
 #include "model/brush.h"
 #include "model/document.h"
 #include "model/level_editor.h"
 #include "model/recent_files.h"
+#include "model/slider_range.h"
 
 namespace tarn::editor {
 namespace {
@@ -466,6 +468,25 @@ TEST(EditorSurfaces, ValuesTheLevelFormatRefusesAreRefused) {
   EXPECT_FALSE(editor.can_undo());
 }
 
+// The surface panel's sliders stop at slider_lowest() of their decimals: for the two
+// ranges that exclude their minimum (damping 4 decimals, reflection scale 2) that end must be
+// a value the model accepts, not the refused 0 a slider clamped to [min, max] rested on.
+TEST(EditorSurfaces, TheSlidersLowestDampingAndScaleAreValuesTheModelAccepts) {
+  LevelEditor editor(grid_level(16, 16, 1.0));
+  SimSettings sim;
+  sim.damping = slider_lowest(schema::kDampingRange, 4);
+  EXPECT_DOUBLE_EQ(sim.damping, 0.0001);
+  EXPECT_TRUE(editor.set_sim(1, sim));
+  EXPECT_EQ(editor.level().water.find(1)->sim.damping, sim.damping);
+  sim.damping = 0.0;
+  EXPECT_FALSE(editor.set_sim(1, sim));
+  const double lowest_scale = slider_lowest(schema::kReflectionScaleRange, 2);
+  EXPECT_DOUBLE_EQ(lowest_scale, 0.01);
+  EXPECT_TRUE(editor.set_reflection(1, ReflectionSettings{lowest_scale, 1.0}));
+  // A range that holds its minimum keeps it as the slider's end.
+  EXPECT_EQ(slider_lowest(schema::kFogDensityRangePerM, 3), 0.0);
+}
+
 TEST(EditorSurfaces, ScheduleAndRenderSettingsAreUndoable) {
   LevelEditor editor(grid_level(16, 16, 1.0));
   ScheduleSettings schedule;
@@ -581,6 +602,25 @@ TEST_F(EditorDocumentTest, SaveAsBringsThePropAssetsAlong) {
   Document document = open_document();
   ASSERT_TRUE(document.save_as(dir / "copy").ok());
   EXPECT_EQ(read_text(dir / "copy/props/rock.glb"), "glTF stand-in");
+}
+
+TEST_F(EditorDocumentTest, SaveAsOverAnotherLevelReplacesItsSameNamedPropAssetAndKeepsItAsBak) {
+  // The other level has its own props/rock.glb: the saved level must show this level's rock.
+  write_text(level_folder / "props/rock.glb", "this level's rock");
+  write_text(dir / "other/props/rock.glb", "the other level's rock");
+  write_text(dir / "other/props/tree.glb", "the other level's tree");
+  Document document = open_document();
+  ASSERT_FALSE(document.level().props.empty());
+  ASSERT_EQ(document.level().props[0].asset, "props/rock.glb");
+  ASSERT_TRUE(document.save_as(dir / "other").ok());
+  EXPECT_EQ(read_text(dir / "other/props/rock.glb"), "this level's rock");
+  EXPECT_EQ(read_text(dir / "other/props/rock.glb.bak"), "the other level's rock");
+  EXPECT_EQ(read_text(dir / "other/props/tree.glb"), "the other level's tree");  // not ours
+  // A same-named asset with the same bytes is left as it is, with no backup.
+  write_text(dir / "same/props/rock.glb", "this level's rock");
+  ASSERT_TRUE(document.save_as(dir / "same").ok());
+  EXPECT_EQ(read_text(dir / "same/props/rock.glb"), "this level's rock");
+  EXPECT_FALSE(fs::exists(dir / "same/props/rock.glb.bak"));
 }
 
 TEST_F(EditorDocumentTest, FailedSaveWithAFileInTheWayOfTheFolderKeepsDirty) {

@@ -140,13 +140,12 @@ void EditorSession::draw_water_rendering_settings() {
     if (ImGui::Checkbox(label.c_str(), &(render.effects.*kWaterEffectFlags[k].flag)))
       changed = true;
   }
-  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f,
-                  schema::kFresnelExponentRange.min, schema::kFresnelExponentRange.max, "%.2f")) {
+  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f, schema::kFresnelExponentRange,
+                  2)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange.min,
-                  schema::kDistortionRange.max, "%.3f")) {
+  if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange, 3)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
@@ -310,7 +309,7 @@ void EditorSession::draw_modals() {
     ImGui::Text("%s has unsaved changes.", document_ ? document_->display_name().c_str() : "");
     ImGui::TextUnformatted(pending_ == Pending::kQuit ? "Save them before quitting?"
                                                       : "Save them first?");
-    if (ImGui::Button("Save")) {
+    if (ImGui::Button("Save") || enter_pressed_) {  // Enter / Esc as the other questions
       ImGui::CloseCurrentPopup();
       if (save()) continue_pending();  // with no folder yet, Save As asks where, then goes on
     }

@@ -3,6 +3,7 @@
 # sanitizers with the unit tests.
 add_library(tarn_editor_model STATIC
   brush.cpp
+  dirty_tiles.cpp
   document.cpp
   level_editor.cpp
   recent_files.cpp

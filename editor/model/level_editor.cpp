@@ -45,6 +45,7 @@ bool within_simulation_budget(const Level& level, const std::vector<WaterSurface
 }  // namespace
 
 LevelEditor::LevelEditor(Level level) : level_(std::move(level)) {
+  changed_mask_.reset(level_.water.mask.width, level_.water.mask.height);
   if (!level_.water.surfaces.empty()) selected_id_ = level_.water.surfaces.front().id;
   // A mask that does not match the heightmap would make every index wrong; load_level and
   // new_level_from_heightmap never produce one.
@@ -74,13 +75,17 @@ void LevelEditor::fix_selection() {
 }
 
 void LevelEditor::note_mask_change(const SampleRect& rect) {
-  if (rect.empty()) return;
-  changed_region_.add(rect);
+  changed_mask_.mark(rect);
+}
+
+std::vector<SampleRect> LevelEditor::take_changed_mask_rects() {
+  return changed_mask_.take_rects();
 }
 
 SampleRect LevelEditor::take_changed_mask_region() {
-  SampleRect region = changed_region_;
-  changed_region_ = {};
+  SampleRect region;
+  for (const SampleRect& rect : changed_mask_.take_rects())
+    region.add(rect);
   return region;
 }
 
@@ -651,7 +656,7 @@ std::string LevelEditor::redo_label() const {
 
 void LevelEditor::apply(const EditStep& step, bool forward) {
   apply_mask_delta(level_.water.mask, step.mask, forward);
-  note_mask_change(step.mask.samples());
+  changed_mask_.mark(step.mask);  // its tiles, not their bounding box
   const auto& surfaces = forward ? step.surfaces_after : step.surfaces_before;
   if (surfaces) level_.water.surfaces = *surfaces;
   const auto& schedule = forward ? step.schedule_after : step.schedule_before;

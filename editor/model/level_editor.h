@@ -1,7 +1,7 @@
 #pragma once
 // Edit operations on a Level, every one an undoable step. Pure: no GL, no ImGui, no clocks,
 // no file IO (see document.h for files). The UI calls these on clicks and drags and redraws
-// from level(); change_count() and take_changed_mask_region() say what to re-upload.
+// from level(); change_count() and take_changed_mask_rects() say what to re-upload.
 //
 // Mask edits (paint, erase, fill, delete surface) change the 16-bit water mask in place; their
 // undo step keeps only the tiles of kUndoTileSide x kUndoTileSide samples they changed, each
@@ -32,6 +32,7 @@
 #include "level/level_schema.h"
 #include "level/spill_basin.h"
 #include "model/brush.h"
+#include "model/dirty_tiles.h"
 #include "model/undo_history.h"
 
 namespace tarn::editor {
@@ -158,8 +159,11 @@ class LevelEditor {
   // --- Change tracking for the UI and the document ---
   // Grows by one on every change to level() (edit, undo, redo, stroke dab).
   uint64_t change_count() const { return change_count_; }
-  // The union of mask samples changed since the last call (for partial texture uploads), then
-  // forgets it. Empty when the mask did not change.
+  // The mask samples changed since the last call, as the rectangles of the dirty tiles
+  // (dirty_tiles.h: the UI uploads only these to the GPU), then forgets them. Empty when the
+  // mask did not change.
+  std::vector<SampleRect> take_changed_mask_rects();
+  // As take_changed_mask_rects(), their union (one rectangle).
   SampleRect take_changed_mask_region();
   // Identifies the current state in the undo history: equal values mean the same level
   // contents. The document stores it on save to tell whether the level is dirty.
@@ -169,8 +173,8 @@ class LevelEditor {
 
   // Bytes the whole undo history holds (tile bytes plus surface lists), for the status bar.
   size_t undo_memory_bytes() const { return history_.memory_bytes(); }
-  // Oldest steps are dropped while the history holds more than this (default 1 GiB; the
-  // newest step always stays).
+  // Oldest steps are dropped while the history holds more than this (default
+  // kDefaultUndoMemoryLimitBytes, 256 MiB; the newest step always stays, even when larger).
   void set_undo_memory_limit_bytes(size_t limit) { history_.set_memory_limit_bytes(limit); }
 
  private:
@@ -198,7 +202,7 @@ class LevelEditor {
   std::optional<Stroke> stroke_;
   UndoHistory history_;
   uint64_t change_count_ = 0;
-  SampleRect changed_region_;
+  DirtyTiles changed_mask_;  // mask samples changed since take_changed_mask_rects()
   bool coalesce_open_ = false;
   int coalesce_surface_ = 0;
   int coalesce_kind_ = 0;

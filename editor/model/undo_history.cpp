@@ -47,17 +47,6 @@ size_t MaskDelta::memory_bytes() const {
   return bytes;
 }
 
-SampleRect MaskDelta::samples() const {
-  SampleRect rect;
-  for (const TileDelta& tile : tiles) {
-    const int i0 = tile.tile_x * kUndoTileSide;
-    const int j0 = tile.tile_y * kUndoTileSide;
-    rect.add(i0, j0);
-    rect.add(i0 + tile.width - 1, j0 + tile.height - 1);
-  }
-  return rect;
-}
-
 void apply_mask_delta(WaterMask& mask, const MaskDelta& delta, bool forward) {
   for (const TileDelta& tile : delta.tiles)
     copy_tile_in(mask, tile, forward ? tile.after : tile.before);
@@ -182,6 +171,7 @@ void UndoHistory::push(EditStep step) {
   if (drop > 0) {
     steps_.erase(steps_.begin(), steps_.begin() + static_cast<std::ptrdiff_t>(drop));
     cursor_ -= drop;
+    dropped_steps_ += drop;
   }
 }
 

@@ -18,6 +18,12 @@ namespace tarn::editor {
 // Side of an undo tile in samples: 64 x 64 x 2 bytes = 8 KiB per tile and side.
 inline constexpr int kUndoTileSide = 64;
 
+// The undo history's memory limit unless set otherwise: 256 MiB. A stroke over every sample of
+// a 4096² mask keeps 64 MiB (4096 tiles of 16 KiB, before and after), so four of those fit,
+// or about 1170 ordinary 16 m drags on Big Valley (14 tiles each, 229 KiB). Past it the oldest
+// steps are dropped (UndoHistory::dropped_steps counts them; the editor's status line says so).
+inline constexpr size_t kDefaultUndoMemoryLimitBytes = size_t{256} << 20;
+
 // One tile's samples before and after a step; tiles on the right and bottom edges of the mask
 // may be smaller than kUndoTileSide (width = min(64, mask width - tile_x * 64)).
 struct TileDelta {
@@ -32,7 +38,6 @@ struct TileDelta {
 struct MaskDelta {
   std::vector<TileDelta> tiles;  // sorted by (tile_y, tile_x), each tile once
   size_t memory_bytes() const;   // bytes of before + after
-  SampleRect samples() const;    // the samples the tiles span
   bool empty() const { return tiles.empty(); }
 };
 
@@ -99,7 +104,10 @@ class UndoHistory {
   // The serial of the step before the cursor; 0 at the bottom (the level as opened).
   uint64_t state_id() const { return cursor_ == 0 ? bottom_serial_ : steps_[cursor_ - 1].serial; }
   size_t memory_bytes() const { return memory_bytes_; }
+  size_t memory_limit_bytes() const { return memory_limit_bytes_; }
   void set_memory_limit_bytes(size_t limit) { memory_limit_bytes_ = limit; }
+  // Steps dropped off the bottom to stay within the limit, since this history was made.
+  size_t dropped_steps() const { return dropped_steps_; }
 
  private:
   std::vector<EditStep> steps_;
@@ -107,7 +115,8 @@ class UndoHistory {
   uint64_t next_serial_ = 1;
   uint64_t bottom_serial_ = 0;  // changes when old steps are dropped off the bottom
   size_t memory_bytes_ = 0;
-  size_t memory_limit_bytes_ = size_t{1} << 30;  // 1 GiB
+  size_t memory_limit_bytes_ = kDefaultUndoMemoryLimitBytes;
+  size_t dropped_steps_ = 0;
 };
 
 }  // namespace tarn::editor

@@ -4,6 +4,7 @@ add_executable(tarn_unit_tests
   camera_path_test.cpp
   capture_sharing_test.cpp
   document_recovery_test.cpp
+  editor_big_mask_test.cpp
   editor_commands_test.cpp
   editor_edits_save_test.cpp
   editor_model_property_test.cpp

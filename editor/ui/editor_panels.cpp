@@ -312,7 +312,7 @@ void EditorSession::draw_modals() {
                                                       : "Save them first?");
     if (ImGui::Button("Save")) {
       ImGui::CloseCurrentPopup();
-      if (save()) continue_pending();  // with no folder yet, Save As asks where, then goes on
+      stage_save(true);  // with no folder yet, Save As asks where, then goes on
     }
     ImGui::SameLine();
     if (ImGui::Button("Don't save")) {

@@ -130,9 +130,10 @@ int EditorSession::run() {
   find_recoveries();
 
   double last_s = glfwGetTime();
+  bool stage_ran = false;  // this frame ran a stage of busy_
   while (!quit_) {
     const bool animating = sim_.playing || drag_ != Drag::kNone || scene_needs_render_ ||
-                           !modal_requests_.empty() ||
+                           !modal_requests_.empty() || busy_.active() ||
                            (document_ && document_->editor().change_count() != scene_change_count_);
     if (animating) {
       glfwPollEvents();
@@ -142,8 +143,9 @@ int EditorSession::run() {
     const double now_s = glfwGetTime();
     const double frame_ms = (now_s - last_s) * 1000.0;
     last_s = now_s;
-    // Idle waits are not frame times: only frames that had work to do count.
-    if (animating || !events_.empty()) {
+    // Idle waits are not frame times: only frames that had work to do count, and a frame that
+    // ran a stage of an open or save is that work's time, not a frame's.
+    if ((animating || !events_.empty()) && !stage_ran) {
       frame_ms_smoothed_ =
           frame_ms_smoothed_ == 0.0 ? frame_ms : frame_ms_smoothed_ * 0.9 + frame_ms * 0.1;
       // The summary covers the most recent frames only, so a long session stays small.
@@ -157,7 +159,7 @@ int EditorSession::run() {
     }
 
     hold_short_key_taps();
-    if (glfwWindowShouldClose(handle_)) {
+    if (glfwWindowShouldClose(handle_) && !busy_.active()) {  // asked once the work is done
       glfwSetWindowShouldClose(handle_, GLFW_FALSE);
       request(Pending::kQuit);
     }
@@ -166,13 +168,22 @@ int EditorSession::run() {
     window_->framebuffer_size(fb_width, fb_height);
     imgui->begin_frame();
     viewport_ = layout_viewport();
+    stage_ran = run_busy_stage();
 
     std::vector<InputEvent> events;
     events.swap(events_);
+    // Nothing edits the level between the work's stages; releases still end drags.
+    if (busy_.active()) {
+      std::erase_if(events, [](const InputEvent& event) {
+        return event.kind != InputEvent::Kind::kButton || event.action != GLFW_RELEASE;
+      });
+    }
     handle_events(events);
+    report_dropped_undo_steps();
     update_brush_cursor();
     update_spill_preview();
 
+    ImGui::BeginDisabled(busy_.active());
     draw_menu_bar();
     const float top = viewport_.y;
     const float bottom = viewport_.y + viewport_.height;
@@ -180,14 +191,18 @@ int EditorSession::run() {
     draw_tools_and_surfaces_panel({0.0f, top, viewport_.x, bottom - top});
     draw_simulation_and_schedule_panel({viewport_.x + viewport_.width, top,
                                         display.x - viewport_.x - viewport_.width, bottom - top});
+    ImGui::EndDisabled();
+    if (busy_.active()) set_status(busy_.status_line());
     draw_status_bar({0.0f, bottom, display.x, display.y - bottom});
     draw_help_window(view_.help_open);
-    if (!document_) draw_no_level_hint();
+    if (!document_ && !busy_.active()) draw_no_level_hint();  // an open says so in the status
     draw_modals();
 
-    autosave(now_s);
+    if (!busy_.active()) {
+      autosave(now_s);
+      sync_scene(now_s);
+    }
     launcher_.reap();
-    sync_scene(now_s);
     update_title();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -200,6 +215,7 @@ int EditorSession::run() {
     glViewport(0, 0, fb_width, fb_height);
     imgui->end_frame();
     window_->swap_buffers();
+    busy_.frame_shown();
   }
 
   imgui.reset();
@@ -219,8 +235,9 @@ int EditorSession::run() {
                   mean, ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]);
     return std::string(text);
   };
-  std::printf("frames: %s; while painting: %s; %s\n", summary(frame_ms_all_).c_str(),
-              summary(frame_ms_painting_).c_str(),
+  std::printf("frames: %s; while painting: %s; world updates: %s; %s\n",
+              summary(frame_ms_all_).c_str(), summary(frame_ms_painting_).c_str(),
+              summary(world_update_ms_).c_str(),
               gl::describe_gl_errors(window_->gl_errors()).c_str());
   if (Status clean = gl::check_no_gl_errors(window_->gl_errors()); !clean) {
     std::fprintf(stderr, "error: %s\n", clean.error().message().c_str());
@@ -359,7 +376,7 @@ void EditorSession::bind_commands() {
                  {.run = [this] { modal_requests_.push_back("New level from heightmap"); }});
   commands_.bind(CommandId::kOpenLevel,
                  {.run = [this] { modal_requests_.push_back("Open level"); }});
-  commands_.bind(CommandId::kSave, {.run = [this] { save(); }, .enabled = has_document});
+  commands_.bind(CommandId::kSave, {.run = [this] { stage_save(false); }, .enabled = has_document});
   commands_.bind(CommandId::kSaveAs, {.run =
                                           [this] {
                                             std::snprintf(path_input_, sizeof path_input_, "%s",
@@ -678,8 +695,9 @@ void EditorSession::sync_scene(double now_s) {
   if (!document_) return;
   LevelEditor& editor = document_->editor();
   if (overlay_) {
-    const SampleRect changed = editor.take_changed_mask_region();
-    if (!changed.empty()) overlay_->upload_mask(editor.level().water.mask, changed);
+    // Only the dirty tiles' samples go to the GPU (a 4096² mask is 32 MiB).
+    for (const SampleRect& changed : editor.take_changed_mask_rects())
+      overlay_->upload_mask(editor.level().water.mask, changed);
   }
   // The world takes the level once a change is committed: not in the middle of a stroke (the
   // overlay shows the stroke meanwhile), and not every frame of a slider drag.
@@ -714,6 +732,7 @@ void EditorSession::sync_scene(double now_s) {
     scene_needs_render_ = true;
     scene_build_ms_ =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (world_update_ms_.size() < 100000) world_update_ms_.push_back(scene_build_ms_);
   }
   if (sim_.playing && world_) {
     const double frame_s = ImGui::GetIO().DeltaTime;
@@ -754,7 +773,8 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   }
   const CameraState camera = camera_.camera(aspect);
   if (!same_camera(camera, last_rendered_camera_)) scene_needs_render_ = true;
-  if (scene_needs_render_) {
+  // While work is staged the last image is shown (the first view is a stage of its own).
+  if (scene_needs_render_ && !busy_.active()) {
     scene_->set_heights_view(view_.show_heights ? render::WaterRenderer::kDefaultHeightsViewM
                                                 : 0.0f);
     if (Status drawn = render::render_view(*world_, kViewportView, camera, sim_.time_s, *scene_,
@@ -835,23 +855,48 @@ void EditorSession::draw_no_level_hint() const {
 // --- Documents and files ---
 
 void EditorSession::open_level(const std::filesystem::path& path) {
-  auto document = Document::open(path, session_config_, glfwGetTime());
-  if (!document) {
-    show_error(document.error().message());
-    return;
-  }
-  for (const std::string& warning : document->warnings())
-    std::fprintf(stderr, "warning: %s\n", warning.c_str());
-  recent_.add(document->folder());
-  if (Status saved = recent_.save(); !saved) set_status("recent files: " + saved.error().message());
-  set_document(std::move(*document));
-  set_status("opened " + document_->folder().string());
+  std::filesystem::path shown = path.filename().empty() ? path.parent_path() : path;  // "a/b/"
+  if (shown.filename() == "level.json") shown = shown.parent_path();
+  const std::string name = shown.filename().string();
+  busy_.start(
+      "opening " + name,
+      {{"reading the level's files",
+        [this, path] {
+          auto document = Document::open(path, session_config_, glfwGetTime());
+          if (!document) {
+            show_error(document.error().message());
+            busy_.cancel();
+            return;
+          }
+          opened_document_.emplace(std::move(*document));
+        }},
+       {"building the mask overlay",
+        [this] {
+          Document& document = *opened_document_;
+          for (const std::string& warning : document.warnings())
+            std::fprintf(stderr, "warning: %s\n", warning.c_str());
+          recent_.add(document.folder());
+          if (Status saved = recent_.save(); !saved)
+            set_status("recent files: " + saved.error().message());
+          set_document(std::move(document));
+          opened_document_.reset();
+        }},
+       {"building the water and the renderer", [this] { sync_scene(glfwGetTime()); }},
+       // The scene is drawn here, not in the frame before (no scene renders while work is
+       // staged), so the first view's time is this stage's and the summary line comes after it.
+       {"drawing the first view", [this] {
+          int fb_width = 0, fb_height = 0;
+          window_->framebuffer_size(fb_width, fb_height);
+          render_viewport(fb_width, fb_height);
+          if (document_) set_status("opened " + document_->folder().string());
+        }}});
 }
 
 void EditorSession::set_document(Document document) {
   if (document_ && document_->editor().stroke_active()) document_->editor().cancel_stroke();
   drag_ = Drag::kNone;
   document_.emplace(std::move(document));
+  undo_steps_dropped_reported_ = 0;
   world_.reset();
   scene_.reset();
   overlay_.reset();
@@ -862,7 +907,7 @@ void EditorSession::set_document(Document document) {
     overlay_.emplace(std::move(*overlay));
   }
   overlay_has_positions_ = false;
-  document_->editor().take_changed_mask_region();  // the overlay has the whole mask already
+  document_->editor().take_changed_mask_rects();  // the overlay has the whole mask already
   scene_change_count_ = ~document_->editor().change_count();  // forces a build
   camera_framed_ = false;
   tools_.tool = Tool::kPaint;  // a drag over the terrain paints the first surface at once
@@ -919,6 +964,49 @@ bool EditorSession::save_as(const std::filesystem::path& folder) {
   return finish_save(document_->save_as(folder), folder);
 }
 
+void EditorSession::stage_save(bool then_continue_pending) {
+  if (!document_ || !document_->has_folder()) {
+    save();  // asks where (Save As), which goes on with what is pending
+    return;
+  }
+  busy_.start("saving " + document_->display_name(),
+              {{"writing the level's files", [this, then_continue_pending] {
+                  if (save() && then_continue_pending) continue_pending();
+                }}});
+}
+
+void EditorSession::stage_save_as(const std::filesystem::path& folder) {
+  if (!document_) return;
+  busy_.start("saving " + folder.filename().string(),
+              {{"writing the level's files", [this, folder] {
+                  if (save_as(folder) && pending_ != Pending::kNone) continue_pending();
+                }}});
+}
+
+bool EditorSession::run_busy_stage() {
+  if (!busy_.run_shown_stage()) return false;
+  if (!busy_.active()) {
+    // One line for logs and the benchmarks: what the work's stages took.
+    std::printf("%s: %s\n", busy_.title().c_str(), busy_.timing_summary().c_str());
+    std::fflush(stdout);
+  }
+  return true;
+}
+
+void EditorSession::report_dropped_undo_steps() {
+  if (!document_) return;
+  const UndoHistory& history = document_->editor().history();
+  if (history.dropped_steps() == undo_steps_dropped_reported_) return;
+  const size_t dropped = history.dropped_steps() - undo_steps_dropped_reported_;
+  undo_steps_dropped_reported_ = history.dropped_steps();
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "undo history over its %zu MiB limit: the %zu oldest step%s dropped, %zu kept",
+                history.memory_limit_bytes() >> 20, dropped, dropped == 1 ? " was" : "s were",
+                history.size());
+  set_status(text);
+}
+
 void EditorSession::request_save_as(const std::filesystem::path& folder) {
   if (!document_) return;
   if (document_->save_as_replaces_level(folder)) {
@@ -926,7 +1014,7 @@ void EditorSession::request_save_as(const std::filesystem::path& folder) {
     modal_requests_.push_back("Replace level?");
     return;
   }
-  if (save_as(folder) && pending_ != Pending::kNone) continue_pending();
+  stage_save_as(folder);
 }
 
 void EditorSession::export_gltf(const std::filesystem::path& out) {
@@ -1070,7 +1158,7 @@ void EditorSession::draw_save_modals() {
     ImGui::TextDisabled("later saves of this level leave those .bak files alone.");
     if (ImGui::Button("Replace") || enter_pressed_) {
       ImGui::CloseCurrentPopup();
-      if (save_as(replace_folder_) && pending_ != Pending::kNone) continue_pending();
+      stage_save_as(replace_folder_);
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || escape_pressed_) {

@@ -27,6 +27,7 @@
 #include "render/scene_renderer.h"
 #include "world/fixed_step.h"
 #include "world/world.h"
+#include "ui/busy_stages.h"
 #include "ui/commands.h"
 #include "ui/editor_options.h"
 #include "ui/editor_state.h"
@@ -102,12 +103,23 @@ class EditorSession {
   PixelRect layout_viewport() const;
 
   // --- Documents and files ---
+  // Opens `path` in stages between frames (busy_): reading the files, building the mask
+  // overlay, building the water and renderer, drawing the first view; the status line names
+  // each while it runs.
   void open_level(const std::filesystem::path& path);
   void set_document(Document document);
   void request(Pending pending);  // asks about unsaved changes first when dirty
   void continue_pending();
   bool save();  // true on success; shows the error otherwise
   bool save_as(const std::filesystem::path& folder);
+  // save() / save_as() as a stage of busy_, after a frame whose status line says "saving";
+  // then what was pending goes on (stage_save: only when `then_continue_pending`).
+  void stage_save(bool then_continue_pending);
+  void stage_save_as(const std::filesystem::path& folder);
+  // Runs the stage of busy_ the last frame showed; prints the work's timings when it is done.
+  bool run_busy_stage();
+  // The status line's note when the undo history dropped its oldest steps (its memory limit).
+  void report_dropped_undo_steps();
   // Save As from the dialog: asks first when `folder` holds another level, then saves and goes
   // on with what was pending.
   void request_save_as(const std::filesystem::path& folder);
@@ -153,6 +165,10 @@ class EditorSession {
   ViewerLauncher launcher_;
   PlayScratch play_scratch_;  // unsaved levels played from here; removed on exit
   std::optional<Document> document_;
+  // Long work (open, save) staged between frames; input is ignored while it is active.
+  BusyStages busy_;
+  std::optional<Document> opened_document_;  // read by the open's first stage, not shown yet
+  size_t undo_steps_dropped_reported_ = 0;   // the document's history's dropped_steps() said
 
   // Rendering: the world takes committed changes in place (only surfaces whose samples or
   // settings changed restart); scene_target_ keeps the last scene image so idle frames only
@@ -227,6 +243,7 @@ class EditorSession {
   double frame_ms_smoothed_ = 0.0;
   std::vector<double> frame_ms_all_;
   std::vector<double> frame_ms_painting_;
+  std::vector<double> world_update_ms_;  // each sync of the world with the level (mouse-ups, ...)
 };
 
 }  // namespace tarn::editor

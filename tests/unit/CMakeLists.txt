@@ -1,6 +1,7 @@
 add_executable(tarn_unit_tests
   atomic_file_test.cpp
   buoyancy_test.cpp
+  busy_stages_test.cpp
   camera_path_test.cpp
   capture_sharing_test.cpp
   document_recovery_test.cpp

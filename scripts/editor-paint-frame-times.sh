@@ -2,9 +2,12 @@
 # Editor frame time while painting, for docs/benchmarks.md: for each level, tarn-editor opens a
 # copy of it at 1280x720 in a private Xvfb (Mesa llvmpipe), one long zigzag stroke is dragged
 # over the terrain through X input, and the editor's own summary line on exit gives the frame
-# times (all frames that had work, and those during the stroke).
+# times (all frames that had work, those during the stroke, and the world's updates: the first
+# is the open's build, the next the stroke's mouse-up). The open's and the save's stage timings
+# and the editor's peak RSS are printed too.
 # usage: scripts/editor-paint-frame-times.sh [BIN_DIR] [LEVEL...]
-#   (defaults: build/bin, levels/twin-lakes levels/terraces)
+#   (defaults: build/bin, levels/twin-lakes levels/terraces; Big Valley: `make big-level`,
+#   then build/levels/big-valley)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=$(cd "${1:-build/bin}" && pwd)
@@ -25,11 +28,15 @@ export XDG_CONFIG_HOME=$scratch/config XDG_STATE_HOME=$scratch/state
 for level in "${levels[@]}"; do
   name=$(basename "$level")
   rm -rf "${scratch:?}/$name" && cp -r "$level" "$scratch/$name"
-  "$bin/tarn-editor" "$scratch/$name" --autosave 0 >"$scratch/stdout" 2>"$scratch/stderr" &
+  /usr/bin/time -f 'peak RSS %M KiB' -o "$scratch/time" \
+    "$bin/tarn-editor" "$scratch/$name" --autosave 0 >"$scratch/stdout" 2>"$scratch/stderr" &
   editor_pid=$!
-  window=$(timeout 30 xdotool search --sync --pid "$editor_pid" --name 'tarn-editor')
-  for _ in $(seq 100); do [[ $(xdotool getwindowname "$window") == "tarn-editor — $name" ]] && break; sleep 0.1; done
-  sleep 2
+  window=$(timeout 60 xdotool search --sync --name 'tarn-editor' | head -n 1)
+  # Big Valley takes minutes to open here: the stroke starts once the editor printed its open's
+  # stage timings, which it does after its first view was drawn, so the stroke's frames are
+  # painting frames and not a queue behind that first render.
+  for _ in $(seq 3000); do grep -q "^opening $name: " "$scratch/stdout" && break; sleep 0.2; done
+  sleep 1
   # A zigzag across the middle of the 666x675 viewport, 41 moves 50 ms apart.
   xdotool mousemove --window "$window" 450 250 mousedown 1
   sleep 0.3
@@ -39,11 +46,22 @@ for level in "${levels[@]}"; do
   done
   xdotool mouseup 1
   sleep 1
-  xdotool key --window "$window" ctrl+z  # back to the saved state, so Ctrl+Q quits at once
-  sleep 1
+  # Saved over the copy, so the save's stages are timed too; then the stroke undone, and saved
+  # again, so Ctrl+Q quits at once.
+  # Keys typed while a save runs are ignored, so each waits for the title to say it is done.
+  until_title() { for _ in $(seq 1200); do [[ $(xdotool getwindowname "$window") =~ $1 ]] && return; sleep 0.1; done; }
+  until_title '\*$'
+  xdotool key --window "$window" ctrl+s
+  until_title "— $name\$"
+  xdotool key --window "$window" ctrl+z
+  until_title '\*$'
+  xdotool key --window "$window" ctrl+s
+  until_title "— $name\$"
   xdotool key --window "$window" ctrl+q
   wait "$editor_pid"
   editor_pid=
   echo "$name: $(tail -n 1 "$scratch/stdout")"
+  grep -E '^(opening|saving) ' "$scratch/stdout" | sed "s/^/  /"
+  echo "  $(cat "$scratch/time")"
 done
 echo "load average: $(cut -d ' ' -f 1-3 /proc/loadavg) on $(nproc) CPUs"

@@ -311,7 +311,7 @@ void EditorSession::draw_modals() {
                                                       : "Save them first?");
     if (ImGui::Button("Save") || enter_pressed_) {  // Enter / Esc as the other questions
       ImGui::CloseCurrentPopup();
-      if (save()) continue_pending();  // with no folder yet, Save As asks where, then goes on
+      stage_save(true);  // with no folder yet, Save As asks where, then goes on
     }
     ImGui::SameLine();
     if (ImGui::Button("Don't save")) {

@@ -1,9 +1,11 @@
 add_executable(tarn_unit_tests
   atomic_file_test.cpp
   buoyancy_test.cpp
+  busy_stages_test.cpp
   camera_path_test.cpp
   capture_sharing_test.cpp
   document_recovery_test.cpp
+  editor_big_mask_test.cpp
   editor_commands_test.cpp
   editor_edits_save_test.cpp
   editor_model_property_test.cpp

@@ -21,6 +21,9 @@ set(TARN_SHADER_FILES
   water.vert
   water_cutoff.frag
   wave_drop.comp
+  wave_footprint.comp
+  wave_obstacle.comp
+  wave_ripples.comp
   wave_step.comp)
 set(TARN_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
 list(TRANSFORM TARN_SHADER_FILES PREPEND ${TARN_SHADER_DIR}/ OUTPUT_VARIABLE TARN_SHADER_PATHS)

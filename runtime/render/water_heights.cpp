@@ -50,6 +50,17 @@ Status WaterHeights::sync(const world::FrameState& frame) {
   };
   for (size_t step = 0; step < work.steps_s.size(); ++step) {
     drop_before(step);
+    // The props' interaction with this step, obstacles first (GpuWork's order), then the step.
+    for (const world::GpuWork::Obstacle& o : work.obstacles) {
+      auto it = entries_.find(o.surface_id);
+      if (o.step == step && it != entries_.end() && it->second.gpu)
+        it->second.gpu->draw_obstacle(o.box);
+    }
+    for (const world::GpuWork::Push& p : work.pushes) {
+      auto it = entries_.find(p.surface_id);
+      if (p.step == step && it != entries_.end() && it->second.gpu)
+        it->second.gpu->draw_footprint(p.push);
+    }
     for (auto& [id, entry] : entries_) {
       if (entry.gpu && !asleep(id)) entry.gpu->step(work.steps_s[step]);
     }
@@ -61,8 +72,16 @@ Status WaterHeights::sync(const world::FrameState& frame) {
 GLuint WaterHeights::texture(const world::WaterSimulation& water, size_t index) {
   const world::WaterSimulation::Surface& s = water.surfaces()[index];
   Entry& entry = entries_.at(s.id);
-  if (entry.gpu) return entry.gpu->height_texture();
   const uint64_t version = water.heights_version(index);
+  if (entry.gpu) {
+    // The wake ripples are added on the GPU when the heights or the ripples changed.
+    if (entry.source != &water || entry.uploaded_version != version) {
+      entry.display = entry.gpu->display_texture(water.ripples(index), water.time_s());
+      entry.source = &water;
+      entry.uploaded_version = version;
+    }
+    return entry.display;
+  }
   if (entry.source != &water || entry.uploaded_version != version) {
     const std::span<const float> heights = water.display_heights(index);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -85,7 +104,7 @@ size_t WaterHeights::gpu_bytes(int surface_id) const {
   if (it == entries_.end()) return 0;
   const size_t texture_bytes =
       static_cast<size_t>(it->second.width) * it->second.height * sizeof(float);
-  return it->second.gpu ? 5 * texture_bytes : texture_bytes;
+  return it->second.gpu ? it->second.gpu->memory_bytes() : texture_bytes;
 }
 
 }  // namespace tarn::render

@@ -27,7 +27,8 @@ class WaterHeights {
   // The GPU-simulated heights of a surface, read back (empty when it is not on the GPU).
   std::vector<float> gpu_heights(int surface_id) const;
   // Bytes of GPU textures surface `surface_id` holds: one R32F heights texture on the CPU
-  // path; on the GPU path heights and velocities, each a ping-pong pair, and the free mask.
+  // path; on the GPU path heights and velocities, each a ping-pong pair, the free mask, the
+  // interaction texture and, once it has ripples, the heights with them (and their buffer).
   size_t gpu_bytes(int surface_id) const;
 
  private:
@@ -38,6 +39,7 @@ class WaterHeights {
     uint64_t uploaded_version = 0;
     gl::Texture heights;  // CPU surfaces
     std::optional<GpuWaveSim> gpu;
+    GLuint display = 0;  // a GPU surface's heights with its ripples (owned by gpu)
   };
   std::map<int, Entry> entries_;  // by surface id
 };

@@ -82,6 +82,21 @@ void RippleLayer::accumulate(const HeightField& geometry, std::span<float> heigh
   }
 }
 
+FootprintCells footprint_cells(glm::vec2 origin_m, float cell_m, int width, int height,
+                               const Footprint& fp) {
+  const float radius = glm::length(fp.half_size_m) + 2.0f * cell_m;
+  // Range-checked as floats: a footprint far off the grid must not wrap round as an int.
+  const auto cell = [&](float world_m, float origin) {
+    return std::clamp((world_m - origin) / cell_m, -1.0f, static_cast<float>(width + height));
+  };
+  FootprintCells cells;
+  cells.i0 = std::max(1, static_cast<int>(cell(fp.centre_m.x - radius, origin_m.x)));
+  cells.i1 = std::min(width - 2, static_cast<int>(cell(fp.centre_m.x + radius, origin_m.x)) + 1);
+  cells.j0 = std::max(1, static_cast<int>(cell(fp.centre_m.y - radius, origin_m.y)));
+  cells.j1 = std::min(height - 2, static_cast<int>(cell(fp.centre_m.y + radius, origin_m.y)) + 1);
+  return cells;
+}
+
 void apply_footprint(HeightField& field, const Footprint& fp, float dt_s) {
   const float h = field.params().cell_m;
   const glm::vec2 origin = field.origin_m();
@@ -94,14 +109,8 @@ void apply_footprint(HeightField& field, const Footprint& fp, float dt_s) {
   const glm::vec2 velocity_xz(fp.velocity_m_s.x, fp.velocity_m_s.z);
   const float speed = glm::length(velocity_xz);
   const glm::vec2 ahead = speed > 1e-4f ? velocity_xz / speed : glm::vec2(0.0f);
-  const float radius = glm::length(fp.half_size_m) + 2.0f * h;
-
-  const int i0 = std::max(1, static_cast<int>((fp.centre_m.x - radius - origin.x) / h));
-  const int i1 =
-      std::min(field.width() - 2, static_cast<int>((fp.centre_m.x + radius - origin.x) / h) + 1);
-  const int j0 = std::max(1, static_cast<int>((fp.centre_m.y - radius - origin.y) / h));
-  const int j1 =
-      std::min(field.height() - 2, static_cast<int>((fp.centre_m.y + radius - origin.y) / h) + 1);
+  const FootprintCells cells = footprint_cells(origin, h, field.width(), field.height(), fp);
+  const int i0 = cells.i0, i1 = cells.i1, j0 = cells.j0, j1 = cells.j1;
   std::span<float> u = field.heights();
 
   // Water the object sweeps through this step: the horizontal motion pushes it down inside,

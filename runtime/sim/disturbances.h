@@ -40,6 +40,7 @@ class RippleLayer {
   // Adds the ripples' heights at now_s into `heights`, a grid with the field's geometry.
   void accumulate(const HeightField& geometry, std::span<float> heights, double now_s) const;
   size_t size() const { return ripples_.size(); }
+  std::span<const Ripple> ripples() const { return ripples_; }
 
  private:
   std::vector<Ripple> ripples_;
@@ -54,7 +55,18 @@ struct Footprint {
   glm::vec3 velocity_m_s{0.0f};
 };
 
-// Pushes the water in `field` for one step of dt_s (see the header comment).
+// The cells (inclusive, the outer ring left out) a footprint may change on a grid of
+// `width` x `height` cells `cell_m` apart with cell (0, 0) at origin_m: its rectangle and the
+// rim round it. Empty (i0 > i1 or j0 > j1) when it misses the grid.
+struct FootprintCells {
+  int i0 = 0, j0 = 0, i1 = -1, j1 = -1;
+  bool empty() const { return i0 > i1 || j0 > j1; }
+};
+FootprintCells footprint_cells(glm::vec2 origin_m, float cell_m, int width, int height,
+                               const Footprint& footprint);
+
+// Pushes the water in `field` for one step of dt_s (see the header comment). The GPU's
+// wave_footprint.comp does the same on a GPU surface's heights.
 void apply_footprint(HeightField& field, const Footprint& footprint, float dt_s);
 
 }  // namespace tarn::sim

@@ -116,22 +116,30 @@ PropMotion::PropMotion(const Level& level, std::vector<std::optional<PropShape>>
   }
 }
 
-int PropMotion::pin_obstacles(std::span<SurfaceWater> surfaces) const {
-  int pinned = 0;
+std::vector<ObstacleBox> PropMotion::obstacle_boxes(std::span<const SurfaceWater> surfaces) const {
+  std::vector<ObstacleBox> boxes;
   for (size_t i = 0; i < props_.size(); ++i) {
     const MovingProp& p = props_[i];
     if (!p.present || !p.obstacle) continue;
     const glm::vec2 extent = vertical_extent_m(i);
     const glm::vec3 x_axis = p.body.orientation * glm::vec3(1, 0, 0);
     const float yaw_xz = std::atan2(x_axis.z, x_axis.x);
-    for (SurfaceWater& s : surfaces) {
-      if (s.field == nullptr || !s.accepts_disturbances || extent.x > s.level_m ||
-          extent.y < s.level_m) {
-        continue;
-      }
-      pinned += pin_obstacle(*s.field, glm::vec2(p.body.position_m.x, p.body.position_m.z),
-                             glm::vec2(p.half_extents_m.x, p.half_extents_m.z), yaw_xz);
+    for (size_t k = 0; k < surfaces.size(); ++k) {
+      const SurfaceWater& s = surfaces[k];
+      if (s.field == nullptr || extent.x > s.level_m || extent.y < s.level_m) continue;
+      boxes.push_back({k, glm::vec2(p.body.position_m.x, p.body.position_m.z),
+                       glm::vec2(p.half_extents_m.x, p.half_extents_m.z), yaw_xz});
     }
+  }
+  return boxes;
+}
+
+int PropMotion::pin_obstacles(std::span<SurfaceWater> surfaces) const {
+  int pinned = 0;
+  for (const ObstacleBox& box : obstacle_boxes(surfaces)) {
+    SurfaceWater& s = surfaces[box.surface];
+    if (!s.accepts_disturbances) continue;
+    pinned += pin_obstacle(*s.field, box.centre_m, box.half_size_m, box.yaw_rad);
   }
   return pinned;
 }
@@ -210,7 +218,11 @@ void PropMotion::disturb(const MovingProp& p, SurfaceWater& water, glm::vec2 pre
   fp.velocity_m_s = p.body.velocity_m_s;
   // Only a prop that crosses the surface pushes water (one wholly under or over it does not).
   if (fp.bottom_m < 0.0f && fp.top_m > 0.0f) {
-    apply_footprint(*water.field, fp, dt_s);
+    if (water.queued_pushes != nullptr) {
+      water.queued_pushes->push_back({fp, dt_s});
+    } else {
+      apply_footprint(*water.field, fp, dt_s);
+    }
     const glm::vec2 track = fp.centre_m - previous_xz_m;
     const float speed = glm::length(track) / std::max(dt_s, 1e-6f);
     if (water.ripples != nullptr && speed >= wake.min_speed_m_s) {

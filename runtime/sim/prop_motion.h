@@ -32,15 +32,34 @@ struct PropShape {
   glm::vec3 bounds_max_m{0.5f};
 };
 
+// A footprint push due on a surface whose heights live elsewhere (on the GPU): applied there
+// before the surface's next step, as apply_footprint(field, footprint, dt_s) would be.
+struct FootprintPush {
+  Footprint footprint;
+  float dt_s = 0.0f;
+};
+
 // One water surface as the props see it. `ripples` may be null (no wakes).
 struct SurfaceWater {
   int surface_id = 0;
   float level_m = 0.0f;  // world height of the still surface
   HeightField* field = nullptr;
   RippleLayer* ripples = nullptr;
-  // False where the field only gives the geometry (a surface simulated on the GPU): props
-  // float on it but write no footprints and pin nothing there.
+  // False where props float on the field but must not disturb it (a sleeping surface; a GPU
+  // surface while obstacles are pinned): no footprints, no wakes, no pins.
   bool accepts_disturbances = true;
+  // Where set (a surface simulated on the GPU, whose field holds only its geometry and still
+  // heights), footprints are queued here instead of applied to the field.
+  std::vector<FootprintPush>* queued_pushes = nullptr;
+};
+
+// An obstacle prop's box where it reaches through a surface's level: the cells under it are
+// pinned (surface_domain.h's pin_obstacle), or drawn into a GPU surface's interaction texture.
+struct ObstacleBox {
+  size_t surface = 0;  // index into the SurfaceWater span it was found in
+  glm::vec2 centre_m{0.0f};
+  glm::vec2 half_size_m{0.0f};
+  float yaw_rad = 0.0f;  // about +Y, as Footprint's
 };
 
 struct WakeStyle {
@@ -58,6 +77,9 @@ class PropMotion {
   // Pins the cells under every obstacle prop that reaches through a surface's level.
   // Returns the number of cells pinned.
   int pin_obstacles(std::span<SurfaceWater> surfaces) const;
+  // Every obstacle prop's box on every surface whose level it reaches through, as it stands
+  // now (what pin_obstacles pins, whether or not the surface accepts disturbances).
+  std::vector<ObstacleBox> obstacle_boxes(std::span<const SurfaceWater> surfaces) const;
 
   // Advances every prop from now_s to now_s + dt_s and writes footprints and wakes.
   void step(std::span<SurfaceWater> surfaces, double now_s, float dt_s);

@@ -20,6 +20,7 @@ struct WaterSimulation::State {
     sim::HeightField field;
     sim::RippleLayer ripples;
     bool on_gpu = false;
+    std::vector<sim::FootprintPush> queued_pushes;  // a GPU surface's, during a step
     bool awake = true;
     double last_in_view_s = 0.0;  // when it was last in view, for the sleeping rule
     uint64_t version = 1;
@@ -43,11 +44,14 @@ struct WaterSimulation::State {
     std::vector<sim::SurfaceWater> water;
     for (size_t k = 0; k < domains.size(); ++k) {
       if (!only.empty() && std::find(only.begin(), only.end(), k) == only.end()) continue;
-      // A GPU surface's field holds its geometry and still heights, a sleeping one's its
-      // state as it fell asleep: props float on them without disturbing them.
-      const bool disturbed = !domains[k].on_gpu && (domains[k].awake || use == Use::kPinning);
-      water.push_back({surfaces[k].id, surfaces[k].level_m, &domains[k].field,
-                       disturbed ? &domains[k].ripples : nullptr, disturbed});
+      // A sleeping surface's field holds its state as it fell asleep: props float on it
+      // without disturbing it. A GPU surface's holds its geometry and still heights: its
+      // footprints are queued for the GPU, and its obstacles drawn there each step, not pinned.
+      Domain& d = domains[k];
+      const bool disturbed = use == Use::kPinning ? !d.on_gpu : d.awake;
+      water.push_back({surfaces[k].id, surfaces[k].level_m, &d.field,
+                       disturbed ? &d.ripples : nullptr, disturbed,
+                       d.on_gpu && disturbed ? &d.queued_pushes : nullptr});
     }
     return water;
   }
@@ -174,13 +178,24 @@ double WaterSimulation::time_s() const {
 }
 
 void WaterSimulation::step(double dt_s) {
+  GpuWork& gpu = state_->gpu_work;
   if (state_->props) {
     // Rigid bodies step at 60 Hz at most, whatever the frame step (a headless --dt 0.1 too).
     std::vector<sim::SurfaceWater> water = state_->prop_water(surfaces_, State::Use::kStepping);
+    const size_t gpu_step = gpu.steps_s.size();  // the index this step gets, if any surface
+    for (const sim::ObstacleBox& box : state_->props->obstacle_boxes(water)) {
+      const State::Domain& d = state_->domains[box.surface];
+      if (d.on_gpu && d.awake) gpu.obstacles.push_back({surfaces_[box.surface].id, box, gpu_step});
+    }
     const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s * 60.0 - 1e-9)));
     const double h_s = dt_s / substeps;
     for (int k = 0; k < substeps; ++k) {
       state_->props->step(water, state_->time_s + k * h_s, static_cast<float>(h_s));
+    }
+    for (size_t k = 0; k < state_->domains.size(); ++k) {
+      for (const sim::FootprintPush& push : state_->domains[k].queued_pushes)
+        gpu.pushes.push_back({surfaces_[k].id, push, gpu_step});
+      state_->domains[k].queued_pushes.clear();
     }
   }
   state_->time_s += dt_s;
@@ -195,7 +210,7 @@ void WaterSimulation::step(double dt_s) {
     }
     ++d.version;
   }
-  if (any_on_gpu) state_->gpu_work.steps_s.push_back(dt_s);
+  if (any_on_gpu) gpu.steps_s.push_back(dt_s);
 }
 
 bool WaterSimulation::is_free_at(size_t index, glm::vec2 point_m) const {
@@ -256,6 +271,10 @@ std::span<const float> WaterSimulation::display_heights(size_t index) const {
     d.display_version = d.version;
   }
   return d.display;
+}
+
+std::span<const sim::Ripple> WaterSimulation::ripples(size_t index) const {
+  return state_->domains[index].ripples.ripples();
 }
 
 uint64_t WaterSimulation::heights_version(size_t index) const {

@@ -37,8 +37,23 @@ struct GpuWork {
     float radius_m = 0.0f, amplitude_m = 0.0f;
     size_t before_step = 0;  // index into steps_s: the drop comes before that step
   };
+  // The props' interaction with a step (the 2007 thesis's interaction image): the GPU draws
+  // them into the surface's interaction texture, which that step reads. In the order the CPU
+  // would apply them: each step's obstacles, then its footprint pushes.
+  struct Push {
+    int surface_id = 0;
+    sim::FootprintPush push;
+    size_t step = 0;  // index into steps_s
+  };
+  struct Obstacle {
+    int surface_id = 0;
+    sim::ObstacleBox box;  // box.surface: the surface's index in the world
+    size_t step = 0;
+  };
   std::vector<double> steps_s;
   std::vector<Drop> drops;
+  std::vector<Push> pushes;
+  std::vector<Obstacle> obstacles;
   // Surfaces asleep during these steps (WaterSimulation::plan_sleep): they are not stepped.
   std::vector<int> asleep_surface_ids;
   bool empty() const { return steps_s.empty() && drops.empty(); }
@@ -77,8 +92,9 @@ class WaterSimulation {
   // Advances every surface by dt_s (sub-stepped as each one's stability needs), the props
   // first, so their footprints and wakes move this step's water.
   void step(double dt_s);
-  // Props that float, follow paths, push water and pin it (obstacles are pinned here, once).
-  // They disturb CPU surfaces only; on a GPU surface they float on still water.
+  // Props that float, follow paths, push water and pin it (obstacles are pinned here, once,
+  // on CPU surfaces). On a GPU surface they float on its still heights and its wake ripples;
+  // their footprints and obstacles go to the GPU each step (GpuWork).
   void set_props(sim::PropMotion props);
   const sim::PropMotion* props() const;
   // Simulated seconds: the sum of the steps so far (wake ripples are timed by it).
@@ -105,6 +121,9 @@ class WaterSimulation {
   // plus the props' wake ripples at time_s(). Empty for a GPU surface. Computed when asked
   // for after a change (out-of-view surfaces cost nothing).
   std::span<const float> display_heights(size_t index) const;
+  // The wake ripples on surface `index` (for a GPU surface, the renderer adds them to its
+  // heights there).
+  std::span<const sim::Ripple> ripples(size_t index) const;
   // Changes whenever display_heights(index) would (steps, drops, rebuilds).
   uint64_t heights_version(size_t index) const;
   // The GPU's steps and drops since the last call (none unless wave_surfaces_on_gpu).

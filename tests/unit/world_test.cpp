@@ -76,6 +76,44 @@ TEST(WorldWater, SimulatesEveryPaintedSurface) {
   EXPECT_TRUE(gpu.display_heights(0).empty()) << "GPU heights live on the GPU";
 }
 
+// Props on a GPU surface: the world floats them on its still heights and hands the GPU their
+// interaction each step (GpuWork's obstacles and pushes, the step they belong to) and keeps
+// their wake ripples for the renderer; nothing is pinned or pushed in the CPU's copy.
+TEST(WorldWater, PropsOnAGpuSurfaceQueueTheirInteraction) {
+  WaterSimulation gpu = make_water(0, true);
+  PropAssets assets;
+  assets.load_for(twin_lakes().level, twin_lakes().folder);
+  const size_t lower = *gpu.index_of(2);
+  std::vector<uint8_t> pinned_before(gpu.field(lower).pinned().begin(),
+                                     gpu.field(lower).pinned().end());
+  gpu.set_props(
+      sim::PropMotion(twin_lakes().level, assets.shapes(twin_lakes().level, twin_lakes().folder)));
+  for (int s = 0; s < 30; ++s)
+    gpu.step(1.0 / 60.0);
+  const GpuWork work = gpu.take_gpu_work();
+  ASSERT_EQ(work.steps_s.size(), 30u);
+  // The jetty and three rocks stand in the lower lake: four boxes a step.
+  size_t lower_obstacles = 0;
+  for (const GpuWork::Obstacle& o : work.obstacles) {
+    EXPECT_LT(o.step, 30u);
+    if (o.surface_id == 2) ++lower_obstacles;
+  }
+  EXPECT_EQ(lower_obstacles, 4u * 30u);
+  // The boat pushes the lower lake every step (and the crate as it bobs).
+  std::vector<bool> pushed(30, false);
+  for (const GpuWork::Push& p : work.pushes) {
+    EXPECT_EQ(p.surface_id, 2);
+    EXPECT_FLOAT_EQ(p.push.dt_s, 1.0f / 60.0f);
+    pushed[p.step] = true;
+  }
+  EXPECT_EQ(std::count(pushed.begin(), pushed.end(), true), 30);
+  EXPECT_GT(gpu.ripples(lower).size(), 0u) << "the boat's wake";
+  EXPECT_EQ(max_abs(gpu.field(lower).heights()), 0.0f) << "the CPU's copy stays still";
+  EXPECT_TRUE(
+      std::equal(pinned_before.begin(), pinned_before.end(), gpu.field(lower).pinned().begin()))
+      << "obstacles go to the GPU, not into the CPU's copy";
+}
+
 TEST(WorldWater, StillWaterStaysFlat) {
   WaterSimulation water = make_water();
   for (int s = 0; s < 10; ++s)

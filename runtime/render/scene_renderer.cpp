@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "reflect/level_surfaces.h"
+#include "world/water_lod.h"
 
 namespace tarn::render {
 
@@ -22,6 +23,8 @@ Result<SceneRenderer> SceneRenderer::create(const Level& level, const world::Pro
   if (!water) return water.error();
   auto tone_mapper = ToneMapper::create();
   if (!tone_mapper) return tone_mapper.error();
+  // Far water coarse by default, as the terrain's LOD is on by default.
+  water->set_lod_px(world::kDefaultWaterLodPx);
   return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*props), std::move(*markers),
                        std::move(*water), std::move(*tone_mapper));
 }
@@ -158,6 +161,7 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   glClearNamedFramebufferfv(cutoff_framebuffer_.get(), GL_COLOR, 0, no_water);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
+  water_.plan_lod(frame.camera, size_px.y);
   water_.draw_cutoff(main_view, frame);
 
   hdr_->bind();
@@ -170,7 +174,9 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   inputs.viewport_size = glm::vec2(size_px);
   inputs.time_s = frame.time_s;
   const std::vector<SurfaceReflection> reflections = surface_reflections(frame, captures);
+  water_.take_triangles();
   water_.draw(main_view, lighting_, frame, inputs, reflections);
+  last_water_triangles_ = water_.take_triangles();
   if (frame.measure_visible_px && frame.frame_index > 0) {
     report.visible_px =
         water_.take_visible_px(frame.view, frame.frame_index - 1, occlusion_readback_waits_);

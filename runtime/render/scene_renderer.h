@@ -57,6 +57,11 @@ class SceneRenderer {
   // mesh, no LOD); reflection captures use kCaptureTerrainErrorBias times it.
   void set_terrain_error_px(double error_px) { terrain_error_px_ = error_px; }
   double terrain_error_px() const { return terrain_error_px_; }
+  // The water grids' LOD bound (WaterRenderer::set_lod_px; 0: a vertex per cell).
+  void set_water_lod_px(double max_cell_px) { water_.set_lod_px(max_cell_px); }
+  double water_lod_px() const { return water_.lod_px(); }
+  // Water triangles the last render() drew (the main view: captures draw no water).
+  size_t last_water_triangles() const { return last_water_triangles_; }
   // Terrain triangles the last render() drew in the main view and in its captures.
   size_t last_main_terrain_triangles() const { return last_main_terrain_triangles_; }
   size_t last_capture_terrain_triangles() const { return last_capture_terrain_triangles_; }
@@ -120,6 +125,7 @@ class SceneRenderer {
   double terrain_error_px_ = kDefaultTerrainErrorPx;
   bool occlusion_readback_waits_ = false;
   size_t last_main_terrain_triangles_ = 0;
+  size_t last_water_triangles_ = 0;
   size_t last_capture_terrain_triangles_ = 0;
 
   std::unique_ptr<gl::RenderTarget> hdr_;          // the scene in linear light, sized to the output

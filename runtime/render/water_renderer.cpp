@@ -5,6 +5,7 @@
 
 #include "render/detail_normal_map.h"
 #include "render/terrain_renderer.h"
+#include "world/water_lod.h"
 
 namespace tarn::render {
 
@@ -72,32 +73,33 @@ Status WaterRenderer::sync(const world::FrameState& frame) {
                         GL_UNSIGNED_SHORT, mask.ids.data());
     mask_version_ = frame.mask_version;
   }
-  // A grid per surface, one vertex per simulation cell.
-  std::map<int, Grid> kept;
-  for (const world::WaterSimulation::Surface& s : frame.water->surfaces()) {
-    auto old = grids_.find(s.id);
-    if (old != grids_.end() && old->second.layout_version == s.layout_version) {
-      kept.emplace(s.id, std::move(old->second));
-      continue;
-    }
-    std::vector<uint32_t> indices;
-    indices.reserve(static_cast<size_t>(s.width - 1) * (s.height - 1) * 6);
-    for (int j = 0; j + 1 < s.height; ++j) {
-      for (int i = 0; i + 1 < s.width; ++i) {
-        const auto v = static_cast<uint32_t>(j * s.width + i);
-        const auto below = v + static_cast<uint32_t>(s.width);
-        // Counter-clockwise seen from above (+Y), as the terrain.
-        indices.insert(indices.end(), {v, below, v + 1, v + 1, below, below + 1});
-      }
-    }
-    Grid grid{s.layout_version, gl::make_buffer(), static_cast<GLsizei>(indices.size())};
-    glNamedBufferStorage(grid.indices.get(),
-                         static_cast<GLsizeiptr>(indices.size() * sizeof(uint32_t)), indices.data(),
-                         0);
-    kept.emplace(s.id, std::move(grid));
-  }
-  grids_ = std::move(kept);
+  // The grids of sizes no surface has any more go; the others are kept for every stride.
+  std::erase_if(grids_, [&](const auto& entry) {
+    const auto& [width, height, stride] = entry.first;
+    return std::none_of(frame.water->surfaces().begin(), frame.water->surfaces().end(),
+                        [&](const auto& s) { return s.width == width && s.height == height; });
+  });
+  last_surfaces_ = frame.water->surfaces();
+  strides_.clear();  // a new frame: full detail until plan_lod says otherwise
   return heights_.sync(frame);
+}
+
+const WaterRenderer::Grid& WaterRenderer::grid(int width, int height, int stride) {
+  auto [it, added] = grids_.try_emplace(GridKey{width, height, stride});
+  if (added) {
+    const std::vector<uint32_t> indices = world::water_grid_indices(width, height, stride);
+    it->second.indices = gl::make_buffer();
+    it->second.index_count = static_cast<GLsizei>(indices.size());
+    glNamedBufferStorage(
+        it->second.indices.get(),
+        static_cast<GLsizeiptr>(std::max<size_t>(indices.size(), 1) * sizeof(uint32_t)),
+        indices.empty() ? nullptr : indices.data(), 0);
+  }
+  return it->second;
+}
+
+void WaterRenderer::plan_lod(const CameraState& camera, int view_height_px) {
+  strides_ = world::water_lod_strides(last_surfaces_, camera, view_height_px, lod_px_);
 }
 
 void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
@@ -114,7 +116,7 @@ void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
 void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderView& view,
                                const world::FrameState& frame,
                                std::span<const SurfaceReflection> reflections,
-                               bool count_visible_px) {
+                               bool count_visible_px, bool count_triangles) {
   program.set("u_terrain_size_m", terrain_size_m_);
   program.set("u_mask", static_cast<int>(kMaskUnit));
   program.set("u_heights", static_cast<int>(kHeightsUnit));
@@ -124,7 +126,7 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
   const world::WaterSimulation& water = *frame.water;
   for (size_t k = 0; k < water.surfaces().size(); ++k) {
     const world::WaterSimulation::Surface& s = water.surfaces()[k];
-    const Grid& grid = grids_.at(s.id);
+    const Grid& drawn = grid(s.width, s.height, lod_stride(k));
     // Surfaces out of view are skipped (their heights upload when they come into view).
     const reflect::Box bounds{{s.outer_m.x, s.level_m - kMaxWaveHeightM, s.outer_m.y},
                               {s.outer_m.z, s.level_m + kMaxWaveHeightM, s.outer_m.w}};
@@ -162,18 +164,19 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
       pending_visible_px_[frame.view].back().queries.emplace_back(s.id, std::move(counter));
       glBeginQuery(GL_SAMPLES_PASSED, query);
     }
-    glVertexArrayElementBuffer(vao_.get(), grid.indices.get());
-    glDrawElements(GL_TRIANGLES, grid.index_count, GL_UNSIGNED_INT, nullptr);
+    glVertexArrayElementBuffer(vao_.get(), drawn.indices.get());
+    glDrawElements(GL_TRIANGLES, drawn.index_count, GL_UNSIGNED_INT, nullptr);
+    if (count_triangles) triangles_ += static_cast<size_t>(drawn.index_count) / 3;
     if (query != 0) glEndQuery(GL_SAMPLES_PASSED);
   }
 }
 
 void WaterRenderer::draw_cutoff(const RenderView& view, const world::FrameState& frame) {
-  if (grids_.empty()) return;
+  if (frame.water->surfaces().empty()) return;
   cutoff_.use();
   cutoff_.set("u_view_proj", view.view_projection);
   glDepthMask(GL_FALSE);
-  draw_grids(cutoff_, view, frame, {}, false);
+  draw_grids(cutoff_, view, frame, {}, false, false);
   glDepthMask(GL_TRUE);
 }
 
@@ -182,7 +185,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
                          std::span<const SurfaceReflection> reflections) {
   last_counted_ = nullptr;
   timed_ = false;
-  if (grids_.empty()) return;
+  if (frame.water->surfaces().empty()) return;
   const gl::ShaderProgram& p = shade_;
   p.use();
   p.set("u_view_proj", view.view_projection);
@@ -235,7 +238,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
     }
     pending.push_back({frame.frame_index, {}});
   }
-  draw_grids(p, view, frame, reflections, count_visible_px);
+  draw_grids(p, view, frame, reflections, count_visible_px, true);
   if (count_visible_px) last_counted_ = &pending_visible_px_[frame.view].back();
   if (timed_) glEndQuery(GL_TIME_ELAPSED);
   for (GLuint unit = kSceneColorUnit; unit <= kReflectionDepthBUnit; ++unit)
@@ -244,10 +247,21 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
 
 size_t WaterRenderer::gpu_bytes(int surface_id) const {
   size_t bytes = heights_.gpu_bytes(surface_id);
-  const auto grid = grids_.find(surface_id);
-  if (grid != grids_.end())
-    bytes += static_cast<size_t>(grid->second.index_count) * sizeof(uint32_t);
-  return bytes;
+  // Its share of the index buffers of its size (every stride drawn so far).
+  const auto surface = std::find_if(last_surfaces_.begin(), last_surfaces_.end(),
+                                    [&](const auto& s) { return s.id == surface_id; });
+  if (surface == last_surfaces_.end()) return bytes;
+  const auto same_size = [&](const auto& s) {
+    return s.width == surface->width && s.height == surface->height;
+  };
+  const auto sharing =
+      static_cast<size_t>(std::count_if(last_surfaces_.begin(), last_surfaces_.end(), same_size));
+  size_t index_bytes = 0;
+  for (const auto& [key, grid] : grids_) {
+    if (std::get<0>(key) == surface->width && std::get<1>(key) == surface->height)
+      index_bytes += static_cast<size_t>(grid.index_count) * sizeof(uint32_t);
+  }
+  return bytes + index_bytes / sharing;
 }
 
 WaterPassMeasurement WaterRenderer::read_probes() const {

@@ -8,6 +8,8 @@
 #include <map>
 #include <optional>
 #include <span>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "gl/gl_objects.h"
@@ -82,10 +84,20 @@ class WaterRenderer {
   // The shaders and textures for a level's terrain size.
   static Result<WaterRenderer> create(const Level& level);
 
-  // Takes the frame's mask, surfaces (a grid per surface, one vertex per simulation cell,
-  // rebuilt when a surface's layout changes) and effect settings; carries out its GPU water
-  // work. Call once per frame before drawing it.
+  // Takes the frame's mask, surfaces (a grid per surface over its simulation cells) and
+  // effect settings; carries out its GPU water work. Call once per frame before drawing it.
   Status sync(const world::FrameState& frame);
+  // The water LOD (world/water_lod.h): each drawn cell may cover up to max_cell_px pixels of
+  // the view's height, every stride-th cell a vertex; 0 draws a vertex per cell.
+  void set_lod_px(double max_cell_px) { lod_px_ = max_cell_px; }
+  double lod_px() const { return lod_px_; }
+  // Chooses each surface's stride for the view draw_cutoff and draw are called for next
+  // (after sync). Without it every grid is drawn at full detail.
+  void plan_lod(const CameraState& camera, int view_height_px);
+  // The stride surface `index` of the frame's water is drawn at (1 = full detail).
+  int lod_stride(size_t index) const { return index < strides_.size() ? strides_[index] : 1; }
+  // Triangles the shaded water pass drew since the last call, then starts counting again.
+  size_t take_triangles() { return std::exchange(triangles_, size_t{0}); }
   // The cut-off mask: call with the scene's depth bound for testing (not writing) and an R8
   // target cleared to 0.
   void draw_cutoff(const RenderView& view, const world::FrameState& frame);
@@ -119,20 +131,23 @@ class WaterRenderer {
                                                           bool wait);
 
  private:
-  // A surface's triangles over its cells (they depend only on its size in cells).
+  // Triangles over a grid's cells at a stride: they depend only on its size in cells and the
+  // stride, so surfaces of one size share them (world::water_grid_indices).
   struct Grid {
-    uint64_t layout_version = 0;
     gl::Buffer indices;
     GLsizei index_count = 0;
   };
+  using GridKey = std::tuple<int, int, int>;  // width, height, stride
+  const Grid& grid(int width, int height, int stride);
   WaterRenderer(gl::ShaderProgram shade, gl::ShaderProgram cutoff)
       : shade_(std::move(shade)), cutoff_(std::move(cutoff)) {}
   void set_grid_uniforms(const gl::ShaderProgram& program,
                          const world::WaterSimulation::Surface& s) const;
-  // count_visible_px: the pass whose fragments the visible_pixels probe counts.
+  // count_visible_px: the pass whose fragments the visible_pixels probe counts;
+  // count_triangles: the pass take_triangles() counts.
   void draw_grids(const gl::ShaderProgram& program, const RenderView& view,
                   const world::FrameState& frame, std::span<const SurfaceReflection> reflections,
-                  bool count_visible_px);
+                  bool count_visible_px, bool count_triangles);
 
   gl::ShaderProgram shade_;
   gl::ShaderProgram cutoff_;
@@ -140,8 +155,12 @@ class WaterRenderer {
   glm::ivec2 mask_size_{0};
   uint64_t mask_version_ = 0;  // the frame mask version mask_ holds
   gl::Texture detail_slopes_;
-  gl::VertexArray vao_;        // attribute-less: vertices come from gl_VertexID and the heights
-  std::map<int, Grid> grids_;  // by surface id
+  gl::VertexArray vao_;  // attribute-less: vertices come from gl_VertexID and the heights
+  std::map<GridKey, Grid> grids_;
+  std::vector<world::WaterSimulation::Surface> last_surfaces_;  // the last sync()'s
+  std::vector<int> strides_;  // per surface of the frame's water, from plan_lod
+  double lod_px_ = 0.0;
+  size_t triangles_ = 0;
   WaterHeights heights_;
   glm::vec2 terrain_size_m_{0.0f};
   glm::vec3 scene_min_m_{0.0f}, scene_max_m_{0.0f};  // the terrain's box, props' headroom above

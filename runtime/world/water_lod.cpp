@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reflect/view_geometry.h"
+
 namespace tarn::world {
 
 int water_lod_stride(float cell_m, int grid_width, int grid_height, double distance_m,
@@ -18,6 +20,21 @@ int water_lod_stride(float cell_m, int grid_width, int grid_height, double dista
          2.0 * stride * static_cast<double>(cell_m) * px_per_m <= max_cell_px)
     stride *= 2;
   return stride;
+}
+
+std::vector<int> water_lod_strides(std::span<const WaterSimulation::Surface> surfaces,
+                                   const CameraState& camera, int view_height_px,
+                                   double max_cell_px) {
+  std::vector<int> strides;
+  strides.reserve(surfaces.size());
+  for (const WaterSimulation::Surface& s : surfaces) {
+    const reflect::Box extent{{s.outer_m.x, s.level_m, s.outer_m.y},
+                              {s.outer_m.z, s.level_m, s.outer_m.w}};
+    const double distance_m = reflect::distance_to_box_m(camera.position_m, extent);
+    strides.push_back(water_lod_stride(s.cell_m, s.width, s.height, distance_m, camera.fov_y_deg,
+                                       view_height_px, max_cell_px));
+  }
+  return strides;
 }
 
 std::vector<int> water_lod_lines(int size, int stride) {

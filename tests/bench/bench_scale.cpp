@@ -6,7 +6,9 @@
 // row: terrain_samples, surfaces, frame_ms, main_ms, capture_ms, sim_ms, triangles, rss_mb,
 // awake surfaces and cells, and the water's memory (CPU simulation state, GPU textures and
 // index buffers); main_ms times each frame again with the reflection effect off (no
-// captures), capture_ms is the difference.
+// captures), capture_ms is the difference. The terrain rows draw the water grids in full
+// (--water-lod-px 0), the surface sweep with the water LOD at its default bound, and its
+// largest count once more in full, so the two stand side by side (water triangles too).
 
 #include <epoxy/gl.h>
 
@@ -34,6 +36,7 @@
 #include "level/camera_path.h"
 #include "level/framing.h"
 #include "render/scene_renderer.h"
+#include "world/water_lod.h"
 #include "world/world.h"
 
 namespace tarn::bench {
@@ -92,8 +95,10 @@ struct Row {
   int samples = 0;
   int surfaces = 0;
   bool lod = true;
+  bool water_lod = false;  // the water grids' LOD at its default bound, or a vertex per cell
   double frame_ms = 0.0, main_ms = 0.0, capture_ms = 0.0, sim_ms = 0.0;
   size_t triangles = 0, capture_triangles = 0;
+  size_t water_triangles = 0;  // the main view's (captures draw no water)
   double rss_mb = 0.0;
   int awake_surfaces = 0;  // after the last frame's plan
   long long awake_cells = 0;
@@ -111,13 +116,14 @@ Level with_surfaces(Level level, int surfaces) {
   return level;
 }
 
-Result<Row> measure(const Level& level, bool lod, const ScaleOptions& o) {
+Result<Row> measure(const Level& level, bool lod, bool water_lod, const ScaleOptions& o) {
   world::PropAssets assets;
   auto world = world::World::create(level, assets, world::WorldOptions{});
   if (!world) return world.error();
   auto renderer = render::SceneRenderer::create(level, assets, ".");
   if (!renderer) return renderer.error();
   renderer->set_terrain_error_px(lod ? kDefaultTerrainErrorPx : 0.0);
+  renderer->set_water_lod_px(water_lod ? world::kDefaultWaterLodPx : 0.0);
   gl::RenderTarget target(o.width, o.height);
   Row row;
   const CameraState camera = camera_on_path(
@@ -141,6 +147,7 @@ Result<Row> measure(const Level& level, bool lod, const ScaleOptions& o) {
     if (!drawn) return drawn.error();
     const size_t triangles = renderer->last_main_terrain_triangles();
     const size_t capture_triangles = renderer->last_capture_terrain_triangles();
+    const size_t water_triangles = renderer->last_water_triangles();
     world->set_render_settings(without_reflections);
     const double main_pass_ms = time_ms(render);
     if (!drawn) return drawn.error();
@@ -150,10 +157,12 @@ Result<Row> measure(const Level& level, bool lod, const ScaleOptions& o) {
     sim_ms.push_back(step_ms);
     row.triangles = triangles;
     row.capture_triangles = capture_triangles;
+    row.water_triangles = water_triangles;
   }
   row.samples = level.terrain.heightmap.width;
   row.surfaces = static_cast<int>(level.water.surfaces.size());
   row.lod = lod;
+  row.water_lod = water_lod;
   row.frame_ms = timing_stats(frame_ms).median_ms;
   row.main_ms = timing_stats(main_ms).median_ms;
   // The captures: what the frame costs beyond the same frame without reflections.
@@ -180,6 +189,8 @@ nlohmann::ordered_json to_json(const Row& r) {
           {"sim_ms", r.sim_ms},
           {"triangles", r.triangles},
           {"capture_triangles", r.capture_triangles},
+          {"water_lod", r.water_lod},
+          {"water_triangles", r.water_triangles},
           {"rss_mb", r.rss_mb},
           {"awake_surfaces", r.awake_surfaces},
           {"awake_cells", r.awake_cells},
@@ -198,7 +209,8 @@ Status plot(const std::vector<Row>& rows, size_t terrain_rows, const std::string
     terrain_data << "\n\n";  // a gnuplot data block per LOD setting
   }
   for (size_t k = terrain_rows; k < rows.size(); ++k)
-    surface_data << rows[k].surfaces << " " << rows[k].frame_ms << " " << rows[k].sim_ms << "\n";
+    if (rows[k].water_lod)  // the sweep; its full-water row stands beside it in the table
+      surface_data << rows[k].surfaces << " " << rows[k].frame_ms << " " << rows[k].sim_ms << "\n";
   terrain_data.close();
   surface_data.close();
   std::ofstream gp(base + ".gp");
@@ -208,7 +220,7 @@ Status plot(const std::vector<Row>& rows, size_t terrain_rows, const std::string
      << "set ylabel 'main pass ms'\nset yrange [0:*]\n"
      << "plot '" << base << "-terrain.dat' index 0 using 1:2 with linespoints lw 2 title 'LOD "
      << "on', '' index 1 using 1:2 with linespoints lw 2 title 'LOD off (full mesh)'\n"
-     << "unset logscale x\nset xlabel 'water surfaces (1025² terrain, LOD on)'\n"
+     << "unset logscale x\nset xlabel 'water surfaces (1025² terrain, LOD and water LOD on)'\n"
      << "set ylabel 'ms'\nplot '" << base << "-surfaces.dat' using 1:2 with linespoints lw 2 "
      << "title 'frame', '' using 1:3 with linespoints lw 2 title 'simulation step'\n"
      << "unset multiplot\n";
@@ -243,43 +255,53 @@ int run_scale(ScaleOptions o) {
 
   std::vector<Row> rows;
   std::ostringstream md;
-  md << "| terrain samples | surfaces | LOD | frame ms | main ms | capture ms | sim ms | "
-        "triangles (main) | RSS MiB | awake | awake cells | sim KiB/surface | GPU KiB/surface "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto add = [&](const Level& level, bool lod) -> Status {
-    std::fprintf(stderr, "%d² samples, %zu surfaces, LOD %s\n", level.terrain.heightmap.width,
-                 level.water.surfaces.size(), lod ? "on" : "off");
-    auto row = measure(level, lod, o);
+  md << "| terrain samples | surfaces | LOD | water LOD | frame ms | main ms | capture ms | "
+        "sim ms | triangles (main) | water triangles | RSS MiB | awake | awake cells | "
+        "sim KiB/surface | GPU KiB/surface "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto add = [&](const Level& level, bool lod, bool water_lod) -> Status {
+    std::fprintf(stderr, "%d² samples, %zu surfaces, LOD %s, water LOD %s\n",
+                 level.terrain.heightmap.width, level.water.surfaces.size(), lod ? "on" : "off",
+                 water_lod ? "on" : "off");
+    auto row = measure(level, lod, water_lod, o);
     if (!row) return row.error();
     rows.push_back(*row);
     char line[320];
     const double per_surface_kib = 1.0 / 1024.0 / std::max(1, row->surfaces);
-    std::snprintf(line, sizeof line,
-                  "| %d² | %d | %s | %.1f | %.1f | %.1f | %.2f | %zu | %.0f | %d | %lld | %.0f | "
-                  "%.0f |\n",
-                  row->samples, row->surfaces, lod ? "on" : "off", row->frame_ms, row->main_ms,
-                  row->capture_ms, row->sim_ms, row->triangles, row->rss_mb, row->awake_surfaces,
-                  row->awake_cells, static_cast<double>(row->sim_state_bytes) * per_surface_kib,
-                  static_cast<double>(row->water_gpu_bytes) * per_surface_kib);
+    std::snprintf(
+        line, sizeof line,
+        "| %d² | %d | %s | %s | %.1f | %.1f | %.1f | %.2f | %zu | %zu | %.0f | %d | %lld | "
+        "%.0f | %.0f |\n",
+        row->samples, row->surfaces, lod ? "on" : "off", water_lod ? "on" : "off", row->frame_ms,
+        row->main_ms, row->capture_ms, row->sim_ms, row->triangles, row->water_triangles,
+        row->rss_mb, row->awake_surfaces, row->awake_cells,
+        static_cast<double>(row->sim_state_bytes) * per_surface_kib,
+        static_cast<double>(row->water_gpu_bytes) * per_surface_kib);
     md << line;
     return Ok{};
   };
   for (const int samples : sizes) {
     const Level level = with_surfaces(levelgen::make_big_valley(samples), surface_counts.front());
     for (const bool lod : {true, false})
-      if (Status s = add(level, lod); !s) return apps::report(s.error());
+      if (Status s = add(level, lod, false); !s) return apps::report(s.error());
   }
   // The rows of each size, LOD on then off, above; the surface sweep below.
   const size_t terrain_rows = rows.size();
   const Level sweep_level = levelgen::make_big_valley(sweep_size, surface_counts.back());
   for (const int surfaces : surface_counts)
-    if (Status s = add(with_surfaces(sweep_level, surfaces), true); !s)
+    if (Status s = add(with_surfaces(sweep_level, surfaces), true, true); !s)
       return apps::report(s.error());
+  if (Status s = add(with_surfaces(sweep_level, surface_counts.back()), true, false); !s)
+    return apps::report(s.error());
 
-  const auto frame_ms_with = [&](int surfaces) {
+  const auto sweep_row = [&](int surfaces, bool water_lod) -> const Row* {
     for (size_t k = terrain_rows; k < rows.size(); ++k)
-      if (rows[k].surfaces == surfaces) return rows[k].frame_ms;
-    return 0.0;
+      if (rows[k].surfaces == surfaces && rows[k].water_lod == water_lod) return &rows[k];
+    return nullptr;
+  };
+  const auto frame_ms_with = [&](int surfaces) {
+    const Row* r = sweep_row(surfaces, true);
+    return r ? r->frame_ms : 0.0;
   };
   const auto main_ms_at = [&](int samples, bool lod) {
     for (const Row& r : rows)
@@ -293,15 +315,21 @@ int run_scale(ScaleOptions o) {
       line, sizeof line,
       "\nBig Valley resampled, camera 'valley' at t = %.0f s, %dx%d, median of %d frames "
       "after %d, LOD at %.1f px; main ms = the same frame without reflections (no "
-      "captures), capture ms = frame - main. Main pass at %d² "
+      "captures), capture ms = frame - main; water LOD at %.1f px. Main pass at %d² "
       "over %d²: %.2fx with the LOD, %.2fx without. Frame with %d surfaces over %d: "
-      "%.2fx. %s\n",
+      "%.2fx. With %d surfaces, the water LOD against full water grids: %.2fx the "
+      "frame ms, %.3fx the water triangles. %s\n",
       o.camera_t_s, o.width, o.height, o.frames, o.warmup_frames, kDefaultTerrainErrorPx,
-      sizes.back(), sizes.front(),
+      world::kDefaultWaterLodPx, sizes.back(), sizes.front(),
       o.sweep_only ? 0.0 : ratio(main_ms_at(sizes.back(), true), main_ms_at(sizes.front(), true)),
       o.sweep_only ? 0.0 : ratio(main_ms_at(sizes.back(), false), main_ms_at(sizes.front(), false)),
       surface_counts.back(), surface_counts.front(),
       ratio(frame_ms_with(surface_counts.back()), frame_ms_with(surface_counts.front())),
+      surface_counts.back(),
+      ratio(sweep_row(surface_counts.back(), true)->frame_ms,
+            sweep_row(surface_counts.back(), false)->frame_ms),
+      ratio(static_cast<double>(sweep_row(surface_counts.back(), true)->water_triangles),
+            static_cast<double>(sweep_row(surface_counts.back(), false)->water_triangles)),
       gl::describe_current_context().c_str());
   md << line;
   std::printf("%s", md.str().c_str());
@@ -316,6 +344,7 @@ int run_scale(ScaleOptions o) {
                                   {"size", {o.width, o.height}},
                                   {"frames", o.frames},
                                   {"terrain_error_px", kDefaultTerrainErrorPx},
+                                  {"water_lod_px", world::kDefaultWaterLodPx},
                                   {"renderer", gl::describe_current_context()},
                                   {"rows", nlohmann::ordered_json::array()}};
     for (const Row& r : rows)

@@ -7,6 +7,7 @@ add_executable(tarn_gl_tests
   reflection_march_test.cpp
   terrain_cracks_test.cpp
   water_heights_test.cpp
+  water_lod_render_test.cpp
   water_probes_test.cpp
   water_render_test.cpp)
 target_link_libraries(tarn_gl_tests PRIVATE tarn_render tarn_warnings GTest::gtest_main)

@@ -14,7 +14,11 @@ actual=$out/$name.actual.png
 # draws the LOD's patches.
 terrain=(--terrain-error-px 0)
 [[ " $* " == *" --terrain-error-px "* ]] && terrain=()
-"$bin/tarn-viewer" "$src/$level" --headless --size 320x180 "$@" "${terrain[@]}" \
+# Likewise the water grids: a vertex per simulation cell (--water-lod-px 0), unless a case
+# names its own bound.
+water=(--water-lod-px 0)
+[[ " $* " == *" --water-lod-px "* ]] && water=()
+"$bin/tarn-viewer" "$src/$level" --headless --size 320x180 "$@" "${terrain[@]}" "${water[@]}" \
   --screenshot "$actual" >/dev/null
 
 if [[ $mode == bless ]]; then

@@ -148,6 +148,22 @@ TEST(ViewerOptions, ReflectionLookupIsPlainUnlessMarchIsAsked) {
   expect_refused({"a", "--reflection-lookup", "trace"}, "--reflection-lookup", "plain or march");
 }
 
+TEST(ViewerOptions, WaterLodInPixelsZeroMeansAVertexPerCell) {
+  const auto plain = parse({"lvl"});
+  ASSERT_TRUE(plain.ok());
+  EXPECT_DOUBLE_EQ(plain->water_lod_px, world::kDefaultWaterLodPx);
+  const auto off = parse({"lvl", "--water-lod-px", "0"});
+  ASSERT_TRUE(off.ok()) << off.error().message();
+  EXPECT_DOUBLE_EQ(off->water_lod_px, 0.0);
+  const auto coarse = parse({"lvl", "--water-lod-px", "8"});
+  ASSERT_TRUE(coarse.ok()) << coarse.error().message();
+  EXPECT_DOUBLE_EQ(coarse->water_lod_px, 8.0);
+  EXPECT_FALSE(parse({"lvl", "--water-lod-px", "-1"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--water-lod-px", "nan"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--water-lod-px", "65"}).ok());
+  EXPECT_FALSE(parse({"lvl", "--water-lod-px"}).ok());
+}
+
 TEST(ViewerOptions, TerrainErrorBoundInPixelsZeroMeansTheFullMesh) {
   const auto plain = parse({"lvl"});
   ASSERT_TRUE(plain.ok());

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "world/water_lod.h"
+#include "world/water_simulation.h"
 
 namespace tarn::world {
 namespace {
@@ -26,6 +27,25 @@ TEST(WaterLod, StrideFollowsTheCellsPixels) {
   EXPECT_EQ(stride_at(1.0e6, kDefaultWaterLodPx, 9), 4) << "at least two vertices a side";
   EXPECT_EQ(stride_at(1300.0, 0.0), 1) << "0 turns the LOD off";
   EXPECT_EQ(stride_at(0.0), 1) << "the camera over the surface";
+}
+
+// The stride per surface is taken at the nearest point of its drawn extent.
+TEST(WaterLod, EachSurfaceByItsNearestPoint) {
+  std::vector<WaterSimulation::Surface> surfaces(3);
+  for (WaterSimulation::Surface& s : surfaces) {
+    s.width = s.height = 257;
+    s.cell_m = 1.0f;
+    s.level_m = 0.0f;
+  }
+  surfaces[0].outer_m = {-10.0f, -10.0f, 10.0f, 10.0f};     // under the camera
+  surfaces[1].outer_m = {390.0f, -10.0f, 1000.0f, 10.0f};   // nearest point 390 m away
+  surfaces[2].outer_m = {1290.0f, -10.0f, 2000.0f, 10.0f};  // 1290 m
+  CameraState camera;
+  camera.position_m = {0.0f, 10.0f, 0.0f};
+  camera.fov_y_deg = 60.0f;
+  const std::vector<int> strides = water_lod_strides(surfaces, camera, 720, kDefaultWaterLodPx);
+  EXPECT_EQ(strides, (std::vector<int>{1, 2, 8}));
+  EXPECT_EQ(water_lod_strides(surfaces, camera, 720, 0.0), (std::vector<int>{1, 1, 1}));
 }
 
 TEST(WaterLod, LinesKeepBothEnds) {

@@ -176,6 +176,7 @@ class Viewer {
   void configure(world::World& world, render::SceneRenderer& scene) const {
     scene.set_exposure(options_.exposure);
     scene.set_terrain_error_px(options_.terrain_error_px);
+    scene.set_water_lod_px(options_.water_lod_px);
     world.set_schedule(options_.schedule.applied_to(world.schedule()));
     world.set_measured_occlusion(!options_.no_occlusion);
     // Headless runs are repeatable: the occlusion counts a plan uses are waited for.

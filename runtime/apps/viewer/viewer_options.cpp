@@ -80,6 +80,13 @@ void declare(CLI::App& app, ViewerOptions& o) {
                    apps::NumberRange{0.0, kMaxTerrainErrorPx}, "an error bound in pixels",
                    "the terrain LOD's screen-space error bound at the view's size\n(default " +
                        default_error.str() + "; 0 draws the full mesh, no LOD)");
+  std::ostringstream default_water_lod;
+  default_water_lod << world::kDefaultWaterLodPx;
+  apps::add_number(app, "--water-lod-px", "PX", o.water_lod_px,
+                   apps::NumberRange{0.0, world::kMaxWaterLodPx}, "a size in pixels",
+                   "the pixels of the view's height a drawn water cell may cover:\nfar "
+                   "surfaces are drawn coarse (default " +
+                       default_water_lod.str() + "; 0: a vertex per cell)");
   apps::add_text(app, "--check-asset", "FILE", o.check_asset_path, "needs a .gltf or .glb FILE",
                  "load one .gltf/.glb, print a summary line (triangles, bounds,\nmaterials) and "
                  "exit; no LEVEL needed");

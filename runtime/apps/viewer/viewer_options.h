@@ -10,6 +10,7 @@
 #include "level/level.h"
 #include "level/terrain_lod.h"
 #include "reflect/reflection_scheduler.h"
+#include "world/water_lod.h"
 
 namespace tarn::viewer {
 
@@ -38,6 +39,9 @@ struct ViewerOptions {
   float exposure = 1.0f;         // multiplies the HDR scene before tone mapping
   // --terrain-error-px: the terrain LOD's screen-space error bound, pixels (0: the full mesh).
   double terrain_error_px = kDefaultTerrainErrorPx;
+  // --water-lod-px: the pixels a drawn water cell may cover (world/water_lod.h; 0: a vertex
+  // per simulation cell).
+  double water_lod_px = world::kDefaultWaterLodPx;
   // --check-asset FILE: load one glTF/GLB, print its summary and exit (no LEVEL needed).
   std::optional<std::string> check_asset_path;
   reflect::ScheduleOverrides schedule;  // of the level's, as tarn-schedule takes them

@@ -126,11 +126,12 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
   const world::WaterSimulation& water = *frame.water;
   for (size_t k = 0; k < water.surfaces().size(); ++k) {
     const world::WaterSimulation::Surface& s = water.surfaces()[k];
-    const Grid& drawn = grid(s.width, s.height, lod_stride(k));
-    // Surfaces out of view are skipped (their heights upload when they come into view).
+    // Surfaces out of view are skipped (their heights upload when they come into view, their
+    // grid at a stride is made when first drawn at it).
     const reflect::Box bounds{{s.outer_m.x, s.level_m - kMaxWaveHeightM, s.outer_m.y},
                               {s.outer_m.z, s.level_m + kMaxWaveHeightM, s.outer_m.w}};
     if (!reflect::box_intersects_frustum(planes, bounds)) continue;
+    const Grid& drawn = grid(s.width, s.height, lod_stride(k));
     glBindTextureUnit(kHeightsUnit, heights_.texture(water, k));
     set_grid_uniforms(program, s);
     // A sleeping surface is drawn still (detail normals only) until it wakes with its state.

@@ -1,6 +1,7 @@
 #version 450 core
 // The editor's mask overlay, pass 2: each surface's samples tinted in its own colour (the
-// selected one outlined), the Fill tool's ghost water (pale, striped) with its spill point
+// selected one outlined; where the ground stands at or above the surface's level, so no water
+// shows, dimmer and hatched across), the Fill tool's ghost water (pale, striped) with its spill point
 // ringed, and the brush circle, over the terrain positions of pass 1.
 // Mask sample (i, j) lies at world (i, j) * size / (mask_size - 1), so the sample nearest a
 // world point is round(point / size * (mask_size - 1)). tint() must match surface_tint() in
@@ -17,6 +18,7 @@ uniform vec2 brush_center_m;
 uniform float brush_radius_m;
 uniform vec3 brush_color;
 uniform sampler2D preview;  // R8: 1 on the ghost water's samples
+uniform sampler2D levels;   // R32F 256 x 256: surface id's level (m) at (id % 256, id / 256)
 uniform int show_preview;
 uniform vec2 spill_point_m;
 uniform float spill_marker_radius_m;
@@ -52,6 +54,12 @@ void main() {
     if (id != 0u) {
       bool selected = int(id) == selected_id;
       c = vec4(tint(id), selected ? mask_opacity : mask_opacity * 0.45);
+      float level_m = texelFetch(levels, ivec2(int(id % 256u), int(id / 256u)), 0).r;
+      if (world.y >= level_m) {
+        // Painted but dry: hatched against the ghost water's stripes, a quarter as strong between.
+        float hatch = step(5.0, mod(gl_FragCoord.x - gl_FragCoord.y, 6.0));
+        c.a *= mix(0.25, 1.0, hatch);
+      }
       // The selected surface's shore: a sample with a neighbour of another id.
       if (selected && (id_at(texel + ivec2(1, 0)) != id || id_at(texel - ivec2(1, 0)) != id ||
                        id_at(texel + ivec2(0, 1)) != id || id_at(texel - ivec2(0, 1)) != id)) {

@@ -42,7 +42,45 @@ bool within_simulation_budget(const Level& level, const std::vector<WaterSurface
       .ok();
 }
 
+// Whether a brush with strength / falloff paints a covered sample at `distance` (in radii) from
+// the dab's centre: a draw in [0, 1) from a hash of the sample and the stroke (splitmix64), so a
+// stroke decides each sample once and the result never depends on the order of dabs.
+bool brush_paints_sample(const BrushSettings& brush, double distance, uint64_t sample,
+                         uint64_t stroke_serial) {
+  const double inner = brush.hardness;
+  const double falloff =
+      distance <= inner ? 1.0 : std::max(0.0, (1.0 - distance) / std::max(1.0 - inner, 1e-9));
+  uint64_t z = sample * 0x9E3779B97F4A7C15ull + stroke_serial * 0xD1B54A32D192ED03ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  const double draw = static_cast<double>(z >> 11) * 0x1.0p-53;
+  return draw < brush.strength * falloff;
+}
+
 }  // namespace
+
+const char* spill_refusal_text(SpillRefusal refusal) {
+  switch (refusal) {
+    case SpillRefusal::kNone:
+      return "filled";
+    case SpillRefusal::kOffTerrain:
+      return "the point is off the terrain";
+    case SpillRefusal::kInOtherSurface:
+      return "another surface's water is there (Alt runs into it)";
+    case SpillRefusal::kNoHollow:
+      return "no hollow there";
+    case SpillRefusal::kAlreadyFull:
+      return "the selected surface already fills it to its spill level";
+    case SpillRefusal::kTooManySurfaces:
+      return "the level has as many surfaces as it may hold";
+    case SpillRefusal::kOutOfHeightRange:
+      return "the spill level lies outside the level's height range";
+    case SpillRefusal::kOverCellBudget:
+      return "the fill would take the level past its simulation cell budget";
+  }
+  return "";
+}
 
 LevelEditor::LevelEditor(Level level) : level_(std::move(level)) {
   if (!level_.water.surfaces.empty()) selected_id_ = level_.water.surfaces.front().id;
@@ -91,11 +129,26 @@ uint64_t LevelEditor::state_id() const {
 // --- Strokes ---
 
 void LevelEditor::begin_stroke(BrushMode mode, double radius_m) {
+  BrushSettings brush;
+  brush.radius_m = radius_m;
+  begin_stroke(mode, brush);
+}
+
+void LevelEditor::begin_stroke(BrushMode mode, const BrushSettings& brush) {
   if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
   Stroke stroke;
   stroke.mode = mode;
-  stroke.radius_m = radius_m > 0.0 && std::isfinite(radius_m) ? radius_m : 0.0;
+  stroke.brush = brush;
+  // NaN or out-of-range settings paint the plain disc rather than nothing or everything.
+  stroke.brush.strength =
+      std::isfinite(brush.strength) ? std::clamp(brush.strength, 0.0, 1.0) : 1.0;
+  stroke.brush.hardness =
+      std::isfinite(brush.hardness) ? std::clamp(brush.hardness, 0.0, 1.0) : 1.0;
+  stroke.radius_m = brush.radius_m > 0.0 && std::isfinite(brush.radius_m) ? brush.radius_m : 0.0;
   stroke.id = static_cast<uint16_t>(selected_id_);
+  stroke.serial = ++stroke_serial_;
+  last_stroke_taken_ = 0;
   stroke.snapshot.reset(level_.water.mask);
   stroke_ = std::move(stroke);
   coalesce_open_ = false;
@@ -111,8 +164,10 @@ SampleRect LevelEditor::dab(const glm::dvec2& center_m) {
   const glm::dvec2 spacing = sample_spacing_m(level_.terrain);
   const double r2 = stroke.radius_m * stroke.radius_m;
   const bool paint = stroke.mode == BrushMode::kPaint;
+  const bool take_from_others = stroke.brush.take_from_others;
   const uint16_t own = stroke.id;
   const uint16_t to = paint ? own : 0;
+  const bool plain_disc = stroke.brush.strength >= 1.0 && stroke.brush.hardness >= 1.0;
   for (int j = box.min_j; j <= box.max_j; ++j) {
     // Same arithmetic as sample_position_m and dab_covers, so the covered set is exactly theirs.
     const double dz = j * spacing.y - center_m.y;
@@ -144,9 +199,18 @@ SampleRect LevelEditor::dab(const glm::dvec2& center_m) {
     int first = -1;
     int last = -1;
     for (int i = lo; i <= hi; ++i) {
-      // Paint overwrites anything but its own id; erase clears only its own id.
-      const bool change = paint ? row[i] != own : row[i] == own;
+      // Paint takes dry samples (others' too with take_from_others); erase clears its own id.
+      const uint16_t was = row[i];
+      const bool change = paint ? was != own && (was == 0 || take_from_others) : was == own;
       if (!change) continue;
+      if (!plain_disc) {
+        const double dx = i * spacing.x - center_m.x;
+        const double distance = std::sqrt(dx * dx + dz2) / stroke.radius_m;
+        if (!brush_paints_sample(stroke.brush, distance, static_cast<uint64_t>(j) * mask.width + i,
+                                 stroke.serial))
+          continue;
+      }
+      if (was != 0 && paint) ++stroke.taken;
       row[i] = to;
       if (first < 0) first = i;
       last = i;
@@ -184,9 +248,11 @@ bool LevelEditor::end_stroke() {
   if (!stroke_) return false;
   Stroke stroke = std::move(*stroke_);
   stroke_.reset();
+  last_stroke_taken_ = stroke.taken;
   if (stroke.changed.empty()) return false;
   if (!within_simulation_budget(level_, level_.water.surfaces)) {
     // Painted past what the simulation may hold: the stroke is taken back as if cancelled.
+    last_stroke_taken_ = 0;
     stroke.snapshot.restore(level_.water.mask);
     note_mask_change(stroke.changed);
     ++change_count_;
@@ -216,6 +282,7 @@ void LevelEditor::cancel_stroke() {
 
 size_t LevelEditor::flood_fill(glm::dvec2 point_m, double water_level_m) {
   if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
   const Terrain& terrain = level_.terrain;
   if (selected_id_ == 0 || !on_terrain(terrain, point_m) || !std::isfinite(water_level_m)) return 0;
   WaterMask& mask = level_.water.mask;
@@ -318,31 +385,40 @@ std::optional<LevelEditor::SpillFill> LevelEditor::preview_spill(
   return fill;
 }
 
-std::optional<LevelEditor::SpillFill> LevelEditor::fill_to_spill(glm::dvec2 point_m,
-                                                                 bool run_into_other_surfaces) {
+LevelEditor::SpillFillResult LevelEditor::fill_to_spill(glm::dvec2 point_m,
+                                                        bool run_into_other_surfaces) {
   if (stroke_) end_stroke();
-  std::optional<SpillFill> fill = preview_spill(point_m, run_into_other_surfaces);
-  if (!fill || fill->basin.empty() || !schema::kHeightRangeM.contains(fill->basin.spill_level_m))
-    return std::nullopt;
+  if (level_drag_) end_level_drag();
+  SpillFillResult result;
+  std::optional<SpillFill>& fill = result.fill;
+  fill = preview_spill(point_m, run_into_other_surfaces);
+  auto refuse = [&](SpillRefusal why) {
+    result.refusal = why;
+    return result;
+  };
+  if (!fill) {
+    return refuse(on_terrain(level_.terrain, point_m) ? SpillRefusal::kInOtherSurface
+                                                      : SpillRefusal::kOffTerrain);
+  }
+  if (fill->basin.empty()) return refuse(SpillRefusal::kNoHollow);
+  if (!schema::kHeightRangeM.contains(fill->basin.spill_level_m))
+    return refuse(SpillRefusal::kOutOfHeightRange);
   std::vector<WaterSurface> surfaces = level_.water.surfaces;
   std::string surface_name;
   if (fill->grows_selected) {
     for (WaterSurface& s : surfaces) {
       if (s.id != fill->surface_id) continue;
-      if (fill->samples_changed == 0 && s.level_m == fill->basin.spill_level_m) return std::nullopt;
+      if (fill->samples_changed == 0 && s.level_m == fill->basin.spill_level_m)
+        return refuse(SpillRefusal::kAlreadyFull);
       s.level_m = fill->basin.spill_level_m;
       surface_name = s.name;
     }
   } else {
-    if (surfaces.size() >= static_cast<size_t>(schema::kMaxSurfaces)) return std::nullopt;
-    fill->surface_id = next_free_surface_id();
-    if (fill->surface_id == 0) return std::nullopt;
-    WaterSurface surface;
-    surface.id = fill->surface_id;
-    surface.name = "Water " + std::to_string(surface.id);
-    surface.level_m = fill->basin.spill_level_m;
-    surface_name = surface.name;
-    surfaces.push_back(surface);
+    const std::optional<WaterSurface> surface = new_surface_defaults(fill->basin.spill_level_m);
+    if (!surface) return refuse(SpillRefusal::kTooManySurfaces);
+    fill->surface_id = surface->id;
+    surface_name = surface->name;
+    surfaces.push_back(*surface);
   }
 
   WaterMask& mask = level_.water.mask;
@@ -356,7 +432,7 @@ std::optional<LevelEditor::SpillFill> LevelEditor::fill_to_spill(glm::dvec2 poin
   // back); the level is checked as it will be saved.
   if (!within_simulation_budget(level_, surfaces)) {
     snapshot.restore(mask);
-    return std::nullopt;
+    return refuse(SpillRefusal::kOverCellBudget);
   }
   EditStep step;
   step.label = "Fill to spill (" + surface_name + ")";
@@ -369,7 +445,183 @@ std::optional<LevelEditor::SpillFill> LevelEditor::fill_to_spill(glm::dvec2 poin
   selected_id_ = fill->surface_id;
   note_mask_change(fill->basin.bounds);
   ++change_count_;
-  return fill;
+  return result;
+}
+
+// --- Dry samples, level drag, eyedropper ---
+
+size_t LevelEditor::dry_sample_count(int id) const {
+  const WaterSurface* surface = level_.water.find(id);
+  if (!surface || id == 0) return 0;
+  const WaterMask& mask = level_.water.mask;
+  const uint16_t target = static_cast<uint16_t>(id);
+  size_t dry = 0;
+  for (int j = 0; j < mask.height; ++j) {
+    const uint16_t* row = mask.ids.data() + static_cast<size_t>(j) * mask.width;
+    for (int i = 0; i < mask.width; ++i)
+      if (row[i] == target && !(level_.terrain.sample_height_m(i, j) < surface->level_m)) ++dry;
+  }
+  return dry;
+}
+
+bool LevelEditor::begin_level_drag() {
+  if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
+  const WaterSurface* surface = selected_surface();
+  if (!surface) return false;
+  const WaterMask& mask = level_.water.mask;
+  const uint16_t own = static_cast<uint16_t>(surface->id);
+  LevelDragStart start;
+  double seed_height_m = 0.0;
+  size_t seed = 0;
+  for (size_t index = 0; index < mask.ids.size(); ++index) {
+    if (mask.ids[index] != own) continue;
+    const int i = static_cast<int>(index % mask.width);
+    const int j = static_cast<int>(index / mask.width);
+    const double height_m = level_.terrain.sample_height_m(i, j);
+    if (start.own_samples.empty() || height_m < seed_height_m) {
+      seed_height_m = height_m;
+      seed = index;
+    }
+    start.own_samples.push_back(static_cast<uint32_t>(index));
+    start.own_bounds.add(i, j);
+  }
+  if (start.own_samples.empty()) return false;
+  LevelDrag drag;
+  drag.surface_id = surface->id;
+  drag.seed = {static_cast<int>(seed % mask.width), static_cast<int>(seed / mask.width)};
+  drag.start_level_m = drag.level_m = surface->level_m;
+  SpillOptions options;
+  options.own_id = own;
+  const std::optional<SpillBasin> basin = find_spill_basin(
+      level_.terrain, mask, sample_position_m(level_.terrain, drag.seed.x, drag.seed.y), options);
+  // A surface already standing above its basin's pass may go back to where it was.
+  drag.spill_level_m = std::max(basin ? basin->spill_level_m : seed_height_m, drag.start_level_m);
+  drag.samples = start.own_samples.size();
+  start.snapshot.reset(mask);
+  start.surfaces = level_.water.surfaces;
+  level_drag_start_ = std::move(start);
+  level_drag_ = drag;
+  coalesce_open_ = false;
+  return true;
+}
+
+const LevelEditor::LevelDrag& LevelEditor::drag_level_to(double level_m, bool run_over_spill) {
+  LevelDrag& drag = *level_drag_;
+  LevelDragStart& start = level_drag_start_;
+  if (!std::isfinite(level_m)) return drag;
+  level_m = std::clamp(level_m, schema::kHeightRangeM.min, schema::kHeightRangeM.max);
+  drag.snapped = !run_over_spill && level_m > drag.spill_level_m;
+  if (drag.snapped) level_m = drag.spill_level_m;
+
+  // Back to the mask as it was at begin, less the surface's own samples, then flood from the
+  // seed: what the surface holds is always a function of the level alone.
+  WaterMask& mask = level_.water.mask;
+  start.snapshot.restore(mask);
+  start.snapshot.touch(mask, start.own_bounds);
+  const uint16_t own = static_cast<uint16_t>(drag.surface_id);
+  for (const uint32_t index : start.own_samples)
+    mask.ids[index] = 0;
+  const int width = mask.width;
+  const int height = mask.height;
+  auto open = [&](size_t index) {
+    const uint16_t id = mask.ids[index];
+    return (id == 0 || run_over_spill) && id != own &&
+           level_.terrain.sample_height_m(static_cast<int>(index % width),
+                                          static_cast<int>(index / width)) < level_m;
+  };
+  std::vector<uint32_t> region;
+  SampleRect bounds;
+  const size_t seed = static_cast<size_t>(drag.seed.y) * width + drag.seed.x;
+  std::vector<uint8_t> entered(mask.ids.size(), 0);
+  if (open(seed)) {
+    std::vector<size_t> stack{seed};
+    entered[seed] = 1;
+    while (!stack.empty()) {
+      const size_t index = stack.back();
+      stack.pop_back();
+      region.push_back(static_cast<uint32_t>(index));
+      const int i = static_cast<int>(index % width);
+      const int j = static_cast<int>(index / width);
+      bounds.add(i, j);
+      auto visit = [&](size_t next) {
+        if (entered[next] || !open(next)) return;
+        entered[next] = 1;
+        stack.push_back(next);
+      };
+      if (i > 0) visit(index - 1);
+      if (i + 1 < width) visit(index + 1);
+      if (j > 0) visit(index - width);
+      if (j + 1 < height) visit(index + width);
+    }
+  }
+  start.snapshot.touch(mask, bounds);
+  drag.taken_from_others = 0;
+  for (const uint32_t index : region) {
+    if (mask.ids[index] != 0) ++drag.taken_from_others;
+    mask.ids[index] = own;
+  }
+  drag.samples = region.size();
+  drag.level_m = level_m;
+  for (WaterSurface& s : level_.water.surfaces)
+    if (s.id == drag.surface_id) s.level_m = level_m;
+  note_mask_change(start.own_bounds);
+  note_mask_change(start.last_bounds);
+  note_mask_change(bounds);
+  start.last_bounds = bounds;
+  ++change_count_;
+  return drag;
+}
+
+bool LevelEditor::end_level_drag() {
+  if (!level_drag_) return false;
+  const LevelDrag drag = *level_drag_;
+  level_drag_.reset();
+  LevelDragStart start = std::move(level_drag_start_);
+  level_drag_start_ = {};
+  if (!within_simulation_budget(level_, level_.water.surfaces)) {
+    start.snapshot.restore(level_.water.mask);
+    level_.water.surfaces = start.surfaces;
+    note_mask_change(start.own_bounds);
+    note_mask_change(start.last_bounds);
+    ++change_count_;
+    return false;
+  }
+  EditStep step;
+  const WaterSurface* surface = level_.water.find(drag.surface_id);
+  step.label = "Drag level (" + (surface ? surface->name : std::string("?")) + ")";
+  step.mask = start.snapshot.take_delta(level_.water.mask);
+  if (step.mask.empty() && start.surfaces == level_.water.surfaces) return false;
+  step.surfaces_before = std::move(start.surfaces);
+  step.surfaces_after = level_.water.surfaces;
+  history_.push(std::move(step));
+  coalesce_open_ = false;
+  return true;
+}
+
+void LevelEditor::cancel_level_drag() {
+  if (!level_drag_) return;
+  level_drag_.reset();
+  LevelDragStart start = std::move(level_drag_start_);
+  level_drag_start_ = {};
+  start.snapshot.restore(level_.water.mask);
+  level_.water.surfaces = std::move(start.surfaces);
+  note_mask_change(start.own_bounds);
+  note_mask_change(start.last_bounds);
+  ++change_count_;
+}
+
+bool LevelEditor::set_level_from_ground(glm::dvec2 point_m) {
+  const WaterSurface* surface = selected_surface();
+  if (!surface || !on_terrain(level_.terrain, point_m)) return false;
+  WaterSurface changed = *surface;
+  changed.level_m = level_.terrain.height_at_m(point_m.x, point_m.y);
+  if (changed.level_m == surface->level_m || !surface_is_valid(changed)) return false;
+  std::vector<WaterSurface> after = level_.water.surfaces;
+  for (WaterSurface& s : after)
+    if (s.id == changed.id) s = changed;
+  return edit_surfaces("Set level (" + changed.name + ") from the ground", std::move(after), false,
+                       changed.id, kNoCoalescing);
 }
 
 // --- Surfaces ---
@@ -377,6 +629,7 @@ std::optional<LevelEditor::SpillFill> LevelEditor::fill_to_spill(glm::dvec2 poin
 bool LevelEditor::edit_surfaces(const std::string& label, std::vector<WaterSurface> after,
                                 bool coalesce, int coalesce_surface, int coalesce_kind) {
   if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
   if (after == level_.water.surfaces) return false;
   EditStep step;
   step.label = label;
@@ -427,19 +680,26 @@ int LevelEditor::next_free_surface_id() const {
   return 0;
 }
 
-int LevelEditor::add_surface(double level_m) {
+std::optional<WaterSurface> LevelEditor::new_surface_defaults(double level_m) const {
   if (!schema::kHeightRangeM.contains(level_m) ||
       level_.water.surfaces.size() >= static_cast<size_t>(schema::kMaxSurfaces)) {
-    return 0;
+    return std::nullopt;
   }
   const int id = next_free_surface_id();
-  if (id == 0) return 0;
+  if (id == 0) return std::nullopt;
   WaterSurface surface;
   surface.id = id;
   surface.name = "Water " + std::to_string(id);
   surface.level_m = level_m;
+  return surface;
+}
+
+int LevelEditor::add_surface(double level_m) {
+  const std::optional<WaterSurface> surface = new_surface_defaults(level_m);
+  if (!surface) return 0;
+  const int id = surface->id;
   std::vector<WaterSurface> after = level_.water.surfaces;
-  after.push_back(surface);
+  after.push_back(*surface);
   edit_surfaces("New surface", std::move(after), false, id, kNoCoalescing);
   selected_id_ = id;
   return id;
@@ -455,6 +715,7 @@ bool LevelEditor::rename_surface(int id, const std::string& name) {
 
 bool LevelEditor::delete_surface(int id) {
   if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
   if (!level_.water.find(id)) return false;
   WaterMask& mask = level_.water.mask;
   TileSnapshot snapshot;
@@ -633,10 +894,10 @@ bool LevelEditor::set_level_name(const std::string& name) {
 // --- Undo / redo ---
 
 bool LevelEditor::can_undo() const {
-  return history_.can_undo() || stroke_active();
+  return history_.can_undo() || stroke_active() || level_drag_.has_value();
 }
 bool LevelEditor::can_redo() const {
-  return !stroke_active() && history_.can_redo();
+  return !stroke_active() && !level_drag_ && history_.can_redo();
 }
 
 std::string LevelEditor::undo_label() const {
@@ -668,6 +929,7 @@ void LevelEditor::apply(const EditStep& step, bool forward) {
 
 bool LevelEditor::undo() {
   if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
   coalesce_open_ = false;
   if (!history_.can_undo()) return false;
   apply(history_.undo_step(), false);
@@ -677,6 +939,7 @@ bool LevelEditor::undo() {
 
 bool LevelEditor::redo() {
   if (stroke_) end_stroke();
+  if (level_drag_) end_level_drag();
   coalesce_open_ = false;
   if (!history_.can_redo()) return false;
   apply(history_.redo_step(), true);

@@ -11,8 +11,15 @@
 // Conventions (see also brush.h):
 // - World points are metres on the terrain plane: x along the heightmap's columns, z along its
 //   rows, sample (i, j) at (i * size_x / (width - 1), j * size_z / (height - 1)).
-// - Paint writes the selected surface's id into every sample the brush covers, whatever was
-//   there (painting one lake over another takes those samples over).
+// - Paint writes the selected surface's id into the samples the brush covers that are dry;
+//   samples of other surfaces are left alone unless the stroke's BrushSettings say
+//   take_from_others (the user held Alt), and then the stroke counts how many changed owner.
+// - Brush strength and falloff on the binary mask (BrushSettings): a covered sample at distance
+//   d from the dab's centre is painted with probability strength * falloff(d / radius), where
+//   falloff is 1 inside `hardness` of the radius and falls linearly to 0 at the rim. The draw is
+//   a hash of the sample and the stroke, so within one stroke a sample is decided once (dabbing
+//   over it again changes nothing) and each new stroke over it draws again: coverage builds up
+//   stroke by stroke. strength 1, hardness 1 is the plain disc.
 // - Erase sets to 0 only the covered samples that hold the *selected* surface's id, so erasing
 //   the edge of one lake never eats a neighbouring one. (Select the other one to erase it.)
 // - Fill: from the sample nearest a terrain point, the 4-connected region of samples whose
@@ -38,6 +45,27 @@ namespace tarn::editor {
 
 enum class BrushMode { kPaint, kErase };
 
+struct BrushSettings {
+  double radius_m = 1.0;          // > 0
+  double strength = 1.0;          // (0, 1]: the chance a covered sample is painted per stroke
+  double hardness = 1.0;          // [0, 1]: the share of the radius painted at full strength
+  bool take_from_others = false;  // paint may take samples of other surfaces
+};
+
+// Why fill_to_spill filled nothing.
+enum class SpillRefusal {
+  kNone,              // it filled
+  kOffTerrain,        // the point lies off the terrain
+  kInOtherSurface,    // the point lies in another surface's water (and the fill may not run in)
+  kNoHollow,          // no basin holds the point (it drains off the terrain's edge, or is flat)
+  kAlreadyFull,       // the selected surface already fills the basin to its spill level
+  kTooManySurfaces,   // a new surface would pass schema::kMaxSurfaces or use up every id
+  kOutOfHeightRange,  // the spill level lies outside schema::kHeightRangeM
+  kOverCellBudget,    // the fill would take the simulation past its cell budget
+};
+// One line for a status bar or an error: "the point is in no hollow".
+const char* spill_refusal_text(SpillRefusal refusal);
+
 class LevelEditor {
  public:
   // Takes a validated level (load_level's, or new_level_from_heightmap's). Selects the first
@@ -58,6 +86,8 @@ class LevelEditor {
   // Starts a stroke with a round brush of `radius_m` metres (> 0). Nothing is painted yet.
   // An unfinished stroke is ended first. With no surface selected the stroke paints nothing.
   void begin_stroke(BrushMode mode, double radius_m);
+  // As above with strength, falloff and whether paint may take other surfaces' samples.
+  void begin_stroke(BrushMode mode, const BrushSettings& brush);
   // Moves the brush to world point `point_m` (x, z metres) and dabs there; the first call of a
   // stroke dabs once, later calls also dab along the segment from the previous point with a
   // spacing of at most radius/2, so fast drags leave no gaps. Changes the mask at once (the UI
@@ -72,6 +102,47 @@ class LevelEditor {
   bool stroke_has_changes() const { return stroke_ && !stroke_->changed.empty(); }
   // Puts the mask back as it was at begin_stroke and records nothing (e.g. Esc mid-drag).
   void cancel_stroke();
+  // Samples the active stroke (or, after end_stroke, the last one) took from other surfaces.
+  size_t stroke_taken_from_others() const { return stroke_ ? stroke_->taken : last_stroke_taken_; }
+
+  // Painted-but-dry samples of surface `id`: samples holding its id whose ground is at or above
+  // its level, so no water shows there. 0 for an unknown id. One pass over the mask.
+  size_t dry_sample_count(int id) const;
+
+  // --- Level drag: begin_level_drag, drag_level_to..., end_level_drag is ONE undo step ---
+  // The selected surface's level follows the drag and its mask follows the level: the surface
+  // becomes the samples whose ground is strictly below the level, 4-connected to its seed, the
+  // lowest-ground sample it held when the drag began (ties: the first in row-major order).
+  // Samples of other surfaces are walls. The level stops at the spill level of the basin
+  // holding the seed (spill_basin.h, computed once at begin; or at the level the drag began
+  // with, when that is higher) unless `run_over_spill`: then it goes on and the surface merges
+  // with what it floods, other surfaces' samples included (counted in taken_from_others).
+  struct LevelDrag {
+    int surface_id = 0;
+    glm::ivec2 seed{0, 0};
+    double start_level_m = 0.0;
+    double spill_level_m = 0.0;    // where the drag stops without run_over_spill
+    double level_m = 0.0;          // the level now
+    bool snapped = false;          // the last drag_level_to was stopped at the spill level
+    size_t samples = 0;            // the surface's samples now
+    size_t taken_from_others = 0;  // of those, samples another surface held at begin
+  };
+  // Starts a drag of the selected surface. False (no drag) when none is selected or it holds
+  // no samples (there is no seed). An unfinished stroke or drag is ended first.
+  bool begin_level_drag();
+  // Moves the level to `level_m` (clamped to schema::kHeightRangeM and, unless run_over_spill,
+  // to the spill level) and rebuilds the surface's mask from the seed. Changes level() at once.
+  const LevelDrag& drag_level_to(double level_m, bool run_over_spill);
+  // Commits the drag as one undo step "Drag level (<name>)" (none when nothing changed; taken
+  // back like cancel_level_drag when over the simulation's cell budget). True when recorded.
+  bool end_level_drag();
+  void cancel_level_drag();
+  const std::optional<LevelDrag>& level_drag() const { return level_drag_; }
+
+  // Eyedropper: sets the selected surface's level to the ground height under `point_m`
+  // (bilinear), one undo step "Set level (<name>) from the ground". False when no surface is
+  // selected, the point is off the terrain or the level would not change.
+  bool set_level_from_ground(glm::dvec2 point_m);
 
   // --- Fill and surfaces: each call is one undo step (none if nothing changed) ---
   // Fills from the sample nearest `point_m` (see the rule above) with the selected surface.
@@ -94,11 +165,16 @@ class LevelEditor {
     bool grows_selected = false;
   };
   std::optional<SpillFill> preview_spill(glm::dvec2 point_m, bool run_into_other_surfaces) const;
-  // The committed fill (surface_id set), or nullopt with no step when there is nothing to fill
-  // (off the terrain, no hollow, nothing would change), a new surface would pass
-  // schema::kMaxSurfaces, the level lies outside schema::kHeightRangeM, or the fill would take
-  // the simulation past its cell budget.
-  std::optional<SpillFill> fill_to_spill(glm::dvec2 point_m, bool run_into_other_surfaces);
+  // fill_to_spill's answer: committed (refusal kNone, `fill` the committed fill with surface_id
+  // set), or refused with no step and the reason; then `fill` is what the preview found (for a
+  // readout; nullopt off the terrain or in another surface's water). Callers need no
+  // preview_spill of their own to learn why.
+  struct SpillFillResult {
+    std::optional<SpillFill> fill;
+    SpillRefusal refusal = SpillRefusal::kNone;
+    bool committed() const { return refusal == SpillRefusal::kNone; }
+  };
+  SpillFillResult fill_to_spill(glm::dvec2 point_m, bool run_into_other_surfaces);
 
   // Adds a surface at the terrain height under `point_m` (bilinear, metres) plus `offset_m`,
   // with a fresh id (one more than the largest used, or the smallest free one after 65535) and
@@ -109,6 +185,10 @@ class LevelEditor {
   int add_surface(double level_m);
   // The id add_surface would give a new surface, or 0 when all 65535 are used.
   int next_free_surface_id() const;
+  // A new surface's defaults, as add_surface and fill_to_spill make it: the next free id, the
+  // name "Water <id>", `level_m` and default settings. nullopt when the level already has
+  // schema::kMaxSurfaces surfaces, no id is free or level_m lies outside schema::kHeightRangeM.
+  std::optional<WaterSurface> new_surface_defaults(double level_m) const;
   // Renames / removes / changes a surface; false (no step) if `id` does not exist or nothing
   // changes. delete_surface also clears its samples in the mask (undo brings them back);
   // if it was selected the first remaining surface is selected.
@@ -176,8 +256,11 @@ class LevelEditor {
  private:
   struct Stroke {
     BrushMode mode = BrushMode::kPaint;
+    BrushSettings brush;
     double radius_m = 1.0;
     uint16_t id = 0;
+    uint64_t serial = 0;  // seeds the strength / falloff draw
+    size_t taken = 0;     // samples taken from other surfaces
     std::optional<glm::dvec2> last_point_m;
     TileSnapshot snapshot;  // tiles as they were before the stroke first touched them
     SampleRect changed;
@@ -192,10 +275,22 @@ class LevelEditor {
   bool edit_surfaces(const std::string& label, std::vector<WaterSurface> after, bool coalesce,
                      int coalesce_surface, int coalesce_kind);
   SampleRect dab(const glm::dvec2& center_m);
+  // The drag's state at begin: the mask snapshot, the surfaces, the samples the surface held.
+  struct LevelDragStart {
+    TileSnapshot snapshot;
+    std::vector<WaterSurface> surfaces;
+    std::vector<uint32_t> own_samples;
+    SampleRect own_bounds;
+    SampleRect last_bounds;  // the region written by the last drag_level_to
+  };
 
   Level level_;
   int selected_id_ = 0;
   std::optional<Stroke> stroke_;
+  uint64_t stroke_serial_ = 0;
+  size_t last_stroke_taken_ = 0;
+  std::optional<LevelDrag> level_drag_;
+  LevelDragStart level_drag_start_;
   UndoHistory history_;
   uint64_t change_count_ = 0;
   SampleRect changed_region_;

@@ -41,7 +41,8 @@ add_executable(tarn-editor
   schedule_panel.cpp
   surface_panel.cpp
   tarn_editor_main.cpp
-  viewport_camera.cpp)
+  viewport_camera.cpp
+  water_tools.cpp)
 target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_commands
   tarn_editor_state tarn_editor_launcher tarn_editor_model tarn_level_export tarn_render
   tarn_reflect tarn_imgui_layer tarn_warnings)

@@ -80,6 +80,7 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
       tools_.brush_radius_m = radius;
     }
   }
+  draw_brush_settings();
   ImGui::Checkbox(command_button_label(commands_, CommandId::kMaskTint).c_str(), &view_.show_mask);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
@@ -187,6 +188,10 @@ void EditorSession::draw_status_bar(const PixelRect& rect) {
     }
     ImGui::SameLine(0.0f, 16.0f);
     ImGui::Text("%s", document_->dirty() ? "unsaved" : "saved");
+    if (const std::string dry = dry_samples_readout(); !dry.empty()) {
+      ImGui::SameLine(0.0f, 16.0f);
+      ImGui::TextUnformatted(dry.c_str());
+    }
   }
   ImGui::SameLine(0.0f, 16.0f);
   ImGui::Text("%.1f ms/frame", frame_ms_smoothed_);
@@ -211,6 +216,7 @@ void EditorSession::draw_modals() {
   };
   constexpr ImGuiWindowFlags kModalFlags =
       ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings;
+  draw_edge_fill_modal();
 
   centre_next();
   if (ImGui::BeginPopupModal("Open level", nullptr, kModalFlags)) {

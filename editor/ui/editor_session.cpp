@@ -331,6 +331,7 @@ void EditorSession::bind_commands() {
                    tools_.place_surface_armed = false;
                    props_.place_prop_armed = false;
                    props_.move_prop_armed = false;
+                   cancel_level_drag();
                    if (document_ && document_->editor().stroke_active()) {
                      document_->editor().cancel_stroke();
                      drag_ = Drag::kNone;
@@ -382,6 +383,10 @@ void EditorSession::bind_commands() {
   commands_.bind(CommandId::kHelp, {.run = [this] { view_.help_open = !view_.help_open; },
                                     .checked = [this] { return view_.help_open; }});
   commands_.bind(CommandId::kQuit, {.run = [this] { request(Pending::kQuit); }});
+  commands_.bind(
+      CommandId::kEyedropper,
+      {.run = [this] { eyedrop_level(); },
+       .enabled = [this] { return document_ && document_->editor().selected_surface(); }});
   commands_.bind(CommandId::kResetWater,
                  {.run = [this] { reset_water(); }, .enabled = has_document});
 }
@@ -390,8 +395,10 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
   cursor_px_ = event.cursor_px;
   if (event.action == GLFW_RELEASE) {
     if (drag_ == Drag::kStroke && event.code == GLFW_MOUSE_BUTTON_LEFT) {
-      if (document_) document_->editor().end_stroke();
+      if (document_) end_paint_stroke();
       drag_ = Drag::kNone;
+    } else if (drag_ == Drag::kLevel && event.code == GLFW_MOUSE_BUTTON_LEFT) {
+      if (document_) finish_level_drag();
     } else if (drag_ == Drag::kProp && event.code == GLFW_MOUSE_BUTTON_LEFT) {
       drag_ = Drag::kNone;
       props_.move_prop_armed = false;
@@ -464,8 +471,7 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
         set_status("select or add a surface first (Surfaces panel)");
         return;
       }
-      editor.begin_stroke(tools_.tool == Tool::kPaint ? BrushMode::kPaint : BrushMode::kErase,
-                          tools_.brush_radius_m);
+      begin_paint_stroke((event.mods & GLFW_MOD_ALT) != 0);
       if (ground) editor.stroke_to({ground->point_m.x, ground->point_m.z});
       drag_ = Drag::kStroke;
       break;
@@ -485,33 +491,14 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
                        : "filled " + std::to_string(filled) + " samples of " + surface->name);
         return;
       }
-      const bool run_into = (event.mods & GLFW_MOD_ALT) != 0;
-      const std::optional<LevelEditor::SpillFill> preview = editor.preview_spill(point_m, run_into);
-      const auto fill = editor.fill_to_spill(point_m, run_into);
-      clear_spill_preview();
-      if (!fill) {
-        if (preview && !preview->basin.empty()) {
-          set_status(
-              "nothing filled: the fill would take the level past its simulation cell "
-              "budget or its surface count");
-        } else {
-          update_spill_preview();
-          set_status("nothing to fill there: " + spill_readout());
-        }
-        return;
-      }
-      const WaterSurface* surface = editor.level().water.find(fill->surface_id);
-      char level[32];
-      std::snprintf(level, sizeof level, "%.2f m", fill->basin.spill_level_m);
-      std::string message = std::string(fill->grows_selected ? "grew " : "filled new surface ") +
-                            (surface ? surface->name : std::string("?")) + " to its spill level " +
-                            level + " (" + std::to_string(fill->samples_changed) + " samples";
-      if (fill->taken_from_others > 0)
-        message += ", " + std::to_string(fill->taken_from_others) + " taken from other surfaces";
-      set_status(message + ")");
+      fill_to_spill_at(point_m, (event.mods & GLFW_MOD_ALT) != 0, false);
       break;
     }
     case Tool::kSelect: {
+      if (event.mods & GLFW_MOD_ALT) {
+        start_level_drag(event);
+        return;
+      }
       const std::optional<WaterHit> water = pick_water(editor.level(), ray);
       if (!water) return;
       editor.select_surface(water->surface_id);
@@ -556,6 +543,9 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
         props_.prop_drag_started = true;
       break;
     }
+    case Drag::kLevel:
+      if (document_) update_level_drag(cursor_px);
+      break;
     case Drag::kStroke: {
       if (!document_ || !viewport_.contains(cursor_px)) break;
       LevelEditor& editor = document_->editor();
@@ -680,12 +670,13 @@ void EditorSession::sync_scene(double now_s) {
   if (overlay_) {
     const SampleRect changed = editor.take_changed_mask_region();
     if (!changed.empty()) overlay_->upload_mask(editor.level().water.mask, changed);
+    overlay_->upload_levels(editor.level().water.surfaces);
   }
   // The world takes the level once a change is committed: not in the middle of a stroke (the
   // overlay shows the stroke meanwhile), and not every frame of a slider drag.
   const bool changed = editor.change_count() != scene_change_count_ || !scene_;
-  const bool throttled =
-      ImGui::IsAnyItemActive() && now_s - last_scene_build_s_ < kSliderRebuildIntervalS;
+  const bool throttled = (ImGui::IsAnyItemActive() || drag_ == Drag::kLevel) &&
+                         now_s - last_scene_build_s_ < kSliderRebuildIntervalS;
   // A prop being dragged shows as the cursor's marker; the scene follows on release.
   if (changed && !editor.stroke_active() && !throttled && drag_ != Drag::kProp) {
     const auto start = std::chrono::steady_clock::now();
@@ -1001,14 +992,14 @@ void EditorSession::play() {
 
 void EditorSession::undo() {
   if (!document_) return;
-  drag_ = drag_ == Drag::kStroke ? Drag::kNone : drag_;
+  drag_ = drag_ == Drag::kStroke || drag_ == Drag::kLevel ? Drag::kNone : drag_;
   const std::string label = document_->editor().undo_label();
   set_status(document_->editor().undo() ? "undid " + label : "nothing to undo");
 }
 
 void EditorSession::redo() {
   if (!document_) return;
-  drag_ = drag_ == Drag::kStroke ? Drag::kNone : drag_;
+  drag_ = drag_ == Drag::kStroke || drag_ == Drag::kLevel ? Drag::kNone : drag_;
   const std::string label = document_->editor().redo_label();
   set_status(document_->editor().redo() ? "redid " + label : "nothing to redo");
 }

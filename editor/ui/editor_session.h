@@ -83,7 +83,7 @@ class EditorSession {
   static constexpr world::ViewId kViewportView = 0;
   // What to do once the unsaved-changes question is answered (or a pending Save As succeeds).
   enum class Pending { kNone, kQuit, kOpen, kNew };
-  enum class Drag { kNone, kStroke, kRotate, kPan, kProp };
+  enum class Drag { kNone, kStroke, kRotate, kPan, kProp, kLevel };
 
   // --- Frame loop pieces (editor_session.cpp) ---
   void install_callbacks();
@@ -130,6 +130,25 @@ class EditorSession {
   // The status bar's readout of the Fill tool's preview: spill level and size, or why none.
   std::string spill_readout() const;
   void update_title();
+
+  // --- Level drag, eyedropper, brush settings, fills that ask (water_tools.cpp) ---
+  // Alt+left press with the Select tool: starts dragging the selected surface's level.
+  void start_level_drag(const InputEvent& event);
+  // The level follows the cursor's height on screen; Shift held runs over the spill level.
+  void update_level_drag(glm::dvec2 cursor_px);
+  void finish_level_drag();  // one undo step; the status line says what changed
+  void cancel_level_drag();
+  void eyedrop_level();  // the L key: the selected surface's level from the ground under the cursor
+  BrushSettings brush_settings(bool take_from_others) const;
+  void begin_paint_stroke(bool take_from_others);
+  void end_paint_stroke();  // the status line counts samples taken from other surfaces
+  void draw_brush_settings();
+  // "12 painted samples dry" for the selected surface, recounted only when the level changes.
+  std::string dry_samples_readout();
+  // A fill to spill from the Fill tool's click; a fill that would reach the terrain's edge
+  // asks first ("Fill to the edge?", Enter / Esc) unless `confirmed`.
+  void fill_to_spill_at(glm::dvec2 point_m, bool run_into_other_surfaces, bool confirmed);
+  void draw_edge_fill_modal();
 
   // --- Panels and modals (editor_panels.cpp) ---
   void draw_menu_bar();
@@ -194,6 +213,22 @@ class EditorSession {
     std::vector<uint8_t> in_basin;  // mask-sized: 1 on the previewed basin's samples
   };
   SpillPreview spill_preview_;
+  // The level drag: where it began on screen and the metres one pixel moves the level.
+  glm::dvec2 level_drag_start_px_{0.0};
+  double level_drag_m_per_px_ = 0.05;
+  // A fill waiting for its "Fill to the edge?" answer.
+  struct EdgeFillQuestion {
+    glm::dvec2 point_m{0.0};
+    bool run_into_other_surfaces = false;
+    double level_m = 0.0;
+  };
+  std::optional<EdgeFillQuestion> edge_fill_question_;
+  struct DryCount {
+    uint64_t change_count = ~uint64_t{0};
+    int surface_id = -1;
+    size_t samples = 0;
+  };
+  DryCount dry_count_;
 
   // The plain state the panels and tools share (editor_state.h).
   ToolState tools_;

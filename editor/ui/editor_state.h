@@ -34,6 +34,11 @@ struct ToolState {
 
   Tool tool = Tool::kPaint;  // at start a drag over the terrain paints the first surface
   double brush_radius_m = 6.0;
+  // Strength and falloff on the binary mask (BrushSettings, level_editor.h): the chance a
+  // covered sample is painted per stroke, and the share of the radius painted at full strength.
+  static constexpr double kMinBrushStrength = 0.05;
+  double brush_strength = 1.0;
+  double brush_hardness = 1.0;
   bool place_surface_armed = false;   // the next viewport click adds a surface there
   double new_surface_offset_m = 1.0;  // above the clicked ground
 

@@ -29,6 +29,9 @@ glm::vec3 surface_tint(int id) {
   return glm::mix(glm::vec3(1.0f), rgb, 0.75f);
 }
 
+// The levels texture's side: 256 x 256 ids, every 16-bit surface id.
+constexpr int kLevelsSide = 256;
+
 Result<MaskOverlay> MaskOverlay::create(const Level& level) {
   auto positions = gl::ShaderProgram::build("mask_positions.vert", "mask_positions.frag");
   if (!positions) return positions.error();
@@ -66,6 +69,11 @@ Result<MaskOverlay> MaskOverlay::create(const Level& level) {
   glTextureParameteri(overlay.mask_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTextureParameteri(overlay.mask_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   overlay.upload_whole_mask(mask);
+  overlay.levels_ = gl::make_texture(GL_TEXTURE_2D);
+  glTextureStorage2D(overlay.levels_.get(), 1, GL_R32F, kLevelsSide, kLevelsSide);
+  glTextureParameteri(overlay.levels_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTextureParameteri(overlay.levels_.get(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  overlay.upload_levels(level.water.surfaces);
   overlay.preview_ = gl::make_texture(GL_TEXTURE_2D);
   glTextureStorage2D(overlay.preview_.get(), 1, GL_R8, mask.width, mask.height);
   glTextureParameteri(overlay.preview_.get(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -74,6 +82,22 @@ Result<MaskOverlay> MaskOverlay::create(const Level& level) {
   overlay.preview_bounds_ = SampleRect{0, 0, mask.width - 1, mask.height - 1};
   overlay.clear_preview();
   return overlay;
+}
+
+void MaskOverlay::upload_levels(const std::vector<WaterSurface>& surfaces) {
+  std::vector<std::pair<int, float>> levels;
+  for (const WaterSurface& surface : surfaces)
+    levels.emplace_back(surface.id, static_cast<float>(surface.level_m));
+  if (!level_values_.empty() && levels == uploaded_levels_) return;  // most edits are mask-only
+  uploaded_levels_ = std::move(levels);
+  // Ids without a surface never show as dry: their level is above any ground.
+  level_values_.assign(static_cast<size_t>(kLevelsSide) * kLevelsSide, 1e30f);
+  for (const WaterSurface& surface : surfaces)
+    if (surface.id > 0 && surface.id < kLevelsSide * kLevelsSide)
+      level_values_[static_cast<size_t>(surface.id)] = static_cast<float>(surface.level_m);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(levels_.get(), 0, 0, 0, kLevelsSide, kLevelsSide, GL_RED, GL_FLOAT,
+                      level_values_.data());
 }
 
 void MaskOverlay::upload_whole_mask(const WaterMask& mask) {
@@ -163,6 +187,8 @@ void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) con
   glBindTextureUnit(0, positions_->color_texture());
   glBindTextureUnit(1, mask_.get());
   glBindTextureUnit(2, preview_.get());
+  glUniform1i(uniform(program, "levels"), 3);
+  glBindTextureUnit(3, levels_.get());
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);

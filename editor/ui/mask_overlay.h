@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/camera.h"
@@ -48,6 +49,9 @@ class MaskOverlay {
   // Re-uploads the samples in `rect` (clipped to the mask) after an edit.
   void upload_mask(const WaterMask& mask, const SampleRect& rect);
   void upload_whole_mask(const WaterMask& mask);
+  // Each surface's level, so the tint can show painted-but-dry samples (ground at or above the
+  // level: no water shows there) hatched and dimmer. Call when the surfaces change.
+  void upload_levels(const std::vector<WaterSurface>& surfaces);
   // The ghost water of a fill not made yet: these row-major sample indices, inside `bounds`.
   // Only the rectangles of the old and the new preview are uploaded.
   void show_preview(const std::vector<uint32_t>& samples, const SampleRect& bounds);
@@ -69,8 +73,11 @@ class MaskOverlay {
   gl::Buffer indices_;
   GLsizei index_count_ = 0;
   gl::Texture mask_;
-  gl::Texture preview_;                 // R8: 1 where the ghost water is
-  std::vector<uint8_t> preview_bytes_;  // its contents, mask-sized
+  gl::Texture levels_;               // R32F 256 x 256: surface id's level at (id % 256, id / 256)
+  std::vector<float> level_values_;  // its contents
+  std::vector<std::pair<int, float>> uploaded_levels_;  // (id, level) as last uploaded
+  gl::Texture preview_;                                 // R8: 1 where the ghost water is
+  std::vector<uint8_t> preview_bytes_;                  // its contents, mask-sized
   SampleRect preview_bounds_;
   glm::ivec2 mask_size_{0};
   glm::vec2 terrain_size_m_{0.0f};

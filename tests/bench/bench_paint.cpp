@@ -8,7 +8,14 @@
 // - undo bytes: what each committed stroke keeps (changed tiles x 2 x 64 x 64 x 2 bytes), next
 //   to the bytes a whole-mask snapshot before and after would take.
 // - fill: flood fill of the whole (flat, submerged) mask, the worst case, with its undo.
+// - fill to spill: preview_spill and fill_to_spill (with its undo) on a cone-shaped hollow 1000
+//   samples across inside a 5 m rim (a big lake), and on one that spans the mask (its spill
+//   point the middle of an edge, so the basin is the inscribed disc, about 79 % of the samples:
+//   the priority-flood's worst case); target <= 100 ms (median).
+// - level drag: one drag_level_to of a surface filling such a hollow, to half its spill level
+//   and back up to it (the mask rebuilt from the seed each time).
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -33,6 +40,9 @@ using editor::LevelEditor;
 
 constexpr double kDabTargetMs = 1.0;
 constexpr double kCommitTargetMs = 50.0;
+constexpr double kSpillTargetMs = 100.0;
+// The hollow's slope: 2 cm per sample, so a 4096 mask's edge stands about 41 m above its floor.
+constexpr double kHollowSlopeMPerSample = 0.02;
 
 struct PaintOptions {
   std::optional<int> size;  // mask side, samples (1 m apart); default 4096, 512 with --quick
@@ -58,6 +68,70 @@ Level flat_level(int size) {
   surface.level_m = 1.0;
   level.water.surfaces.push_back(surface);
   return level;
+}
+
+// flat_level's terrain made a cone around the mask's centre (see the top), out to
+// `radius_samples` and then a 4-sample rim 5 m higher with a plateau 2 m above the cone's brim
+// beyond; a radius of 0 is the cone over the whole mask.
+Level hollow_level(int size, double radius_samples) {
+  Level level = flat_level(size);
+  const double centre = (size - 1) / 2.0;
+  const double range_m = level.terrain.height_m.y - level.terrain.height_m.x;
+  const double brim_m = kHollowSlopeMPerSample * radius_samples;
+  for (int j = 0; j < size; ++j) {
+    for (int i = 0; i < size; ++i) {
+      const double r = std::hypot(i - centre, j - centre);
+      const double height_m = radius_samples <= 0.0 || r <= radius_samples
+                                  ? kHollowSlopeMPerSample * r
+                              : r <= radius_samples + 4.0 ? brim_m + 5.0
+                                                          : brim_m + 2.0;
+      level.terrain.heightmap.values[static_cast<size_t>(j) * size + i] =
+          static_cast<float>(height_m / range_m);
+    }
+  }
+  return level;
+}
+
+struct SpillResult {
+  std::string name;
+  size_t samples = 0;
+  double spill_level_m = 0.0;
+  TimingStats preview, commit, undo, drag_down, drag_up;
+};
+
+SpillResult measure_fill_to_spill(const std::string& name, int size, double radius_samples,
+                                  int repeats) {
+  LevelEditor editor(hollow_level(size, radius_samples));
+  editor.select_surface(0);
+  const double centre = (size - 1) / 2.0;
+  const glm::dvec2 point{centre + 3.0, centre};
+  SpillResult result;
+  result.name = name;
+  std::vector<double> preview_ms, commit_ms, undo_ms, down_ms, up_ms;
+  for (int r = 0; r < repeats; ++r) {
+    preview_ms.push_back(time_ms([&] { editor.preview_spill(point, false); }));
+    LevelEditor::SpillFillResult filled;
+    commit_ms.push_back(time_ms([&] { filled = editor.fill_to_spill(point, false); }));
+    if (filled.committed()) {
+      result.samples = filled.fill->samples_changed;
+      result.spill_level_m = filled.fill->basin.spill_level_m;
+    }
+    if (r + 1 < repeats) undo_ms.push_back(time_ms([&] { editor.undo(); }));
+  }
+  // The last fill stays: drag its level down to half and back up (snapping at the spill level).
+  if (editor.begin_level_drag()) {
+    for (int r = 0; r < repeats; ++r) {
+      down_ms.push_back(time_ms([&] { editor.drag_level_to(result.spill_level_m / 2, false); }));
+      up_ms.push_back(time_ms([&] { editor.drag_level_to(result.spill_level_m + 1.0, false); }));
+    }
+    editor.end_level_drag();
+  }
+  result.preview = timing_stats(std::move(preview_ms));
+  result.commit = timing_stats(std::move(commit_ms));
+  result.undo = timing_stats(std::move(undo_ms));
+  result.drag_down = timing_stats(std::move(down_ms));
+  result.drag_up = timing_stats(std::move(up_ms));
+  return result;
 }
 
 struct DabResult {
@@ -201,6 +275,11 @@ int run_paint(const PaintOptions& options) {
   }
   const TimingStats fill = timing_stats(fill_ms);
   const TimingStats fill_undo = timing_stats(fill_undo_ms);
+  std::vector<SpillResult> spills;
+  if (size > 1016)
+    spills.push_back(
+        measure_fill_to_spill("1000-sample hollow", size, 500.0, options.quick ? 2 : 5));
+  spills.push_back(measure_fill_to_spill("whole-mask hollow", size, 0.0, options.quick ? 2 : 5));
 
   const size_t full_snapshot_bytes = 2u * 2u * static_cast<size_t>(size) * size;
 
@@ -228,8 +307,26 @@ int run_paint(const PaintOptions& options) {
   }
   std::printf("| fill whole mask (%zu samples) | – | %d | %.1f | %.1f | %.1f | %.1f | – |\n",
               filled, fill.samples, fill.median_ms, fill.p90_ms, fill.max_ms, fill.first_ms);
-  std::printf("| undo fill | – | %d | %.2f | %.2f | %.2f | %.2f | – |\n\n", fill_undo.samples,
+  std::printf("| undo fill | – | %d | %.2f | %.2f | %.2f | %.2f | – |\n", fill_undo.samples,
               fill_undo.median_ms, fill_undo.p90_ms, fill_undo.max_ms, fill_undo.first_ms);
+  auto spill_row = [](const std::string& name, const char* what, size_t samples,
+                      const TimingStats& t, bool judged) {
+    std::printf("| %s, %s (%zu samples) | – | %d | %.1f | %.1f | %.1f | %.1f | %s |\n", what,
+                name.c_str(), samples, t.samples, t.median_ms, t.p90_ms, t.max_ms, t.first_ms,
+                !judged                         ? "–"
+                : t.median_ms <= kSpillTargetMs ? "≤ 100 ms: met"
+                                                : "≤ 100 ms: missed");
+  };
+  for (const SpillResult& spill : spills) {
+    spill_row(spill.name, "fill to spill: preview", spill.samples, spill.preview, true);
+    spill_row(spill.name, "fill to spill: commit", spill.samples, spill.commit, true);
+    spill_row(spill.name, "fill to spill: undo", spill.samples, spill.undo, false);
+    spill_row(spill.name, "level drag to half the spill level", spill.samples, spill.drag_down,
+              false);
+    spill_row(spill.name, "level drag back to the spill level", spill.samples, spill.drag_up,
+              false);
+  }
+  std::printf("\n");
 
   std::printf(
       "| stroke | brush radius | mouse moves | changed tiles | undo bytes | "
@@ -276,6 +373,18 @@ int run_paint(const PaintOptions& options) {
     }
     root["fill"] = {
         {"samples_filled", filled}, {"fill", stats_json(fill)}, {"undo", stats_json(fill_undo)}};
+    root["fill_to_spill_target_ms"] = kSpillTargetMs;
+    root["fill_to_spill"] = nlohmann::ordered_json::array();
+    for (const SpillResult& spill : spills) {
+      root["fill_to_spill"].push_back({{"name", spill.name},
+                                       {"samples_filled", spill.samples},
+                                       {"spill_level_m", spill.spill_level_m},
+                                       {"preview", stats_json(spill.preview)},
+                                       {"commit", stats_json(spill.commit)},
+                                       {"undo", stats_json(spill.undo)},
+                                       {"level_drag_down", stats_json(spill.drag_down)},
+                                       {"level_drag_up", stats_json(spill.drag_up)}});
+    }
     std::ofstream out(options.json_file, std::ios::binary);
     out << root.dump(2) << "\n";
     if (!out) {

@@ -18,6 +18,11 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_edit_save.sh $<TARGET_FILE_DIR:tarn-editor>
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_edit_save PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  # Fill to spill (asking at the terrain's edge) and a level drag, saved and undone.
+  add_test(NAME e2e.editor_fill_and_level_drag
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_fill_and_level_drag.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_fill_and_level_drag PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
   add_test(NAME e2e.editor_kill_during_save
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_kill_during_save.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})

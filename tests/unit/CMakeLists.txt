@@ -14,6 +14,7 @@ add_executable(tarn_unit_tests
   fill_to_spill_test.cpp
   fuzz_regressions_test.cpp
   gltf_asset_test.cpp
+  level_drag_test.cpp
   level_export_test.cpp
   level_fixture.cpp
   level_io_test.cpp

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <random>
@@ -104,21 +105,49 @@ TEST(EditorBrush, DabOverTheEdgeIsClippedToTheTerrain) {
       ASSERT_EQ(id_at(editor, i, j), covered_q(i, j, 0, 62, 8) ? 1 : 0) << i << ", " << j;
 }
 
-TEST(EditorBrush, PaintOverwritesOtherSurfacesAndEraseClearsOnlyTheSelectedOne) {
-  LevelEditor editor(grid_level(64, 64, 0.5));
+// Surface 2 painted at (40, 40) q, then surface 1 at (56, 40) q (radius 16 q each), taking 2's
+// samples or not; then an erase with 2 selected over both at (48, 40) q, radius 12 q.
+void paint_two_discs_and_erase(LevelEditor& editor, bool take_from_others) {
   ASSERT_TRUE(editor.select_surface(2));
   editor.begin_stroke(BrushMode::kPaint, 4.0);
-  editor.stroke_to({10.0, 10.0});  // (40, 40) q, r 16
+  editor.stroke_to({10.0, 10.0});
   editor.end_stroke();
   ASSERT_TRUE(editor.select_surface(1));
-  editor.begin_stroke(BrushMode::kPaint, 4.0);
-  editor.stroke_to({14.0, 10.0});  // (56, 40) q, r 16
+  BrushSettings brush;
+  brush.radius_m = 4.0;
+  brush.take_from_others = take_from_others;
+  editor.begin_stroke(BrushMode::kPaint, brush);
+  editor.stroke_to({14.0, 10.0});
   editor.end_stroke();
-  // Erase with surface 2 selected, over both: only 2's samples go.
+  size_t overlap = 0;
+  for (int j = 0; j < 64; ++j)
+    for (int i = 0; i < 64; ++i)
+      overlap += covered_q(i, j, 40, 40, 16) && covered_q(i, j, 56, 40, 16) ? 1 : 0;
+  ASSERT_GT(overlap, 0u);
+  EXPECT_EQ(editor.stroke_taken_from_others(), take_from_others ? overlap : 0u);
   ASSERT_TRUE(editor.select_surface(2));
   editor.begin_stroke(BrushMode::kErase, 3.0);
-  editor.stroke_to({12.0, 10.0});  // (48, 40) q, r 12
+  editor.stroke_to({12.0, 10.0});
   editor.end_stroke();
+}
+
+TEST(EditorBrush, PaintLeavesOtherSurfacesAloneAndEraseClearsOnlyTheSelectedOne) {
+  LevelEditor editor(grid_level(64, 64, 0.5));
+  paint_two_discs_and_erase(editor, false);
+  for (int j = 0; j < 64; ++j) {
+    for (int i = 0; i < 64; ++i) {
+      uint16_t expected = 0;
+      if (covered_q(i, j, 56, 40, 16)) expected = 1;
+      if (covered_q(i, j, 40, 40, 16)) expected = 2;  // painted first, kept
+      if (expected == 2 && covered_q(i, j, 48, 40, 12)) expected = 0;
+      ASSERT_EQ(id_at(editor, i, j), expected) << i << ", " << j;
+    }
+  }
+}
+
+TEST(EditorBrush, PaintTakingFromOthersOverwritesThemAndCountsThem) {
+  LevelEditor editor(grid_level(64, 64, 0.5));
+  paint_two_discs_and_erase(editor, true);
   for (int j = 0; j < 64; ++j) {
     for (int i = 0; i < 64; ++i) {
       uint16_t expected = 0;
@@ -128,6 +157,76 @@ TEST(EditorBrush, PaintOverwritesOtherSurfacesAndEraseClearsOnlyTheSelectedOne) 
       ASSERT_EQ(id_at(editor, i, j), expected) << i << ", " << j;
     }
   }
+}
+
+TEST(EditorBrush, StrengthPaintsThatShareOfTheDiscAndRepeatedStrokesBuildUp) {
+  LevelEditor editor(grid_level(128, 128, 0.5));
+  ASSERT_TRUE(editor.select_surface(1));
+  BrushSettings brush;
+  brush.radius_m = 20.0;
+  brush.strength = 0.3;
+  size_t disc = 0;
+  for (int j = 0; j < 128; ++j)
+    for (int i = 0; i < 128; ++i)
+      disc += covered_q(i, j, 128, 128, 80) ? 1 : 0;
+  auto painted = [&] {
+    return static_cast<size_t>(std::count(editor.level().water.mask.ids.begin(),
+                                          editor.level().water.mask.ids.end(), uint16_t{1}));
+  };
+  editor.begin_stroke(BrushMode::kPaint, brush);
+  editor.stroke_to({32.0, 32.0});
+  const size_t once = painted();
+  const std::vector<uint16_t> after_one_dab = editor.level().water.mask.ids;
+  // Dabbing the same stroke over the same place again decides nothing anew there.
+  editor.stroke_to({32.0, 32.5});
+  editor.stroke_to({32.0, 32.0});
+  for (int j = 0; j < 128; ++j) {
+    for (int i = 0; i < 128; ++i) {
+      if (covered_q(i, j, 128, 128, 80)) {
+        ASSERT_EQ(id_at(editor, i, j), after_one_dab[static_cast<size_t>(j) * 128 + i]);
+      }
+    }
+  }
+  editor.cancel_stroke();
+  EXPECT_NEAR(static_cast<double>(once) / static_cast<double>(disc), 0.3, 0.03);
+  editor.begin_stroke(BrushMode::kPaint, brush);
+  editor.stroke_to({32.0, 32.0});
+  editor.end_stroke();
+  EXPECT_NEAR(static_cast<double>(painted()) / static_cast<double>(disc), 0.3, 0.03);
+  editor.begin_stroke(BrushMode::kPaint, brush);
+  editor.stroke_to({32.0, 32.0});
+  editor.end_stroke();
+  // A second independent pass: 1 - 0.7^2 of the disc.
+  EXPECT_NEAR(static_cast<double>(painted()) / static_cast<double>(disc), 0.51, 0.03);
+}
+
+TEST(EditorBrush, FalloffPaintsTheInnerDiscFullyAndThinsTowardsTheRim) {
+  LevelEditor editor(grid_level(128, 128, 0.5));
+  ASSERT_TRUE(editor.select_surface(1));
+  BrushSettings brush;
+  brush.radius_m = 20.0;
+  brush.hardness = 0.5;
+  editor.begin_stroke(BrushMode::kPaint, brush);
+  editor.stroke_to({32.0, 32.0});
+  editor.end_stroke();
+  size_t inner = 0, inner_painted = 0, outer = 0, outer_painted = 0;
+  for (int j = 0; j < 128; ++j) {
+    for (int i = 0; i < 128; ++i) {
+      const bool wet = id_at(editor, i, j) == 1;
+      if (covered_q(i, j, 128, 128, 40)) {
+        ++inner;
+        inner_painted += wet ? 1 : 0;
+      } else if (!covered_q(i, j, 128, 128, 72) && covered_q(i, j, 128, 128, 80)) {
+        ++outer;  // 0.9 .. 1 of the radius: at most 20 % painted
+        outer_painted += wet ? 1 : 0;
+      } else if (!covered_q(i, j, 128, 128, 80)) {
+        ASSERT_FALSE(wet) << i << ", " << j;
+      }
+    }
+  }
+  EXPECT_EQ(inner_painted, inner);
+  EXPECT_GT(outer_painted, 0u);
+  EXPECT_LT(static_cast<double>(outer_painted) / static_cast<double>(outer), 0.2);
 }
 
 TEST(EditorBrush, FastDragLeavesNoGaps) {

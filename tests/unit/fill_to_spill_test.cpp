@@ -50,7 +50,9 @@ TEST(FillToSpill, AClickInAHollowMakesANewSurfaceAtItsSpillLevelAsOneUndoStep) {
   LevelEditor editor(notched_bowl_level());
   ASSERT_TRUE(editor.select_surface(0));
   const Level before = editor.level();
-  const auto fill = editor.fill_to_spill({28.0, 35.0}, false);
+  const auto fill_result = editor.fill_to_spill({28.0, 35.0}, false);
+  ASSERT_TRUE(fill_result.committed());
+  const auto& fill = fill_result.fill;
   ASSERT_TRUE(fill);
   EXPECT_EQ(fill->surface_id, 3);
   EXPECT_EQ(editor.selected_surface_id(), 3);
@@ -76,7 +78,9 @@ TEST(FillToSpill, ThePreviewChangesNothingAndMatchesTheCommit) {
   ASSERT_TRUE(preview);
   EXPECT_EQ(editor.level(), before);
   EXPECT_FALSE(editor.can_undo());
-  const auto fill = editor.fill_to_spill({28.0, 35.0}, false);
+  const auto fill_result = editor.fill_to_spill({28.0, 35.0}, false);
+  ASSERT_TRUE(fill_result.committed());
+  const auto& fill = fill_result.fill;
   ASSERT_TRUE(fill);
   EXPECT_EQ(fill->basin.samples, preview->basin.samples);
   EXPECT_EQ(fill->basin.spill_level_m, preview->basin.spill_level_m);
@@ -90,7 +94,9 @@ TEST(FillToSpill, AHollowHoldingTheSelectedSurfaceGrowsItToTheSpillLevel) {
   ASSERT_TRUE(editor.end_stroke());
   const size_t painted = count_id(editor.level(), 1);
   ASSERT_GT(painted, 0u);
-  const auto fill = editor.fill_to_spill({25.0, 30.0}, false);
+  const auto fill_result = editor.fill_to_spill({25.0, 30.0}, false);
+  ASSERT_TRUE(fill_result.committed());
+  const auto& fill = fill_result.fill;
   ASSERT_TRUE(fill);
   EXPECT_TRUE(fill->grows_selected);
   EXPECT_EQ(fill->surface_id, 1);
@@ -109,14 +115,18 @@ TEST(FillToSpill, AnotherSurfaceIsLeftAloneUnlessTheFillMayRunIntoIt) {
   ASSERT_TRUE(editor.end_stroke());
   const size_t b_samples = count_id(editor.level(), 2);
   ASSERT_TRUE(editor.select_surface(0));
-  const auto fill = editor.fill_to_spill({25.0, 30.0}, false);
+  const auto fill_result = editor.fill_to_spill({25.0, 30.0}, false);
+  ASSERT_TRUE(fill_result.committed());
+  const auto& fill = fill_result.fill;
   ASSERT_TRUE(fill);
   EXPECT_EQ(fill->taken_from_others, 0u);
   EXPECT_EQ(count_id(editor.level(), 2), b_samples);
   ASSERT_TRUE(editor.undo());
 
   ASSERT_TRUE(editor.select_surface(0));
-  const auto merged = editor.fill_to_spill({25.0, 30.0}, true);
+  const auto merged_result = editor.fill_to_spill({25.0, 30.0}, true);
+  ASSERT_TRUE(merged_result.committed());
+  const auto& merged = merged_result.fill;
   ASSERT_TRUE(merged);
   EXPECT_GT(merged->taken_from_others, 0u);
   EXPECT_EQ(count_id(editor.level(), 2), b_samples - merged->taken_from_others);
@@ -124,9 +134,37 @@ TEST(FillToSpill, AnotherSurfaceIsLeftAloneUnlessTheFillMayRunIntoIt) {
 
 TEST(FillToSpill, NoHollowNoStep) {
   LevelEditor editor(testing::grid_level(kSide, kSide, 1.0, 0.3f));
-  EXPECT_FALSE(editor.fill_to_spill({30.0, 30.0}, false));
-  EXPECT_FALSE(editor.fill_to_spill({-5.0, 30.0}, false));
+  EXPECT_EQ(editor.fill_to_spill({30.0, 30.0}, false).refusal, SpillRefusal::kNoHollow);
+  EXPECT_EQ(editor.fill_to_spill({-5.0, 30.0}, false).refusal, SpillRefusal::kOffTerrain);
   EXPECT_FALSE(editor.can_undo());
+}
+
+TEST(FillToSpill, ARefusedFillSaysWhyAndKeepsWhatThePreviewFound) {
+  LevelEditor editor(notched_bowl_level());
+  ASSERT_TRUE(editor.select_surface(0));
+  ASSERT_TRUE(editor.fill_to_spill({28.0, 35.0}, false).committed());
+  // The same hollow again: the new surface (selected) already fills it to the brim.
+  const auto again = editor.fill_to_spill({28.0, 35.0}, false);
+  EXPECT_EQ(again.refusal, SpillRefusal::kAlreadyFull);
+  ASSERT_TRUE(again.fill);
+  EXPECT_NEAR(again.fill->basin.spill_level_m, kNotchM, 0.01);
+  // Into that water with another surface selected: a wall.
+  ASSERT_TRUE(editor.select_surface(1));
+  EXPECT_EQ(editor.fill_to_spill({28.0, 35.0}, false).refusal, SpillRefusal::kInOtherSurface);
+  EXPECT_EQ(editor.history().size(), 1u);
+}
+
+TEST(FillToSpill, ANewSurfaceGetsTheSameDefaultsAsAddSurface) {
+  LevelEditor filled(notched_bowl_level());
+  ASSERT_TRUE(filled.select_surface(0));
+  const auto result = filled.fill_to_spill({28.0, 35.0}, false);
+  ASSERT_TRUE(result.committed());
+  LevelEditor added(notched_bowl_level());
+  const int id = added.add_surface(result.fill->basin.spill_level_m);
+  ASSERT_EQ(id, result.fill->surface_id);
+  EXPECT_EQ(*added.level().water.find(id), *filled.level().water.find(id));
+  EXPECT_EQ(*added.new_surface_defaults(3.0), *filled.new_surface_defaults(3.0));
+  EXPECT_FALSE(added.new_surface_defaults(std::nan("")));
 }
 
 }  // namespace

@@ -299,27 +299,26 @@ Status fill(const FillOptions& o, const LoadedLevel& loaded) {
   editor.select_surface(0);  // always a new surface, as a click on dry ground in the editor
   char at[64];
   std::snprintf(at, sizeof at, "(%g, %g)", o.at_m->x, o.at_m->y);
-  const auto preview = editor.preview_spill(*o.at_m, o.into_other_surfaces);
-  if (!on_terrain(loaded.level.terrain, *o.at_m)) {
-    return Error{file, "--at", std::string(at) + " is off the terrain"};
+  const auto result = editor.fill_to_spill(*o.at_m, o.into_other_surfaces);
+  if (!result.committed()) {
+    switch (result.refusal) {
+      case editor::SpillRefusal::kOffTerrain:
+        return Error{file, "--at", std::string(at) + " is off the terrain"};
+      case editor::SpillRefusal::kInOtherSurface:
+        return Error{file, "--at",
+                     std::string(at) +
+                         " is in another surface's water (--into-other-surfaces takes it over)"};
+      case editor::SpillRefusal::kNoHollow:
+        return Error{file, "--at",
+                     std::string(at) + " is in no hollow" +
+                         (result.fill && result.fill->basin.spills_off_edge
+                              ? ": the water runs off the terrain's edge"
+                              : "")};
+      default:
+        return Error{file, "--at", editor::spill_refusal_text(result.refusal)};
+    }
   }
-  if (!preview) {
-    return Error{
-        file, "--at",
-        std::string(at) + " is in another surface's water (--into-other-surfaces takes it over)"};
-  }
-  if (preview->basin.empty()) {
-    return Error{
-        file, "--at",
-        std::string(at) + " is in no hollow" +
-            (preview->basin.spills_off_edge ? ": the water runs off the terrain's edge" : "")};
-  }
-  const auto filled = editor.fill_to_spill(*o.at_m, o.into_other_surfaces);
-  if (!filled) {
-    return Error{file, "--at",
-                 "the fill would take the level past its simulation cell budget or its "
-                 "surface count"};
-  }
+  const auto& filled = result.fill;
   if (!o.name.empty()) editor.rename_surface(filled->surface_id, o.name);
   if (Status valid = validate_level(editor.level(), file); !valid) return valid;
   if (Status saved = save_level(editor.level(), loaded.folder); !saved) return saved;

@@ -63,6 +63,11 @@ std::optional<SchedulePolicy> schedule_policy_named(std::string_view name) {
   return std::nullopt;
 }
 
+int required_format_version(const Level& level) {
+  if (!level.water.flow.empty()) return 2;
+  return 1;
+}
+
 const char* to_string(SampleFormat format) {
   switch (format) {
     case SampleFormat::kUint8:

@@ -41,6 +41,21 @@ struct WaterMask {
   bool operator==(const WaterMask&) const = default;
 };
 
+// Flow velocity per sample, same grid as the water mask (docs/level-format.md, "Flow map"):
+// x and z components in m/s. A sample's flow belongs to the surface that owns it in the mask;
+// flow on dry samples is kept but not used. Empty (0x0): the level has no flow map, the water
+// is still everywhere, and the level needs only format version 1.
+struct FlowMap {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::vec2> velocity_m_s;          // (x, z) per sample, row-major
+  SampleFormat format = SampleFormat::kUint16;  // kUint8 or kUint16: how the file stores it
+
+  bool empty() const { return width == 0; }
+  glm::vec2 at(int i, int j) const { return velocity_m_s[static_cast<size_t>(j) * width + i]; }
+  bool operator==(const FlowMap&) const = default;
+};
+
 struct Terrain {
   std::string heightmap_file = "terrain.png";  // relative to the level folder
   glm::dvec2 size_m{512.0, 512.0};             // extent along x and z
@@ -89,6 +104,8 @@ struct WaterSurface {
 struct Water {
   std::string mask_file = "water.png";
   WaterMask mask;
+  std::string flow_file = "flow.png";  // written and read only when `flow` is not empty
+  FlowMap flow;
   std::vector<WaterSurface> surfaces;
 
   const WaterSurface* find(int id) const;
@@ -221,6 +238,13 @@ struct Level {
   std::map<std::string, CameraPath> cameras;  // sorted by name, so saves are stable
   bool operator==(const Level&) const = default;
 };
+
+// The newest level format this program reads and writes (docs/level-format.md, "Versions").
+inline constexpr int kLevelFormatVersion = 2;
+// The oldest format version that can hold `level`: 2 when it uses a version-2 feature (a
+// flow map), else 1. A save writes this number, so a level that uses nothing new keeps the
+// bytes of a version-1 file. Every version-2 feature is listed here, and only here.
+int required_format_version(const Level& level);
 
 const char* to_string(SimModel model);
 const char* to_string(SchedulePolicy policy);

@@ -184,7 +184,8 @@ std::string format_names(std::span<const schema::ImageFormat> formats) {
 // its extension and first bytes agree: a file that is something else (a video, a playlist)
 // never reaches a reader that might take it.
 Result<std::unique_ptr<OIIO::ImageInput>> open_checked(
-    const fs::path& path, const std::string& shown, std::span<const schema::ImageFormat> allowed) {
+    const fs::path& path, const std::string& shown, std::span<const schema::ImageFormat> allowed,
+    const OIIO::ImageSpec& config = OIIO::ImageSpec()) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Error{shown, "file", "not found"};
   if (fs::is_directory(path, ec)) return Error{shown, "file", "is a folder, not an image"};
@@ -222,7 +223,7 @@ Result<std::unique_ptr<OIIO::ImageInput>> open_checked(
     QuietStderr quiet;
     in = OIIO::ImageInput::create(schema::to_string(*format));
     OIIO::ImageSpec header;
-    if (in && !in->open(path.string(), header)) {
+    if (in && !in->open(path.string(), header, config)) {
       const std::string error = one_line(in->geterror());
       return Error{shown, "image", error};
     }
@@ -329,6 +330,49 @@ Result<WaterMask> read_water_mask(const fs::path& path, const std::string& shown
   return mask;
 }
 
+Result<FlowMap> read_flow_map(const fs::path& path, const std::string& shown) {
+  // The second channel is PNG's "alpha" only by its colour type: read as it is stored, never
+  // multiplied into the first (OpenImageIO associates alpha unless told not to).
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto opened = open_checked(path, shown, schema::kFlowFormats, config);
+  if (!opened) return opened.error();
+  auto& in = *opened;
+  const OIIO::ImageSpec spec = in->spec();
+  const auto format = sample_format_of(spec.format);
+  if (spec.nchannels != 2 || !format ||
+      (*format != SampleFormat::kUint8 && *format != SampleFormat::kUint16)) {
+    return Error{shown, "pixel format",
+                 "the flow map must be a two-channel (grey+alpha) 8- or 16-bit PNG, this one has " +
+                     std::to_string(spec.nchannels) + " channel(s) of " + spec.format.c_str()};
+  }
+  std::vector<uint16_t> stored(static_cast<size_t>(spec.width) * spec.height * 2);
+  bool read = false;
+  {
+    QuietStderr quiet;
+    // Read as the file stores it: 8-bit samples stay 0..255.
+    read = *format == SampleFormat::kUint8
+               ? [&] {
+                   std::vector<uint8_t> bytes(stored.size());
+                   const bool ok = in->read_image(0, 0, 0, 2, OIIO::TypeDesc::UINT8, bytes.data());
+                   std::copy(bytes.begin(), bytes.end(), stored.begin());
+                   return ok;
+                 }()
+               : in->read_image(0, 0, 0, 2, OIIO::TypeDesc::UINT16, stored.data());
+  }
+  if (!read || in->has_error()) return Error{shown, "pixels", one_line(in->geterror())};
+  FlowMap flow;
+  flow.width = spec.width;
+  flow.height = spec.height;
+  flow.format = *format;
+  flow.velocity_m_s.resize(static_cast<size_t>(spec.width) * spec.height);
+  for (size_t k = 0; k < flow.velocity_m_s.size(); ++k) {
+    flow.velocity_m_s[k] = {schema::flow_from_stored(stored[2 * k], *format),
+                            schema::flow_from_stored(stored[2 * k + 1], *format)};
+  }
+  return flow;
+}
+
 Status write_heightmap(const Heightmap& heightmap, const fs::path& temp,
                        const std::string& final_name) {
   OIIO::ImageSpec spec(heightmap.width, heightmap.height, 1, type_of(heightmap.format));
@@ -339,6 +383,25 @@ Status write_water_mask(const WaterMask& mask, const fs::path& temp,
                         const std::string& final_name) {
   OIIO::ImageSpec spec(mask.width, mask.height, 1, OIIO::TypeDesc::UINT16);
   return write_image(temp, final_name, spec, OIIO::TypeDesc::UINT16, mask.ids.data());
+}
+
+Status write_flow_map(const FlowMap& flow, const fs::path& temp, const std::string& final_name) {
+  std::vector<uint16_t> stored(flow.velocity_m_s.size() * 2);
+  for (size_t k = 0; k < flow.velocity_m_s.size(); ++k) {
+    stored[2 * k] = schema::flow_to_stored(flow.velocity_m_s[k].x, flow.format);
+    stored[2 * k + 1] = schema::flow_to_stored(flow.velocity_m_s[k].y, flow.format);
+  }
+  OIIO::ImageSpec spec(flow.width, flow.height, 2, type_of(flow.format));
+  // Stored as given, not divided by the "alpha" channel (see read_flow_map).
+  spec.attribute("oiio:UnassociatedAlpha", 1);
+  if (flow.format == SampleFormat::kUint8) {
+    // Handed over as bytes: OpenImageIO would rescale 16-bit data to the 8-bit range.
+    std::vector<uint8_t> bytes(stored.size());
+    for (size_t k = 0; k < stored.size(); ++k)
+      bytes[k] = static_cast<uint8_t>(stored[k]);
+    return write_image(temp, final_name, spec, OIIO::TypeDesc::UINT8, bytes.data());
+  }
+  return write_image(temp, final_name, spec, OIIO::TypeDesc::UINT16, stored.data());
 }
 
 }  // namespace tarn

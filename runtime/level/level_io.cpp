@@ -285,8 +285,21 @@ CameraPath parse_camera(const json& j, const std::string& at, const std::string&
   return path;
 }
 
-// Structure and types only; value ranges are validate_level's job.
-Level parse_level(const json& root, const std::string& file) {
+// Reads `key` only from files of `needed` or a later version: a version-1 file that names a
+// version-2 field is refused, not read as a version-2 level that says 1.
+bool has_since(ObjectReader& r, const std::string& key, int needed, int file_version) {
+  if (!r.has(key)) return false;
+  if (file_version < needed) {
+    r.fail(r.place(key),
+           "is a version " + std::to_string(needed) +
+               " field, but this file says \"version\": " + std::to_string(file_version));
+  }
+  return true;
+}
+
+// Structure and types only; value ranges are validate_level's job. `has_flow`: whether the
+// level names a flow map (read from its file later).
+Level parse_level(const json& root, const std::string& file, bool& has_flow) {
   ObjectReader r(root, "", file);
   const std::string format = r.string("format");
   if (format != kFormatName) {
@@ -312,6 +325,8 @@ Level parse_level(const json& root, const std::string& file) {
   {
     ObjectReader w(r.required("water"), "water", file);
     level.water.mask_file = w.string("mask");
+    has_flow = has_since(w, "flow", 2, version);
+    if (has_flow) level.water.flow_file = w.string("flow");
     const json& surfaces = array_field(w, "surfaces");
     for (size_t i = 0; i < surfaces.size(); ++i) {
       level.water.surfaces.push_back(parse_surface(surfaces[i], index("water.surfaces", i), file));
@@ -510,6 +525,7 @@ Result<LoadedLevel> load_level(const fs::path& path) {
 
   LoadedLevel loaded;
   loaded.folder = json_path.parent_path();
+  bool has_flow = false;
   try {
     json root;
     try {
@@ -524,7 +540,7 @@ Result<LoadedLevel> load_level(const fs::path& path) {
       if (const size_t end = what.find("] "); end != std::string::npos) what = what.substr(end + 2);
       return Error{file, "JSON", "invalid JSON: " + what};
     }
-    loaded.level = parse_level(root, file);
+    loaded.level = parse_level(root, file, has_flow);
   } catch (const ParseFailure& failure) {
     return failure.error;
   }
@@ -544,6 +560,16 @@ Result<LoadedLevel> load_level(const fs::path& path) {
   auto mask = read_water_mask(mask_path, mask_path.string());
   if (!mask) return mask.error();
   loaded.level.water.mask = std::move(*mask);
+
+  if (has_flow) {
+    if (Status name = schema::validate_flow_file(loaded.level, file); !name) return name.error();
+    const fs::path flow_path = loaded.folder / loaded.level.water.flow_file;
+    if (Status inside = check_inside(loaded.folder, loaded.level.water.flow_file); !inside)
+      return inside.error();
+    auto flow = read_flow_map(flow_path, flow_path.string());
+    if (!flow) return flow.error();
+    loaded.level.water.flow = std::move(*flow);
+  }
 
   if (Status images = schema::validate_images(loaded.level, folder_shown); !images)
     return images.error();
@@ -587,10 +613,11 @@ std::string without_hash_suffix(const std::string& stem) {
 
 // level_to_json_text with the image names a save chose.
 std::string level_json_text(const Level& level, const std::string& heightmap_file,
-                            const std::string& mask_file) {
+                            const std::string& mask_file, const std::string& flow_file) {
   ordered_json root;
   root["format"] = kFormatName;
-  root["version"] = kLevelFormatVersion;
+  // The oldest version that holds the level, so a level that uses nothing new keeps its bytes.
+  root["version"] = required_format_version(level);
   root["name"] = level.name;
   const Terrain& t = level.terrain;
   root["terrain"] = {{"heightmap", heightmap_file},
@@ -610,7 +637,9 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
            {"damping", s.sim.damping}}},
          {"reflection", {{"scale", s.reflection.scale}, {"importance", s.reflection.importance}}}});
   }
-  root["water"] = {{"mask", mask_file}, {"surfaces", surfaces}};
+  root["water"] = {{"mask", mask_file}};
+  if (!level.water.flow.empty()) root["water"]["flow"] = flow_file;
+  root["water"]["surfaces"] = surfaces;
   ordered_json props = ordered_json::array();
   for (const Prop& p : level.props) {
     props.push_back({{"asset", p.asset},
@@ -673,7 +702,8 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
 }  // namespace
 
 std::string level_to_json_text(const Level& level) {
-  return level_json_text(level, level.terrain.heightmap_file, level.water.mask_file);
+  return level_json_text(level, level.terrain.heightmap_file, level.water.mask_file,
+                         level.water.flow_file);
 }
 
 std::string content_file_name(const std::string& name, const std::string& bytes) {
@@ -694,6 +724,7 @@ struct CommittedLevel {
   bool exists = false;
   std::string heightmap_file;
   std::string mask_file;
+  std::string flow_file;  // empty: none (a version-1 level)
 };
 
 std::string committed_image(const json& root, const char* section, const char* key,
@@ -724,6 +755,7 @@ CommittedLevel read_committed_level(const fs::path& folder) {
   const json root = json::parse(*text, nullptr, /*allow_exceptions=*/false);
   committed.heightmap_file = committed_image(root, "terrain", "heightmap", folder);
   committed.mask_file = committed_image(root, "water", "mask", folder);
+  committed.flow_file = committed_image(root, "water", "flow", folder);
   return committed;
 }
 
@@ -826,7 +858,7 @@ void sweep_unreferenced(const FileSteps& steps, const fs::path& folder, const Co
       return (folder / name).lexically_normal() == path.lexically_normal();
     });
   };
-  for (const std::string& old_name : {old.heightmap_file, old.mask_file}) {
+  for (const std::string& old_name : {old.heightmap_file, old.mask_file, old.flow_file}) {
     if (!old_name.empty() && !is_kept(folder / old_name)) (void)steps.remove(folder / old_name);
   }
   std::set<fs::path> folders;
@@ -885,7 +917,16 @@ Status save_level(const Level& level, const fs::path& folder, const SaveOptions&
       steps, scratch, folder, w.mask_file, old.mask_file, old.exists,
       [&](const fs::path& temp) { return write_water_mask(w.mask, temp, w.mask_file); });
   if (!mask_file) return fail(mask_file.error());
-  const std::vector<std::string> names = {*heightmap_file, *mask_file};
+  std::vector<std::string> names = {*heightmap_file, *mask_file};
+  std::string flow_file;
+  if (!w.flow.empty()) {
+    auto placed = place_image(
+        steps, scratch, folder, w.flow_file, old.flow_file, old.exists,
+        [&](const fs::path& temp) { return write_flow_map(w.flow, temp, w.flow_file); });
+    if (!placed) return fail(placed.error());
+    flow_file = *placed;
+    names.push_back(flow_file);
+  }
   // Their folder entries are durable before level.json may name them.
   std::set<fs::path> image_folders;
   for (const std::string& name : names)
@@ -897,15 +938,16 @@ Status save_level(const Level& level, const fs::path& folder, const SaveOptions&
   // error here leaves even the `.bak` files as they were.
   const fs::path json_temp = temp_path_for(folder, "level.json");
   scratch.made(json_temp);
-  if (Status written =
-          steps.write_bytes(json_temp, level_json_text(level, *heightmap_file, *mask_file));
+  if (Status written = steps.write_bytes(
+          json_temp, level_json_text(level, *heightmap_file, *mask_file, flow_file));
       !written) {
     return fail(written.error());
   }
 
   // 3. The old level's files as `<name>.bak` (hard links: nothing is copied or moved).
   if (options.backups == FileTransaction::Backups::kKeep && old.exists) {
-    for (const std::string& name : {old.heightmap_file, old.mask_file, std::string("level.json")}) {
+    for (const std::string& name :
+         {old.heightmap_file, old.mask_file, old.flow_file, std::string("level.json")}) {
       if (name.empty()) continue;
       if (Status kept = steps.link_or_copy(folder / name, folder / (name + ".bak")); !kept)
         return fail(kept.error());

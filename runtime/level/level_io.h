@@ -14,7 +14,6 @@
 
 namespace tarn {
 
-inline constexpr int kLevelFormatVersion = 1;
 // Largest and smallest heightmap/mask side accepted (the schema's limits).
 using schema::kMaxImageSide;
 using schema::kMinImageSide;

@@ -292,7 +292,42 @@ Status validate_camera(const std::string& name, const CameraPath& path, const st
   return run(file, [&](const Checker& c) { check_camera(c, name, path); });
 }
 
+namespace {
+bool same_file(const std::string& a, const std::string& b) {
+  return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
+}
+}  // namespace
+
+float flow_from_stored(uint16_t stored, SampleFormat format) {
+  const double middle = format == SampleFormat::kUint8 ? 128.0 : 32768.0;
+  const double step = middle - 1.0;
+  return static_cast<float>(std::max(-1.0, (stored - middle) / step) * kMaxFlowSpeedMPerS);
+}
+
+uint16_t flow_to_stored(float velocity_m_s, SampleFormat format) {
+  const double middle = format == SampleFormat::kUint8 ? 128.0 : 32768.0;
+  const double step = middle - 1.0;
+  const double v = std::isfinite(velocity_m_s) ? std::clamp(static_cast<double>(velocity_m_s),
+                                                            -kMaxFlowSpeedMPerS, kMaxFlowSpeedMPerS)
+                                               : 0.0;
+  return static_cast<uint16_t>(std::lround(middle + v / kMaxFlowSpeedMPerS * step));
+}
+
+Status validate_flow_file(const Level& level, const std::string& file) {
+  return run(file, [&](const Checker& c) {
+    const std::string& flow = level.water.flow_file;
+    c.path(flow, "water.flow");
+    if (!image_format_for(flow, kFlowFormats))
+      c.fail("water.flow", "must be a .png image, is " + printable(flow));
+    if (same_file(flow, "level.json")) c.fail("water.flow", "must not be level.json");
+    if (same_file(flow, level.terrain.heightmap_file) || same_file(flow, level.water.mask_file))
+      c.fail("water.flow", "must be a different file from terrain.heightmap and water.mask");
+  });
+}
+
 Status validate_fields(const Level& level, const std::string& file) {
+  if (!level.water.flow.empty())
+    if (Status flow = validate_flow_file(level, file); !flow) return flow;
   return run(file, [&](const Checker& c) {
     const Terrain& t = level.terrain;
     check_terrain(c, t);
@@ -302,9 +337,6 @@ Status validate_fields(const Level& level, const std::string& file) {
     }
     // Each file of the folder is written once per save: two fields naming the same file would
     // overwrite one with the other.
-    auto same_file = [](const std::string& a, const std::string& b) {
-      return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
-    };
     if (same_file(t.heightmap_file, "level.json"))
       c.fail("terrain.heightmap", "must not be level.json");
     if (same_file(level.water.mask_file, "level.json"))
@@ -352,7 +384,7 @@ Status validate_images(const Level& level, const std::string& folder_shown) {
     return heights;
   }
 
-  return run(mask_file, [&](const Checker& c) {
+  const Status mask_ids = run(mask_file, [&](const Checker& c) {
     const WaterMask& mask = level.water.mask;
     if (mask.width != map.width || mask.height != map.height ||
         mask.ids.size() != static_cast<size_t>(mask.width) * mask.height) {
@@ -370,6 +402,32 @@ Status validate_images(const Level& level, const std::string& folder_shown) {
           c.fail("pixel (" + std::to_string(i) + ", " + std::to_string(j) + ")",
                  "value " + std::to_string(id) + " names no surface in level.json");
         }
+      }
+    }
+  });
+  if (!mask_ids) return mask_ids;
+
+  const FlowMap& flow = level.water.flow;
+  if (flow.empty()) return Ok{};
+  const std::string flow_file = (fs::path(folder_shown) / level.water.flow_file).string();
+  return run(flow_file, [&](const Checker& c) {
+    if (flow.width != map.width || flow.height != map.height ||
+        flow.velocity_m_s.size() != static_cast<size_t>(flow.width) * flow.height) {
+      c.fail("image size", std::to_string(flow.width) + "x" + std::to_string(flow.height) +
+                               " does not match the water mask's " + std::to_string(map.width) +
+                               "x" + std::to_string(map.height));
+    }
+    if (flow.format != SampleFormat::kUint8 && flow.format != SampleFormat::kUint16)
+      c.fail("pixel format", "must be 8- or 16-bit integer samples");
+    for (int j = 0; j < flow.height; ++j) {
+      for (int i = 0; i < flow.width; ++i) {
+        const glm::vec2 v = flow.at(i, j);
+        // The place is spelled out only for a bad sample: a map may hold 67 million.
+        if (kFlowComponentRangeMPerS.contains(v.x) && kFlowComponentRangeMPerS.contains(v.y))
+          continue;
+        const std::string at = "pixel (" + std::to_string(i) + ", " + std::to_string(j) + ")";
+        c.in(kFlowComponentRangeMPerS, v.x, at + " x");
+        c.in(kFlowComponentRangeMPerS, v.y, at + " z");
       }
     }
   });

@@ -107,6 +107,22 @@ std::optional<ImageFormat> image_format_for(const std::string& file_name,
 inline constexpr std::array<ImageFormat, 3> kHeightmapFormats = {
     ImageFormat::kPng, ImageFormat::kTiff, ImageFormat::kOpenExr};
 inline constexpr std::array<ImageFormat, 1> kMaskFormats = {ImageFormat::kPng};
+inline constexpr std::array<ImageFormat, 1> kFlowFormats = {ImageFormat::kPng};
+
+// --- flow map (level format version 2) ---
+// Each flow component (x and z) in [-kMaxFlowSpeedMPerS, kMaxFlowSpeedMPerS] m/s: faster than
+// a mountain stream's 3-5 m/s, within what an 8-bit map still resolves (0.08 m/s a step).
+inline constexpr double kMaxFlowSpeedMPerS = 10.0;
+inline constexpr Range kFlowComponentRangeMPerS{-kMaxFlowSpeedMPerS, kMaxFlowSpeedMPerS};
+// The stored encoding, signed-normalised around the middle value (GL's SNORM rule shifted by
+// half the range): 16-bit v = (s - 32768) / 32767 * max, 8-bit v = (s - 128) / 127 * max, the
+// lowest value (0) clamped to -max like SNORM's -32768. So 32768 (128) is exactly still water.
+float flow_from_stored(uint16_t stored, SampleFormat format);
+// The nearest stored value; `velocity_m_s` is clamped into the range first.
+uint16_t flow_to_stored(float velocity_m_s, SampleFormat format);
+// The flow map's file name (when the level has one): a .png path inside the folder, naming
+// neither level.json nor the other images.
+Status validate_flow_file(const Level& level, const std::string& file);
 
 // --- echoing user text in messages ---
 // `text` as messages may show it: unchanged when it is plain printable ASCII without quotes,
@@ -137,8 +153,9 @@ Status validate_camera(const std::string& name, const CameraPath& path, const st
 Status validate_fields(const Level& level, const std::string& file);
 
 // --- the images and the simulation budget (need the decoded images) ---
-// The heightmap's size and samples (finite, heights within kHeightRangeM) and the mask's size
-// and ids; messages name the image files inside `folder_shown`.
+// The heightmap's size and samples (finite, heights within kHeightRangeM), the mask's size
+// and ids, and the flow map's (if any) size, format and velocities; messages name the image
+// files inside `folder_shown`.
 Status validate_images(const Level& level, const std::string& folder_shown);
 
 // The simulation grid of one surface: its painted bounds widened by one cell all round, at

@@ -16,6 +16,7 @@ add_executable(tarn_unit_tests
   gltf_asset_test.cpp
   level_export_test.cpp
   level_fixture.cpp
+  level_format_v2_test.cpp
   level_io_test.cpp
   level_validation_test.cpp
   mirror_test.cpp

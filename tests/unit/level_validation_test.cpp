@@ -125,7 +125,7 @@ TEST_F(LevelValidation, TopLevelNotAnObject) {
 
 TEST_F(LevelValidation, NewerVersion) {
   json j = read_json();
-  j["version"] = 2;
+  j["version"] = kLevelFormatVersion + 1;
   j["a_field_from_the_future"] = true;
   write_json(j);
   expect_refused("level.json", "version", "newer than this program");

@@ -3,8 +3,10 @@
 # sanitizers with the unit tests.
 add_library(tarn_editor_model STATIC
   brush.cpp
+  flow_brush.cpp
   document.cpp
   level_editor.cpp
+  level_editor_flow.cpp
   recent_files.cpp
   undo_history.cpp)
 target_include_directories(tarn_editor_model PUBLIC ${PROJECT_SOURCE_DIR}/editor)

@@ -662,12 +662,14 @@ void LevelEditor::apply(const EditStep& step, bool forward) {
   if (render) level_.render = *render;
   const auto& props = forward ? step.props_after : step.props_before;
   if (props) level_.props = *props;
+  if (step.flow) apply_flow_delta(level_.water.flow, level_.water.mask, *step.flow, forward);
   fix_selection();
   ++change_count_;
 }
 
 bool LevelEditor::undo() {
   if (stroke_) end_stroke();
+  if (flow_stroke_) end_flow_stroke();
   coalesce_open_ = false;
   if (!history_.can_undo()) return false;
   apply(history_.undo_step(), false);
@@ -677,6 +679,7 @@ bool LevelEditor::undo() {
 
 bool LevelEditor::redo() {
   if (stroke_) end_stroke();
+  if (flow_stroke_) end_flow_stroke();
   coalesce_open_ = false;
   if (!history_.can_redo()) return false;
   apply(history_.redo_step(), true);

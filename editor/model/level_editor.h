@@ -144,6 +144,21 @@ class LevelEditor {
   bool set_prop(size_t index, const Prop& prop, bool coalesce = false);
   bool delete_prop(size_t index);
 
+  // --- Flow brush (flow_brush.h; level_editor_flow.cpp): begin, to..., end is ONE undo step ---
+  // Starts a flow stroke on the selected surface with a brush of `radius_m` metres painting
+  // `speed_m_s` (clamped into [0, schema::kMaxFlowSpeedMPerS]) along the drag. An unfinished
+  // mask or flow stroke is ended first. The level's first stroke makes its flow map (still
+  // water), so the level becomes format version 2.
+  void begin_flow_stroke(double radius_m, double speed_m_s);
+  // Moves the brush to `point_m` and paints along the segment from the previous point; the
+  // first call only places the brush. Returns the samples changed by this call.
+  SampleRect flow_stroke_to(glm::dvec2 point_m);
+  // Records the stroke as one undo step ("Paint flow on <surface>") if it changed anything.
+  bool end_flow_stroke();
+  // Puts the flow back as it was at begin_flow_stroke and records nothing.
+  void cancel_flow_stroke();
+  bool flow_stroke_active() const { return flow_stroke_.has_value(); }
+
   // --- Undo / redo ---
   bool can_undo() const;
   bool can_redo() const;
@@ -183,6 +198,15 @@ class LevelEditor {
     SampleRect changed;
   };
 
+  struct FlowStroke {
+    double radius_m = 1.0;
+    double speed_m_s = 1.0;
+    uint16_t id = 0;
+    std::optional<glm::dvec2> last_point_m;
+    FlowMap before;  // the map at begin_flow_stroke (empty when the level had none)
+    SampleRect changed;
+  };
+
   void record(EditStep step, bool coalesce, int coalesce_surface, int coalesce_kind);
   void apply(const EditStep& step, bool forward);
   void note_mask_change(const SampleRect& rect);
@@ -196,6 +220,7 @@ class LevelEditor {
   Level level_;
   int selected_id_ = 0;
   std::optional<Stroke> stroke_;
+  std::optional<FlowStroke> flow_stroke_;
   UndoHistory history_;
   uint64_t change_count_ = 0;
   SampleRect changed_region_;

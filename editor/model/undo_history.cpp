@@ -153,8 +153,29 @@ void TileSnapshot::restore(WaterMask& mask) const {
     copy_tile_in(mask, tile, tile.before);
 }
 
+void apply_flow_delta(FlowMap& flow, const WaterMask& mask, const FlowDelta& delta, bool forward) {
+  if (delta.created && !forward) {
+    flow = {};
+    return;
+  }
+  if (delta.created && flow.empty()) {
+    flow.width = mask.width;
+    flow.height = mask.height;
+    flow.velocity_m_s.assign(static_cast<size_t>(mask.width) * mask.height, glm::vec2(0.0f));
+  }
+  const std::vector<glm::vec2>& values = forward ? delta.after : delta.before;
+  const int w = delta.rect.max_i - delta.rect.min_i + 1;
+  for (int j = delta.rect.min_j; j <= delta.rect.max_j; ++j) {
+    for (int i = delta.rect.min_i; i <= delta.rect.max_i; ++i) {
+      flow.velocity_m_s[static_cast<size_t>(j) * flow.width + i] =
+          values[static_cast<size_t>(j - delta.rect.min_j) * w + (i - delta.rect.min_i)];
+    }
+  }
+}
+
 size_t EditStep::memory_bytes() const {
   size_t bytes = sizeof(EditStep) + label.capacity() + mask.memory_bytes();
+  if (flow) bytes += flow->memory_bytes();
   bytes += surfaces_bytes(surfaces_before) + surfaces_bytes(surfaces_after);
   if (name_before) bytes += name_before->capacity();
   if (name_after) bytes += name_after->capacity();

@@ -62,6 +62,20 @@ class TileSnapshot {
   std::vector<TileDelta> touched_;  // `before` filled, `after` allocated (its bytes undefined)
 };
 
+// A flow-map edit: the velocities of the rectangle of samples it changed, before and after. A
+// stroke that made the level's first flow map (the level had none) records `created`: undoing
+// it takes the whole map away again, so the level goes back to format version 1.
+struct FlowDelta {
+  SampleRect rect;
+  bool created = false;
+  std::vector<glm::vec2> before, after;  // row-major over rect, m/s
+  size_t memory_bytes() const { return (before.size() + after.size()) * sizeof(glm::vec2); }
+};
+
+// Writes the delta's `after` (forward) or `before` velocities into `flow` (making or removing
+// the map for a delta that `created` it; `mask` gives its size).
+void apply_flow_delta(FlowMap& flow, const WaterMask& mask, const FlowDelta& delta, bool forward);
+
 // One undo step.
 struct EditStep {
   std::string label;  // for menus: "Paint", "Erase", "Fill", "Rename surface", ...
@@ -71,6 +85,7 @@ struct EditStep {
   std::optional<std::string> name_before, name_after;  // the level's name
   std::optional<RenderSettings> render_before, render_after;
   std::optional<std::vector<Prop>> props_before, props_after;
+  std::optional<FlowDelta> flow;
   uint64_t serial = 0;  // set by UndoHistory: unique per recorded (or merged) state
   size_t memory_bytes() const;
 };

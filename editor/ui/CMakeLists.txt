@@ -34,6 +34,7 @@ add_executable(tarn-editor
   command_ui.cpp
   edit_widgets.cpp
   editor_app.cpp
+  editor_flow_tool.cpp
   editor_panels.cpp
   editor_session.cpp
   mask_overlay.cpp

@@ -80,6 +80,7 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
       tools_.brush_radius_m = radius;
     }
   }
+  if (tools_.tool == Tool::kFlow) draw_flow_speed_slider();
   ImGui::Checkbox(command_button_label(commands_, CommandId::kMaskTint).c_str(), &view_.show_mask);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);

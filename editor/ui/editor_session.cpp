@@ -336,6 +336,11 @@ void EditorSession::bind_commands() {
                      drag_ = Drag::kNone;
                      set_status("stroke cancelled");
                    }
+                   if (document_ && document_->editor().flow_stroke_active()) {
+                     document_->editor().cancel_flow_stroke();
+                     drag_ = Drag::kNone;
+                     set_status("flow stroke cancelled");
+                   }
                  }});
   // Undo and redo: enabled while there is a step to take, labelled with what it is.
   auto history_step = [this](bool is_undo) -> CommandBinding {
@@ -392,6 +397,8 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
     if (drag_ == Drag::kStroke && event.code == GLFW_MOUSE_BUTTON_LEFT) {
       if (document_) document_->editor().end_stroke();
       drag_ = Drag::kNone;
+    } else if (drag_ == Drag::kFlowStroke && event.code == GLFW_MOUSE_BUTTON_LEFT) {
+      end_flow_drag();
     } else if (drag_ == Drag::kProp && event.code == GLFW_MOUSE_BUTTON_LEFT) {
       drag_ = Drag::kNone;
       props_.move_prop_armed = false;
@@ -511,6 +518,9 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
       set_status(message + ")");
       break;
     }
+    case Tool::kFlow:
+      begin_flow_drag(editor, ground ? std::optional<glm::dvec3>(ground->point_m) : std::nullopt);
+      break;
     case Tool::kSelect: {
       const std::optional<WaterHit> water = pick_water(editor.level(), ray);
       if (!water) return;
@@ -556,6 +566,7 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
         props_.prop_drag_started = true;
       break;
     }
+    case Drag::kFlowStroke:
     case Drag::kStroke: {
       if (!document_ || !viewport_.contains(cursor_px)) break;
       LevelEditor& editor = document_->editor();
@@ -563,7 +574,12 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
       const Ray ray = ray_through_pixel(camera, cursor_px - glm::dvec2(viewport_.x, viewport_.y),
                                         {viewport_.width, viewport_.height});
       if (auto ground = pick_terrain(editor.level().terrain, ray)) {
-        editor.stroke_to({ground->point_m.x, ground->point_m.z});
+        const glm::dvec2 point_m{ground->point_m.x, ground->point_m.z};
+        if (drag_ == Drag::kFlowStroke) {
+          editor.flow_stroke_to(point_m);
+        } else {
+          editor.stroke_to(point_m);
+        }
       }
       break;
     }
@@ -803,6 +819,9 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
     } else if (tools_.tool == Tool::kPaint || tools_.tool == Tool::kErase) {
       brush.radius_m = static_cast<float>(tools_.brush_radius_m);
       brush.color = tools_.tool == Tool::kPaint ? glm::vec3(1.0f) : glm::vec3(1.0f, 0.35f, 0.3f);
+    } else if (tools_.tool == Tool::kFlow) {
+      brush.radius_m = static_cast<float>(tools_.brush_radius_m);
+      brush.color = {0.35f, 0.75f, 1.0f};
     } else if (tools_.tool == Tool::kFill) {
       brush.radius_m = 1.5f;
       brush.color = {1.0f, 0.85f, 0.2f};

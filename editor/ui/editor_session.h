@@ -83,7 +83,11 @@ class EditorSession {
   static constexpr world::ViewId kViewportView = 0;
   // What to do once the unsaved-changes question is answered (or a pending Save As succeeds).
   enum class Pending { kNone, kQuit, kOpen, kNew };
-  enum class Drag { kNone, kStroke, kRotate, kPan, kProp };
+  enum class Drag { kNone, kStroke, kRotate, kPan, kProp, kFlowStroke };
+  // --- The Flow tool (editor_flow_tool.cpp) ---
+  void begin_flow_drag(LevelEditor& editor, const std::optional<glm::dvec3>& ground_m);
+  void end_flow_drag();
+  void draw_flow_speed_slider();
 
   // --- Frame loop pieces (editor_session.cpp) ---
   void install_callbacks();

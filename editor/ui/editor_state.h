@@ -17,13 +17,14 @@
 
 namespace tarn::editor {
 
-enum class Tool { kPaint, kErase, kFill, kSelect };
+enum class Tool { kPaint, kErase, kFill, kSelect, kFlow };
 // The command that picks each tool (its label names the tool), in the toolbar's order.
 inline constexpr std::pair<CommandId, Tool> kToolCommands[] = {
     {CommandId::kPaintTool, Tool::kPaint},
     {CommandId::kEraseTool, Tool::kErase},
     {CommandId::kFillTool, Tool::kFill},
-    {CommandId::kSelectTool, Tool::kSelect}};
+    {CommandId::kSelectTool, Tool::kSelect},
+    {CommandId::kFlowTool, Tool::kFlow}};
 
 // The viewport tool and its brush, and whether the next click adds a surface.
 struct ToolState {
@@ -36,6 +37,7 @@ struct ToolState {
   double brush_radius_m = 6.0;
   bool place_surface_armed = false;   // the next viewport click adds a surface there
   double new_surface_offset_m = 1.0;  // above the clicked ground
+  double flow_speed_m_s = 1.0;        // what the Flow tool paints, 0..schema::kMaxFlowSpeedMPerS
 
   void scale_brush(double factor) {
     brush_radius_m = std::clamp(brush_radius_m * factor, kMinBrushRadiusM, kMaxBrushRadiusM);

@@ -62,6 +62,8 @@ const vec3 kLayerTile = vec3(13.0, 7.0, 3.0);
 const vec2 kLayerVelocity[3] = vec2[3](vec2(0.31, 0.17), vec2(-0.23, 0.29), vec2(0.11, -0.37));
 const vec3 kLayerStrength = vec3(0.07, 0.05, 0.035);  // typical tilt of each layer
 
+#include "common/flow.glsl"
+
 vec3 detail_normal(vec3 base) {
   vec2 slope = vec2(0.0);
   for (int k = 0; k < 3; ++k) {
@@ -227,7 +229,9 @@ void main() {
   }
 
   vec3 n = normalize(v_normal);
-  if (u_detail_normals) n = detail_normal(n);
+  vec2 flow_m_s = flow_at(v_world_pos.xz);
+  if (u_detail_normals) n = flow_blended_normal(normalize(v_normal), detail_normal(n),
+                                                v_world_pos.xz, flow_m_s);
   vec3 view_dir = normalize(v_world_pos - u_camera_pos);
   vec2 bend = n.xz * u_distortion;
 
@@ -278,5 +282,6 @@ void main() {
   if (u_specular) {
     color += kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 600.0) * 3.0;
   }
+  color = mix(color, flow_foam_color(), flow_streaks(v_world_pos.xz, flow_m_s));
   o_color = vec4(apply_haze(color, v_world_pos), 1.0);  // linear HDR
 }

@@ -1,6 +1,7 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
   common/terrain_shading.glsl
+  common/flow.glsl
   common/water_mask.glsl
   fullscreen.vert
   marker.frag

@@ -30,7 +30,8 @@ enum Unit : GLuint {
   kReflectionAUnit,
   kReflectionBUnit,
   kReflectionDepthAUnit,
-  kReflectionDepthBUnit
+  kReflectionDepthBUnit,
+  kFlowUnit
 };
 // Row 3 of inverse(view_projection): dot it with (ndc, 1) and take the reciprocal for the clip
 // w of the point behind that NDC position (the march's depths in metres).
@@ -97,7 +98,39 @@ Status WaterRenderer::sync(const world::FrameState& frame) {
     kept.emplace(s.id, std::move(grid));
   }
   grids_ = std::move(kept);
+  sync_flow(frame);
   return heights_.sync(frame);
+}
+
+void WaterRenderer::sync_flow(const world::FrameState& frame) {
+  if (flow_version_ == frame.flow_version) return;
+  flow_version_ = frame.flow_version;
+  const FlowMap* flow = frame.flow;
+  if (!flow || flow->empty()) {
+    flow_ = {};
+    flow_size_ = glm::ivec2(0);
+    return;
+  }
+  if (flow_size_ != glm::ivec2(flow->width, flow->height)) {
+    flow_ = gl::make_texture(GL_TEXTURE_2D);
+    // Full floats: the map holds the exact m/s the level stores (16-bit steps are 0.3 mm/s).
+    glTextureStorage2D(flow_.get(), 1, GL_RG32F, flow->width, flow->height);
+    glTextureParameteri(flow_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(flow_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(flow_.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(flow_.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    flow_size_ = glm::ivec2(flow->width, flow->height);
+  }
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTextureSubImage2D(flow_.get(), 0, 0, 0, flow->width, flow->height, GL_RG, GL_FLOAT,
+                      flow->velocity_m_s.data());
+}
+
+void WaterRenderer::bind_flow(const gl::ShaderProgram& program) const {
+  program.set("u_flow", static_cast<int>(kFlowUnit));
+  program.set("u_has_flow", flow_ ? 1 : 0);
+  program.set("u_flow_terrain_size_m", terrain_size_m_);
+  glBindTextureUnit(kFlowUnit, flow_.get());
 }
 
 void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
@@ -219,6 +252,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   glBindTextureUnit(kSceneDepthUnit, inputs.scene_depth);
   glBindTextureUnit(kCutoffUnit, inputs.cutoff);
   glBindTextureUnit(kDetailUnit, detail_slopes_.get());
+  bind_flow(p);
   timed_ = probes_.gpu_time;
   if (timed_) {
     if (!time_query_) time_query_ = gl::make_query(GL_TIME_ELAPSED);

@@ -140,6 +140,12 @@ class WaterRenderer {
   glm::ivec2 mask_size_{0};
   uint64_t mask_version_ = 0;  // the frame mask version mask_ holds
   gl::Texture detail_slopes_;
+  // The level's flow map (RG32F m/s), none without one; flow_version_ is the frame's it holds.
+  void sync_flow(const world::FrameState& frame);
+  void bind_flow(const gl::ShaderProgram& program) const;
+  gl::Texture flow_;
+  glm::ivec2 flow_size_{0};
+  uint64_t flow_version_ = 0;
   gl::VertexArray vao_;        // attribute-less: vertices come from gl_VertexID and the heights
   std::map<int, Grid> grids_;  // by surface id
   WaterHeights heights_;

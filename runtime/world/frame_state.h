@@ -52,6 +52,8 @@ struct FrameState {
   WaterSimulation* water = nullptr;
   const WaterMask* mask = nullptr;    // the level's water mask (the shader cuts water to it)
   uint64_t mask_version = 0;          // changes whenever the mask does
+  const FlowMap* flow = nullptr;      // the level's flow map (empty: all water still)
+  uint64_t flow_version = 0;          // changes whenever the flow map does
   GpuWork gpu_work;                   // for wave surfaces simulated on the GPU
   std::vector<glm::mat4> prop_poses;  // per level prop: asset frame to world, scale included
 };

@@ -77,6 +77,7 @@ Status World::update_level(const Level& level, const std::filesystem::path& leve
     return Error{"", "", "the edited level has another terrain: make a new world for it"};
   }
   const bool mask_changed = level.water.mask != level_->water.mask;
+  const bool flow_changed = level.water.flow != level_->water.flow;
   std::set<int> changed;
   if (mask_changed) changed = surfaces_with_changed_samples(level_->water.mask, level.water.mask);
   for (const WaterSurface& s : level.water.surfaces) {
@@ -111,6 +112,7 @@ Status World::update_level(const Level& level, const std::filesystem::path& leve
     place_props(assets);
   }
   if (mask_changed) ++mask_version_;
+  if (flow_changed) ++flow_version_;
   schedule_ = reflect::options_from(level_->schedule);
   render_ = level_->render;
   if (surfaces_changed) refresh_reflective_surfaces();
@@ -179,6 +181,8 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
   frame.water = &water_;
   frame.mask = &level_->water.mask;
   frame.mask_version = mask_version_;
+  frame.flow = &level_->water.flow;
+  frame.flow_version = flow_version_;
   frame.gpu_work = water_.take_gpu_work();
   // The steps taken so far were planned by the last frame; this camera plans the next ones.
   water_.plan_sleep(camera, time_s);

@@ -101,6 +101,7 @@ class World {
   WorldOptions options_;
   std::vector<glm::mat4> prop_poses_;  // per level prop
   uint64_t mask_version_ = 1;
+  uint64_t flow_version_ = 1;  // FrameState::flow_version: the renderer uploads on a change
 
   reflect::ScheduleOptions schedule_;
   RenderSettings render_;

@@ -1,6 +1,7 @@
 # tarn-bench: the benchmark suites, one file per suite (bench_<suite>.cpp), dispatched by
 # tarn_bench_main.cpp. Timings are reported (docs/benchmarks.md), never asserted.
 add_executable(tarn-bench
+  bench_flow.cpp
   bench_paint.cpp
   bench_reflections.cpp
   bench_scale.cpp

@@ -30,6 +30,8 @@ struct BenchSuite {
   SuiteMain run;
 };
 
+// bench_flow.cpp: the water pass with a level's flow map against the same level's still water.
+int run_flow_suite(std::span<const std::string> args);
 // bench_paint.cpp: the editor's brush on a big mask, stroke commits and undo memory.
 int run_paint_suite(std::span<const std::string> args);
 // bench_reflections.cpp: every reflection policy at one capture budget along a camera path:

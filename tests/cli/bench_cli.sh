@@ -22,6 +22,7 @@ helps() {  # helps NAME PATTERN ARGS...: exit 0, PATTERN on stdout, nothing on s
 helps "--help lists the suites" '^  reflections ' --help
 helps "paint --help" '^usage: tarn-bench paint' paint --help
 helps "reflections --help" '--captures K' reflections --help
+helps "flow --help" '^usage: tarn-bench flow' flow --help
 refused "no suite" "SUITE: missing"
 refused "unknown suite" "mystery: unknown suite" mystery
 refused "unknown option" "--fast: unknown option" --fast
@@ -32,5 +33,8 @@ refused "captures over the level limit" "--captures: needs a capture count, in \
 refused "repeated option" "--frames: given more than once$" reflections --frames 10 --frames 20
 refused "unknown lookup" "--lookup: must be plain, march or both$" reflections --lookup fancy
 refused "warm-up too long" "--warmup: must be smaller than --frames$" reflections --frames 10 --warmup 10
+refused "flow warm-up too long" "--warmup: must be smaller than --frames$" flow --frames 10 --warmup 10
+refused "flow on a level without a flow map" "water.flow: the level has no flow map to measure$" \
+  flow --level "$(dirname "$0")/../golden/levels/pool"
 
 finish

@@ -34,7 +34,7 @@ refused "repeated option" "--frames: given more than once$" reflections --frames
 refused "unknown lookup" "--lookup: must be plain, march or both$" reflections --lookup fancy
 refused "warm-up too long" "--warmup: must be smaller than --frames$" reflections --frames 10 --warmup 10
 refused "flow warm-up too long" "--warmup: must be smaller than --frames$" flow --frames 10 --warmup 10
-refused "flow on a level without a flow map" "water.flow: the level has no flow map to measure$" \
+refused "flow on a level without a flow map" ".*/pool: water.flow: the level has no flow map to measure$" \
   flow --level "$(dirname "$0")/../golden/levels/pool"
 
 finish

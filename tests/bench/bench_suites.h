@@ -20,6 +20,8 @@ inline int exit_code_after_gl_errors(const gl::HeadlessContext& context) {
   return 0;
 }
 
+// bench_flow.cpp: the water pass with a level's flow map against the same level's still water.
+int run_flow_suite(std::span<const std::string> args);
 // bench_paint.cpp: the editor's brush on a big mask, stroke commits and undo memory.
 int run_paint_suite(std::span<const std::string> args);
 // bench_reflections.cpp: every reflection policy at one capture budget along a camera path:

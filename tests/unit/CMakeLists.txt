@@ -14,11 +14,13 @@ add_executable(tarn_unit_tests
   editor_shortcuts_test.cpp
   editor_state_test.cpp
   fill_to_spill_test.cpp
+  flow_brush_test.cpp
   fuzz_regressions_test.cpp
   gltf_asset_test.cpp
   level_drag_test.cpp
   level_export_test.cpp
   level_fixture.cpp
+  level_format_v2_test.cpp
   level_io_test.cpp
   level_validation_test.cpp
   mirror_test.cpp

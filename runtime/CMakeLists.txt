@@ -16,6 +16,7 @@ add_library(tarn_level STATIC
   level/level_images.cpp
   level/level_io.cpp
   level/level_schema.cpp
+  level/shore_field.cpp
   level/spill_basin.cpp
   level/surface_settings.cpp
   level/terrain_grid.cpp

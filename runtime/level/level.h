@@ -145,7 +145,7 @@ struct ScheduleSettings {
 };
 
 // What the water shader does. Every effect can be switched off, for debugging and for golden
-// tests of each effect on its own (the viewer's keys 1-7 toggle them at run time).
+// tests of each effect on its own (the viewer's keys 1-9 toggle them at run time).
 struct WaterEffects {
   bool reflection = true;      // planar captures; off: the sky alone is reflected
   bool refraction = true;      // the scene under the surface, bent by the normal
@@ -154,11 +154,17 @@ struct WaterEffects {
   bool specular = true;        // the sun's highlight
   bool detail_normals = true;  // the animated fBm normal layers
   bool displacement = true;    // simulated heights raise the mesh and bend the normal
+  // The terrain's layered procedural material (grass, rock, shore, wet band; TerrainMaterial);
+  // off: the plain height-and-slope colouring.
+  bool terrain_materials = true;
+  // Water faded out where it is shallow (no hard line at the terrain) and a foam band along
+  // the simulated waterline.
+  bool shoreline = true;
   bool operator==(const WaterEffects&) const = default;
 };
 
 // Each effect's name in the level format and on command lines, in the order of the viewer's
-// keys 1-7.
+// keys 1-9.
 struct WaterEffectFlag {
   const char* name;  // "detail_normals"
   bool WaterEffects::*flag;
@@ -170,17 +176,38 @@ struct WaterEffectFlag {
     return text;
   }
 };
-inline constexpr std::array<WaterEffectFlag, 7> kWaterEffectFlags = {
+inline constexpr std::array<WaterEffectFlag, 9> kWaterEffectFlags = {
     {{"reflection", &WaterEffects::reflection},
      {"refraction", &WaterEffects::refraction},
      {"fresnel", &WaterEffects::fresnel},
      {"fog", &WaterEffects::fog},
      {"specular", &WaterEffects::specular},
      {"detail_normals", &WaterEffects::detail_normals},
-     {"displacement", &WaterEffects::displacement}}};
+     {"displacement", &WaterEffects::displacement},
+     {"terrain_materials", &WaterEffects::terrain_materials},
+     {"shoreline", &WaterEffects::shoreline}}};
+
+// The terrain's procedural layers (effect terrain_materials, docs/water-rendering.md): grass
+// below, dry grass on high ground, rock where the ground is steeper than rock_slope_deg,
+// shore colour within shore_band_m of the nearest water, and a darker wet band up to
+// wet_band_m above that water's level. Colours are linear RGB albedo, 0..1.
+struct TerrainMaterial {
+  glm::dvec3 grass_color{0.16, 0.30, 0.08};
+  glm::dvec3 dry_color{0.42, 0.38, 0.24};  // the highest ground
+  glm::dvec3 rock_color{0.40, 0.38, 0.35};
+  glm::dvec3 shore_color{0.52, 0.46, 0.33};  // sand; a darker brown reads as mud
+  double rock_slope_deg = 35.0;              // slope from the horizontal where rock takes over
+  double shore_band_m = 3.0;                 // horizontal distance from the water's edge
+  double wet_band_m = 0.35;                  // height above the water's level that is wet
+  // Wavelengths of the two procedural detail layers, metres: the coarse one varies the colour
+  // over patches, the fine one over a few steps.
+  glm::dvec2 detail_scales_m{14.0, 1.6};
+  bool operator==(const TerrainMaterial&) const = default;
+};
 
 struct RenderSettings {
   WaterEffects effects;
+  TerrainMaterial terrain_material;
   double fresnel_exponent = 5.0;  // Schlick's power; 5 is the physical fit
   double distortion = 0.04;       // lookup offset per unit of normal tilt, in screen fractions
   bool operator==(const RenderSettings&) const = default;

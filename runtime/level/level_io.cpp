@@ -253,6 +253,19 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
   }
   r.number("fresnel_exponent", s.fresnel_exponent);
   r.number("distortion", s.distortion);
+  if (r.has("terrain_material")) {
+    ObjectReader m(r.required("terrain_material"), r.place("terrain_material"), file);
+    TerrainMaterial& t = s.terrain_material;
+    m.vector<3>("grass_color", t.grass_color);
+    m.vector<3>("dry_color", t.dry_color);
+    m.vector<3>("rock_color", t.rock_color);
+    m.vector<3>("shore_color", t.shore_color);
+    m.number("rock_slope_deg", t.rock_slope_deg);
+    m.number("shore_band_m", t.shore_band_m);
+    m.number("wet_band_m", t.wet_band_m);
+    m.vector<2>("detail_scales_m", t.detail_scales_m);
+    m.finish();
+  }
   r.finish();
   return s;
 }
@@ -470,6 +483,14 @@ ordered_json vec_json(const auto& v) {
   return out;
 }
 
+// A number as itself, a vector as vec_json does.
+ordered_json vec_json_or_number(double v) {
+  return v;
+}
+ordered_json vec_json_or_number(const auto& v) {
+  return vec_json(v);
+}
+
 }  // namespace
 
 fs::path level_json_path(const fs::path& path) {
@@ -651,6 +672,23 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
     root["render"] = {{"effects", effects},
                       {"fresnel_exponent", level.render.fresnel_exponent},
                       {"distortion", level.render.distortion}};
+    // Each material key only where it differs from the default, so a level that changes one
+    // colour says just that.
+    const TerrainMaterial& m = level.render.terrain_material;
+    const TerrainMaterial defaults;
+    ordered_json material = ordered_json::object();
+    const auto put = [&material](const char* key, const auto& value, const auto& default_value) {
+      if (value != default_value) material[key] = vec_json_or_number(value);
+    };
+    put("grass_color", m.grass_color, defaults.grass_color);
+    put("dry_color", m.dry_color, defaults.dry_color);
+    put("rock_color", m.rock_color, defaults.rock_color);
+    put("shore_color", m.shore_color, defaults.shore_color);
+    put("rock_slope_deg", m.rock_slope_deg, defaults.rock_slope_deg);
+    put("shore_band_m", m.shore_band_m, defaults.shore_band_m);
+    put("wet_band_m", m.wet_band_m, defaults.wet_band_m);
+    put("detail_scales_m", m.detail_scales_m, defaults.detail_scales_m);
+    if (!material.empty()) root["render"]["terrain_material"] = material;
   }
   // Likewise: old levels keep their bytes.
   if (level.simulation != SimulationSettings{}) {

@@ -172,6 +172,16 @@ void check_schedule(const Checker& c, const ScheduleSettings& s) {
 void check_render(const Checker& c, const RenderSettings& r) {
   c.in(kFresnelExponentRange, r.fresnel_exponent, "render.fresnel_exponent");
   c.in(kDistortionRange, r.distortion, "render.distortion");
+  const TerrainMaterial& m = r.terrain_material;
+  const std::string at = "render.terrain_material";
+  c.in(kTerrainColorRange, m.grass_color, at + ".grass_color");
+  c.in(kTerrainColorRange, m.dry_color, at + ".dry_color");
+  c.in(kTerrainColorRange, m.rock_color, at + ".rock_color");
+  c.in(kTerrainColorRange, m.shore_color, at + ".shore_color");
+  c.in(kRockSlopeRangeDeg, m.rock_slope_deg, at + ".rock_slope_deg");
+  c.in(kShoreBandRangeM, m.shore_band_m, at + ".shore_band_m");
+  c.in(kWetBandRangeM, m.wet_band_m, at + ".wet_band_m");
+  c.in(kDetailScaleRangeM, m.detail_scales_m, at + ".detail_scales_m");
 }
 
 void check_simulation(const Checker& c, const SimulationSettings& s) {

@@ -89,6 +89,13 @@ inline constexpr Range kScheduleWeightRange{0.0, 1000.0};
 inline constexpr Range kSharePxRange{0.0, 64.0};  // near-level sharing's bound, screen pixels
 inline constexpr Range kFresnelExponentRange{0.5, 16.0};
 inline constexpr Range kDistortionRange{0.0, 0.25};
+// render.terrain_material (TerrainMaterial)
+inline constexpr Range kTerrainColorRange{0.0, 1.0};  // linear RGB albedo
+// Rock's slope threshold from the horizontal: 0 would make every flat field rock, 90 none.
+inline constexpr Range kRockSlopeRangeDeg{0.0, 90.0, true};
+inline constexpr Range kShoreBandRangeM{0.0, 1000.0};  // 0: no shore layer
+inline constexpr Range kWetBandRangeM{0.0, 100.0};     // 0: no wet band
+inline constexpr Range kDetailScaleRangeM{0.01, 10000.0};
 inline constexpr Range kFieldOfViewRangeDeg{1.0, 179.0};
 
 // --- simulation budget (SimulationSettings) ---

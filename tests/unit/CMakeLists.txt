@@ -28,6 +28,7 @@ add_executable(tarn_unit_tests
   schedule_options_test.cpp
   sim_options_test.cpp
   sim_test.cpp
+  shore_field_test.cpp
   spill_basin_test.cpp
   terrain_lod_test.cpp
   terrain_mesh_test.cpp

@@ -76,6 +76,22 @@ TEST(LevelIo, RenderSettingsRoundTripAndDefaultsAreNotWritten) {
   EXPECT_TRUE(loaded->level.render.effects.reflection);
 }
 
+TEST(LevelIo, TerrainMaterialRoundTripsAndWritesOnlyWhatDiffers) {
+  ScratchDir tuned;
+  Level level = make_small_level();
+  level.render.terrain_material.shore_color = {0.30, 0.22, 0.15};  // mud
+  level.render.terrain_material.wet_band_m = 0.8;
+  ASSERT_TRUE(save_level(level, tuned.path()).ok());
+  const std::string text = read_text(tuned / "level.json");
+  EXPECT_NE(text.find("\"shore_color\""), std::string::npos);
+  EXPECT_NE(text.find("\"wet_band_m\""), std::string::npos);
+  EXPECT_EQ(text.find("\"grass_color\""), std::string::npos);
+  EXPECT_EQ(text.find("\"detail_scales_m\""), std::string::npos);
+  auto loaded = load_level(tuned.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level.render, level.render);
+}
+
 TEST(LevelIo, SimulationSettingsRoundTripAndDefaultsAreNotWritten) {
   ScratchDir plain, budgeted;
   Level level = make_small_level();

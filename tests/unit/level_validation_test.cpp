@@ -219,6 +219,25 @@ TEST_F(LevelValidation, FresnelExponentOutOfRange) {
   expect_refused("level.json", "render.fresnel_exponent", "must be in");
 }
 
+TEST_F(LevelValidation, TerrainMaterialOutOfRangeOrUnknownIsRefused) {
+  json j = read_json();
+  j["render"]["terrain_material"]["rock_slope_deg"] = 0.0;  // every flat field rock
+  write_json(j);
+  expect_refused("level.json", "render.terrain_material.rock_slope_deg", "must be in");
+  j["render"]["terrain_material"] = {{"grass_color", {0.2, 1.5, 0.1}}};
+  write_json(j);
+  expect_refused("level.json", "render.terrain_material.grass_color[1]", "must be in");
+  j["render"]["terrain_material"] = {{"wet_band_m", -0.1}};
+  write_json(j);
+  expect_refused("level.json", "render.terrain_material.wet_band_m", "must be in");
+  j["render"]["terrain_material"] = {{"detail_scales_m", {4.0}}};
+  write_json(j);
+  expect_refused("level.json", "render.terrain_material.detail_scales_m", "array of 2");
+  j["render"]["terrain_material"] = {{"sand_color", {0.5, 0.5, 0.5}}};
+  write_json(j);
+  expect_refused("level.json", "render.terrain_material.sand_color", "is not a known field");
+}
+
 TEST_F(LevelValidation, SimulationBudgetOutOfRangeOrUnknownIsRefused) {
   json j = read_json();
   j["simulation"]["max_cells_per_step"] = -1;

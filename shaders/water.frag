@@ -5,6 +5,8 @@
 // a normal from the simulated heights and animated fBm detail layers. Linear HDR out.
 #include "common/lighting.glsl"
 #include "common/water_mask.glsl"
+#include "common/noise.glsl"
+#include "common/shoreline.glsl"
 
 in vec3 v_world_pos;
 in vec3 v_normal;  // from the simulated heights
@@ -277,6 +279,17 @@ void main() {
   vec3 color = mix(refracted, reflection, fresnel);
   if (u_specular) {
     color += kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 600.0) * 3.0;
+  }
+  if (u_shoreline) {
+    // The ground straight behind this pixel, unbent: the fade must meet the terrain's own
+    // edge there.
+    vec2 uv = gl_FragCoord.xy / u_viewport_size;
+    float scene_m = length(view_point(uv, texture(u_scene_depth, uv).r));
+    float surface_m = length((u_view * vec4(v_world_pos, 1.0)).xyz);
+    float through_m = max(scene_m - surface_m, 0.0);
+    color = apply_shoreline(color, texture(u_scene_color, uv).rgb, through_m,
+                            through_m * max(-view_dir.y, 0.0), v_world_pos.xz, v_height_m,
+                            u_time_s);
   }
   o_color = vec4(apply_haze(color, v_world_pos), 1.0);  // linear HDR
 }

@@ -1,5 +1,8 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
+  common/noise.glsl
+  common/shoreline.glsl
+  common/terrain_material.glsl
   common/terrain_shading.glsl
   common/water_mask.glsl
   fullscreen.vert

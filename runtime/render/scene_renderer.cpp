@@ -102,6 +102,30 @@ std::vector<SurfaceReflection> SceneRenderer::surface_reflections(
   return out;
 }
 
+std::vector<WetBandSurface> SceneRenderer::wet_band_surfaces(const world::FrameState& frame) {
+  // The surfaces nearest the eye (by their grids' boxes), so the band the camera sees close up
+  // moves with the water.
+  if (!frame.water) return {};
+  const world::WaterSimulation& water = *frame.water;
+  const glm::vec3 eye = frame.camera.position_m;
+  std::vector<std::pair<float, size_t>> by_distance;
+  for (size_t k = 0; k < water.surfaces().size(); ++k) {
+    const glm::vec4 box = water.surfaces()[k].outer_m;
+    const glm::vec2 nearest =
+        glm::clamp(glm::vec2(eye.x, eye.z), glm::vec2(box.x, box.y), glm::vec2(box.z, box.w));
+    by_distance.emplace_back(glm::distance(nearest, glm::vec2(eye.x, eye.z)), k);
+  }
+  std::sort(by_distance.begin(), by_distance.end());
+  std::vector<WetBandSurface> out;
+  for (const auto& [distance_m, k] : by_distance) {
+    if (out.size() == kMaxWetBandSurfaces) break;
+    const world::WaterSimulation::Surface& s = water.surfaces()[k];
+    out.push_back({water_.heights_texture(water, k), s.origin_m, s.cell_m,
+                   glm::ivec2(s.width, s.height), s.level_m});
+  }
+  return out;
+}
+
 std::vector<uint8_t> SceneRenderer::read_water_mask() const {
   if (!hdr_) return {};
   const int w = hdr_->width(), h = hdr_->height();
@@ -123,6 +147,8 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   const glm::ivec2 size_px(target.width(), target.height());
   if (Status synced = water_.sync(frame); !synced) return synced.error();
   props_.set_poses(frame.prop_poses);
+  terrain_.sync(frame);
+  terrain_.set_wet_band_surfaces(wet_band_surfaces(frame));
 
   ReflectionCaptures& captures = captures_[frame.view];
   world::FrameReport report;

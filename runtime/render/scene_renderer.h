@@ -104,6 +104,8 @@ class SceneRenderer {
                            glm::ivec2 size_px);
   std::vector<SurfaceReflection> surface_reflections(const world::FrameState& frame,
                                                      const ReflectionCaptures& captures) const;
+  // The surfaces whose heights the terrain's wet band follows this frame.
+  std::vector<WetBandSurface> wet_band_surfaces(const world::FrameState& frame);
 
   SceneLighting lighting_;
   SkyRenderer sky_;

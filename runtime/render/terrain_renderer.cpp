@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 namespace tarn::render {
 
@@ -12,6 +13,8 @@ namespace {
 // Texture units of the LOD program.
 constexpr GLuint kHeightsUnit = 0;
 constexpr GLuint kNormalsUnit = 1;
+constexpr GLuint kShoreUnit = 2;         // both programs
+constexpr GLuint kFirstWetBandUnit = 3;  // kMaxWetBandSurfaces units from here
 
 // Per patch: origin sample i, j, samples per grid quad, morph start and end (metres).
 constexpr int kInstanceFloats = 5;
@@ -121,7 +124,75 @@ Result<TerrainRenderer> TerrainRenderer::create(const Terrain& terrain) {
   glVertexArrayBindingDivisor(patch_vao, 1, 1);
   float_attribute(patch_vao, 1, 3, 0, 1);                  // patch origin and step
   float_attribute(patch_vao, 2, 2, 3 * sizeof(float), 1);  // morph distances
+  // No water until the first sync.
+  ShoreField dry;
+  dry.width = dry.height = 1;
+  dry.distance_m = {kNoShoreM};
+  dry.level_m = {-kNoShoreM};
+  renderer.upload_shore(dry);
   return renderer;
+}
+
+void TerrainRenderer::upload_shore(const ShoreField& field) {
+  std::vector<float> texels(field.distance_m.size() * 2);
+  for (size_t k = 0; k < field.distance_m.size(); ++k) {
+    texels[2 * k] = field.distance_m[k];
+    texels[2 * k + 1] = field.level_m[k];
+  }
+  shore_ = make_sample_texture(GL_RG32F, field.width, field.height);
+  glTextureParameteri(shore_.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(shore_.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureSubImage2D(shore_.get(), 0, 0, 0, field.width, field.height, GL_RG, GL_FLOAT,
+                      texels.data());
+}
+
+void TerrainRenderer::sync(const world::FrameState& frame) {
+  render_ = frame.render;
+  if (!frame.mask || !frame.water) return;
+  std::vector<std::pair<int, float>> levels;
+  for (const world::WaterSimulation::Surface& s : frame.water->surfaces())
+    levels.emplace_back(s.id, s.level_m);
+  if (shore_synced_ && frame.mask_version == shore_mask_version_ && levels == shore_levels_) return;
+  Water water;
+  water.mask = *frame.mask;
+  for (const auto& [id, level_m] : levels) {
+    WaterSurface surface;
+    surface.id = id;
+    surface.level_m = level_m;
+    water.surfaces.push_back(surface);
+  }
+  upload_shore(compute_shore_field(terrain_, water));
+  shore_mask_version_ = frame.mask_version;
+  shore_levels_ = std::move(levels);
+  shore_synced_ = true;
+}
+
+void TerrainRenderer::set_material_uniforms(const gl::ShaderProgram& program) const {
+  const TerrainMaterial& m = render_.terrain_material;
+  program.set("u_terrain_materials", render_.effects.terrain_materials ? 1 : 0);
+  program.set("u_shore", static_cast<int>(kShoreUnit));
+  program.set("u_terrain_extent_m", glm::vec2(terrain_.size_m));
+  program.set("u_grass_color", glm::vec3(m.grass_color));
+  program.set("u_dry_color", glm::vec3(m.dry_color));
+  program.set("u_rock_color", glm::vec3(m.rock_color));
+  program.set("u_shore_color", glm::vec3(m.shore_color));
+  program.set("u_rock_cos", static_cast<float>(std::cos(glm::radians(m.rock_slope_deg))));
+  program.set("u_shore_band_m", static_cast<float>(m.shore_band_m));
+  program.set("u_wet_band_m", static_cast<float>(m.wet_band_m));
+  program.set("u_detail_scales_m", glm::vec2(m.detail_scales_m));
+  glBindTextureUnit(kShoreUnit, shore_.get());
+  const int count = static_cast<int>(wet_band_surfaces_.size());
+  program.set("u_ripple_count", count);
+  for (int k = 0; k < static_cast<int>(kMaxWetBandSurfaces); ++k) {
+    const std::string at = "[" + std::to_string(k) + "]";
+    program.set(("u_ripple_heights" + at).c_str(), static_cast<int>(kFirstWetBandUnit) + k);
+    if (k >= count) continue;
+    const WetBandSurface& s = wet_band_surfaces_[static_cast<size_t>(k)];
+    program.set(("u_ripple_grid" + at).c_str(),
+                glm::vec4(s.origin_m.x, s.origin_m.y, s.cell_m, s.level_m));
+    program.set(("u_ripple_size" + at).c_str(), s.size);
+    glBindTextureUnit(kFirstWetBandUnit + static_cast<GLuint>(k), s.heights);
+  }
 }
 
 void TerrainRenderer::draw(const RenderView& view, const SceneLighting& lighting,
@@ -131,6 +202,7 @@ void TerrainRenderer::draw(const RenderView& view, const SceneLighting& lighting
   program.set("u_view_proj", view.view_projection);
   program.set("u_height_range_m", height_range_m_);
   set_lighting_uniforms(program, view.eye_m, lighting);
+  set_material_uniforms(program);
   if (detail.error_px > 0.0) {
     draw_patches(view, detail);
   } else {

@@ -211,6 +211,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   p.set("u_fog", e.fog ? 1 : 0);
   p.set("u_specular", e.specular ? 1 : 0);
   p.set("u_detail_normals", e.detail_normals ? 1 : 0);
+  p.set("u_shoreline", e.shoreline ? 1 : 0);
   p.set("u_fresnel_exponent", static_cast<float>(settings_.fresnel_exponent));
   p.set("u_distortion", static_cast<float>(settings_.distortion));
   p.set("u_heights_view_m", heights_view_m_);

@@ -94,6 +94,10 @@ class WaterRenderer {
   // surfaces upload changed heights as they are drawn.
   void draw(const RenderView& view, const SceneLighting& lighting, const world::FrameState& frame,
             const WaterPassInputs& inputs, std::span<const SurfaceReflection> reflections);
+  // The heights texture of surface `index` of `water` (after sync; see WaterHeights::texture).
+  GLuint heights_texture(const world::WaterSimulation& water, size_t index) {
+    return heights_.texture(water, index);
+  }
   // The GPU-simulated heights of a surface (see WaterHeights::gpu_heights).
   std::vector<float> gpu_heights(int surface_id) const { return heights_.gpu_heights(surface_id); }
   // Bytes of GPU memory surface `surface_id`'s water holds: its height textures and its share

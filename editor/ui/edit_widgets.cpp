@@ -21,3 +21,11 @@ bool drag_double(const char* label, double& value, float speed, double min, doub
 }
 
 }  // namespace tarn::editor
+
+bool colour_edit(const char* label, glm::dvec3& rgb) {
+  float colour[3] = {static_cast<float>(rgb.r), static_cast<float>(rgb.g),
+                     static_cast<float>(rgb.b)};
+  if (!ImGui::ColorEdit3(label, colour, ImGuiColorEditFlags_Float)) return false;
+  rgb = glm::clamp(glm::dvec3(colour[0], colour[1], colour[2]), 0.0, 1.0);
+  return true;
+}

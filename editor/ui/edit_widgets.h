@@ -29,4 +29,7 @@ class EditCoalescing {
 bool drag_double(const char* label, double& value, float speed, double min, double max,
                  const char* format);
 
+// ImGui::ColorEdit3 over a linear RGB colour of doubles (components 0..1).
+bool colour_edit(const char* label, glm::dvec3& rgb);
+
 }  // namespace tarn::editor

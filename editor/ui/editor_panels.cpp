@@ -150,6 +150,31 @@ void EditorSession::draw_water_rendering_settings() {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
+  // The terrain's material layers (render.terrain_material), used while terrain materials
+  // is on.
+  if (ImGui::TreeNode("Terrain material")) {
+    TerrainMaterial& m = render.terrain_material;
+    const auto edited = [&](bool widget_changed) {
+      if (!widget_changed) return;
+      changed = true;
+      coalesce = slider_edits_.continues_previous();
+    };
+    edited(colour_edit("Grass", m.grass_color));
+    edited(colour_edit("Dry grass", m.dry_color));
+    edited(colour_edit("Rock", m.rock_color));
+    edited(colour_edit("Shore", m.shore_color));
+    edited(drag_double("Rock slope (deg)", m.rock_slope_deg, 0.2f, 0.1,
+                       schema::kRockSlopeRangeDeg.max, "%.1f"));
+    edited(drag_double("Shore band (m)", m.shore_band_m, 0.05f, schema::kShoreBandRangeM.min,
+                       schema::kShoreBandRangeM.max, "%.2f"));
+    edited(drag_double("Wet band (m)", m.wet_band_m, 0.01f, schema::kWetBandRangeM.min,
+                       schema::kWetBandRangeM.max, "%.2f"));
+    edited(drag_double("Coarse detail (m)", m.detail_scales_m.x, 0.1f,
+                       schema::kDetailScaleRangeM.min, schema::kDetailScaleRangeM.max, "%.2f"));
+    edited(drag_double("Fine detail (m)", m.detail_scales_m.y, 0.01f,
+                       schema::kDetailScaleRangeM.min, schema::kDetailScaleRangeM.max, "%.2f"));
+    ImGui::TreePop();
+  }
   if (!changed) return;
   // The shader's switches need no new scene: applied to the one on screen, the water keeps
   // its ripples and no rebuild is paid (undo and redo of them still rebuild).

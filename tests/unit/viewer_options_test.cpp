@@ -114,8 +114,15 @@ TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
   EXPECT_EQ(parse_effects("all"), WaterEffects{});
   const auto none = parse_effects("none");
   ASSERT_TRUE(none);
-  EXPECT_FALSE(none->reflection || none->refraction || none->fresnel || none->fog ||
-               none->specular || none->detail_normals || none->displacement);
+  // Every flag, the ones added after the first seven included.
+  for (const WaterEffectFlag& effect : kWaterEffectFlags)
+    EXPECT_FALSE((*none).*effect.flag) << effect.name;
+  // A list leaves out what it does not name (the golden cases name their effects).
+  const auto listed = parse_effects("reflection,fog");
+  ASSERT_TRUE(listed);
+  EXPECT_FALSE(listed->terrain_materials);
+  EXPECT_FALSE(listed->shoreline);
+  EXPECT_TRUE(listed->fog);
   EXPECT_FALSE(parse_effects("reflection,bloom"));
   EXPECT_FALSE(parse_effects(""));
   EXPECT_FALSE(parse_effects("fog,"));

@@ -13,7 +13,9 @@ namespace tarn::viewer {
 std::optional<WaterEffects> parse_effects(const std::string& list) {
   WaterEffects all;
   if (list == "all") return all;
-  WaterEffects effects{false, false, false, false, false, false, false};
+  WaterEffects effects;
+  for (const WaterEffectFlag& effect : kWaterEffectFlags)
+    effects.*effect.flag = false;
   if (list == "none") return effects;
   size_t start = 0;
   while (start <= list.size()) {

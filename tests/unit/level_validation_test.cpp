@@ -223,7 +223,7 @@ TEST_F(LevelValidation, TerrainMaterialOutOfRangeOrUnknownIsRefused) {
   json j = read_json();
   j["render"]["terrain_material"]["rock_slope_deg"] = 0.0;  // every flat field rock
   write_json(j);
-  expect_refused("level.json", "render.terrain_material.rock_slope_deg", "must be in");
+  expect_refused("level.json", "render.terrain_material.rock_slope_deg", "must be greater than 0");
   j["render"]["terrain_material"] = {{"grass_color", {0.2, 1.5, 0.1}}};
   write_json(j);
   expect_refused("level.json", "render.terrain_material.grass_color[1]", "must be in");

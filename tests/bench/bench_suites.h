@@ -30,6 +30,9 @@ struct BenchSuite {
   SuiteMain run;
 };
 
+// bench_effects.cpp: each named effect on and off, interleaved, on one view of a level: frame,
+// main-pass and water-pass ms.
+int run_effects_suite(std::span<const std::string> args);
 // bench_paint.cpp: the editor's brush on a big mask, stroke commits and undo memory.
 int run_paint_suite(std::span<const std::string> args);
 // bench_reflections.cpp: every reflection policy at one capture budget along a camera path:

@@ -11,6 +11,8 @@
 namespace {
 
 constexpr tarn::apps::Subcommand kBenchSuites[] = {
+    {"effects", "each effect on and off on one view of a level: frame, main and water ms",
+     tarn::bench::run_effects_suite},
     {"flow", "flow-map water against still water on one level: the water pass's GPU ms",
      tarn::bench::run_flow_suite},
     {"paint", "the editor's brush on a 4096x4096 mask: dab, stroke commit, undo bytes",

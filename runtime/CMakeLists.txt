@@ -22,6 +22,7 @@ add_library(tarn_level STATIC
   level/terrain_lod.cpp
   level/terrain_mesh.cpp
   level/terrain_simplify.cpp
+  level/underwater.cpp
   level/water_bounds.cpp
   level/water_outline.cpp)
 target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE $<BUILD_INTERFACE:tarn_warnings> nlohmann_json::nlohmann_json

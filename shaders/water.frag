@@ -5,6 +5,8 @@
 // a normal from the simulated heights and animated fBm detail layers. Linear HDR out.
 #include "common/lighting.glsl"
 #include "common/water_mask.glsl"
+#include "common/tone_balance.glsl"
+#include "common/underwater.glsl"
 
 in vec3 v_world_pos;
 in vec3 v_normal;  // from the simulated heights
@@ -53,6 +55,9 @@ uniform bool u_detail_normals;
 uniform float u_fresnel_exponent;
 uniform float u_distortion;
 uniform float u_heights_view_m;  // > 0: show the simulated heights, full colour at this many m
+uniform bool u_tone_balance;
+uniform float u_tone_balance_strength;  // [0, 1], see tone_balance.glsl
+uniform bool u_eye_under;  // the eye is in this surface's water: drawn as seen from below
 
 const float kR0 = 0.02;  // normal-incidence reflectance of water
 
@@ -216,6 +221,18 @@ vec3 capture_reflection(sampler2D capture, sampler2D depth, mat4 view_proj, vec4
   return capture_sample(capture, view_proj, bend);
 }
 
+// This fragment seen from an eye under the surface: Snell's window onto the sky (along the
+// bent ray) or onto the scene above (the opaque pass at the pixel, bent by the normal), total
+// reflection of the water body outside it. The fog up to the surface is the underwater
+// pass's (scene_renderer), as for everything else the eye sees from in the water.
+vec3 seen_from_below(vec3 n, vec3 view_dir, vec2 bend) {
+  vec3 exit_dir = snell_exit_direction(view_dir, n);
+  vec2 uv = gl_FragCoord.xy / u_viewport_size;
+  vec3 above = texture(u_scene_depth, uv).r >= 1.0 ? sky_color(exit_dir)
+                                                   : texture(u_scene_color, uv + bend).rgb;
+  return surface_from_below(exit_dir, n, above, water_body_color(u_fog_color));
+}
+
 void main() {
   if (!painted_here(v_world_pos.xz)) discard;
   if (u_heights_view_m > 0.0) {
@@ -230,6 +247,10 @@ void main() {
   if (u_detail_normals) n = detail_normal(n);
   vec3 view_dir = normalize(v_world_pos - u_camera_pos);
   vec2 bend = n.xz * u_distortion;
+  if (u_eye_under) {
+    o_color = vec4(seen_from_below(n, view_dir, bend), 1.0);  // linear HDR, no haze in water
+    return;
+  }
 
   // Reflection: the blend of the group's two latest captures, each reprojected through the
   // view it was rendered with; the sky where there is no capture yet.
@@ -252,8 +273,7 @@ void main() {
   }
 
   // The water body lit from above, what deep water fades into.
-  vec3 body = u_fog_color * (kSunColor * max(u_sun_dir.y, 0.0) * 0.55 +
-                             ambient_light(vec3(0.0, 1.0, 0.0)) * 0.45);
+  vec3 body = water_body_color(u_fog_color);
   vec3 refracted = body;
   if (u_refraction) {
     vec2 uv = gl_FragCoord.xy / u_viewport_size;
@@ -274,6 +294,9 @@ void main() {
 
   float cos_theta = clamp(dot(-view_dir, n), 0.0, 1.0);
   float fresnel = u_fresnel ? kR0 + (1.0 - kR0) * pow(1.0 - cos_theta, u_fresnel_exponent) : 0.5;
+  if (u_tone_balance) {
+    refracted = tone_balanced_refraction(refracted, reflection, u_tone_balance_strength);
+  }
   vec3 color = mix(refracted, reflection, fresnel);
   if (u_specular) {
     color += kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 600.0) * 3.0;

@@ -150,6 +150,12 @@ void EditorSession::draw_water_rendering_settings() {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
+  if (drag_double("Tone balance", render.tone_balance_strength, 0.005f,
+                  schema::kToneBalanceStrengthRange.min, schema::kToneBalanceStrengthRange.max,
+                  "%.3f")) {
+    changed = true;
+    coalesce = slider_edits_.continues_previous();
+  }
   if (!changed) return;
   // The shader's switches need no new scene: applied to the one on screen, the water keeps
   // its ripples and no rebuild is paid (undo and redo of them still rebuild).

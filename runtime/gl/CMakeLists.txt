@@ -1,6 +1,8 @@
 set(TARN_SHADER_FILES
   common/lighting.glsl
   common/terrain_shading.glsl
+  common/tone_balance.glsl
+  common/underwater.glsl
   common/water_mask.glsl
   fullscreen.vert
   marker.frag
@@ -17,6 +19,7 @@ set(TARN_SHADER_FILES
   terrain_lod.frag
   terrain_lod.vert
   tone_map.frag
+  underwater_fog.frag
   water.frag
   water.vert
   water_cutoff.frag

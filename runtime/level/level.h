@@ -145,7 +145,7 @@ struct ScheduleSettings {
 };
 
 // What the water shader does. Every effect can be switched off, for debugging and for golden
-// tests of each effect on its own (the viewer's keys 1-7 toggle them at run time).
+// tests of each effect on its own (the viewer's keys 1-9 toggle them at run time).
 struct WaterEffects {
   bool reflection = true;      // planar captures; off: the sky alone is reflected
   bool refraction = true;      // the scene under the surface, bent by the normal
@@ -154,11 +154,17 @@ struct WaterEffects {
   bool specular = true;        // the sun's highlight
   bool detail_normals = true;  // the animated fBm normal layers
   bool displacement = true;    // simulated heights raise the mesh and bend the normal
+  // Reflection-refraction tone balance (2007 thesis): the refraction brightened under dark
+  // reflections and darkened under bright ones, by render.tone_balance_strength.
+  bool tone_balance = true;
+  // The view from under a surface (level/underwater.h): fog over the ray's path under water,
+  // the surface from below (Snell's window, total internal reflection outside it).
+  bool underwater = true;
   bool operator==(const WaterEffects&) const = default;
 };
 
 // Each effect's name in the level format and on command lines, in the order of the viewer's
-// keys 1-7.
+// keys 1-9.
 struct WaterEffectFlag {
   const char* name;  // "detail_normals"
   bool WaterEffects::*flag;
@@ -170,19 +176,24 @@ struct WaterEffectFlag {
     return text;
   }
 };
-inline constexpr std::array<WaterEffectFlag, 7> kWaterEffectFlags = {
+inline constexpr std::array<WaterEffectFlag, 9> kWaterEffectFlags = {
     {{"reflection", &WaterEffects::reflection},
      {"refraction", &WaterEffects::refraction},
      {"fresnel", &WaterEffects::fresnel},
      {"fog", &WaterEffects::fog},
      {"specular", &WaterEffects::specular},
      {"detail_normals", &WaterEffects::detail_normals},
-     {"displacement", &WaterEffects::displacement}}};
+     {"displacement", &WaterEffects::displacement},
+     {"tone_balance", &WaterEffects::tone_balance},
+     {"underwater", &WaterEffects::underwater}}};
 
 struct RenderSettings {
   WaterEffects effects;
   double fresnel_exponent = 5.0;  // Schlick's power; 5 is the physical fit
   double distortion = 0.04;       // lookup offset per unit of normal tilt, in screen fractions
+  // How far the tone balance moves the refraction's brightness, [0, 1]: 0 leaves it as it is,
+  // 1 doubles it under a black reflection and darkens it to nothing under a bright one.
+  double tone_balance_strength = 0.5;
   bool operator==(const RenderSettings&) const = default;
 };
 

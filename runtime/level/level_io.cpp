@@ -253,6 +253,7 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
   }
   r.number("fresnel_exponent", s.fresnel_exponent);
   r.number("distortion", s.distortion);
+  r.number("tone_balance_strength", s.tone_balance_strength);
   r.finish();
   return s;
 }
@@ -651,6 +652,10 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
     root["render"] = {{"effects", effects},
                       {"fresnel_exponent", level.render.fresnel_exponent},
                       {"distortion", level.render.distortion}};
+    // Written only when set, like share_px: render sections saved before it keep their bytes.
+    if (level.render.tone_balance_strength != RenderSettings{}.tone_balance_strength) {
+      root["render"]["tone_balance_strength"] = level.render.tone_balance_strength;
+    }
   }
   // Likewise: old levels keep their bytes.
   if (level.simulation != SimulationSettings{}) {

@@ -172,6 +172,7 @@ void check_schedule(const Checker& c, const ScheduleSettings& s) {
 void check_render(const Checker& c, const RenderSettings& r) {
   c.in(kFresnelExponentRange, r.fresnel_exponent, "render.fresnel_exponent");
   c.in(kDistortionRange, r.distortion, "render.distortion");
+  c.in(kToneBalanceStrengthRange, r.tone_balance_strength, "render.tone_balance_strength");
 }
 
 void check_simulation(const Checker& c, const SimulationSettings& s) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "level/underwater.h"
 #include "level/water_bounds.h"
 
 namespace tarn::reflect {
@@ -16,6 +17,13 @@ glm::ivec2 capture_size_px(glm::ivec2 view_px, double scale) {
 double capture_px(glm::ivec2 view_px, double scale) {
   const glm::ivec2 size = capture_size_px(view_px, scale);
   return static_cast<double>(size.x) * size.y;
+}
+
+void mark_surface_holding_eye(std::vector<ReflectiveSurface>& surfaces, const Level& level,
+                              glm::dvec3 eye_m) {
+  const std::optional<int> holding = surface_holding_eye(level, eye_m);
+  for (ReflectiveSurface& s : surfaces)
+    s.holds_eye = holding == s.id;
 }
 
 std::vector<ReflectiveSurface> reflective_surfaces(const Level& level, glm::ivec2 view_px) {

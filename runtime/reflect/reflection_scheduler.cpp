@@ -271,6 +271,10 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
   const bool any_visible_px =
       std::any_of(surfaces.begin(), surfaces.end(),
                   [](const ReflectiveSurface& r) { return r.visible_px.has_value(); });
+  // An eye in a surface's water sees out only upwards, through that surface from below: no
+  // view ray meets the upper side of any surface, its own, a lower one or a higher one.
+  const bool eye_in_water = std::any_of(surfaces.begin(), surfaces.end(),
+                                        [](const ReflectiveSurface& r) { return r.holds_eye; });
   int visible_groups = 0;
   for (FrameGroup& g : groups) {
     double nearest_m = 0.0;
@@ -283,8 +287,8 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
                     glm::max(surface.bounds_min_m, surface.bounds_max_m)};
       const auto was_outside = s.outside_frames.find(surface.id);
       const uint32_t history = was_outside != s.outside_frames.end() ? was_outside->second : 0;
-      const bool in_view =
-          height_above_plane_m(planes[i], eye) > 0.0f && box_intersects_frustum(frustum, box);
+      const bool in_view = !eye_in_water && height_above_plane_m(planes[i], eye) > 0.0f &&
+                           box_intersects_frustum(frustum, box);
       outside_frames[surface.id] = (history << 1) | (in_view ? 0u : 1u);
       if (!in_view) continue;
       const bool retest = (history & lag_mask) != 0;
@@ -469,6 +473,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     out.priority = g.priority;
     out.blend = g.blend;
     out.visible_px = surfaces[i].visible_px;
+    out.holds_eye = surfaces[i].holds_eye;
     plan.surfaces.push_back(std::move(out));
   }
   return plan;

@@ -35,8 +35,11 @@
 //   group whose first (smallest-id) surface's plane it agrees with, or starts a new group. A
 //   group's id is its smallest surface id. Comparing with the first surface, not with any
 //   member, keeps near-coplanar chains from drifting.
-// - Visibility. A surface is visible when its bounds meet the view frustum and the eye is above
-//   its plane (n·eye + d > 0), and, when its visible_px is given (occlusion: the water pixels
+// - Visibility. A surface is visible when its bounds meet the view frustum, the eye is above
+//   its plane (n·eye + d > 0), the eye is in no surface's water (holds_eye: from under a
+//   surface the eye sees out only upwards through it, from below, so no view ray meets the
+//   upper side of any surface and no planar capture would be shown; 2008 thesis §5.1 assumed
+//   the eye above every plane), and, when its visible_px is given (occlusion: the water pixels
 //   that pass the depth test, measured by GPU queries or estimated from the heightmap,
 //   reflect/occlusion.h), visible_px > 0. Re-test: measurements made occlusion_lag_frames
 //   late cannot see water that has just come into the frustum, so a surface that failed the
@@ -154,6 +157,11 @@ struct ReflectiveSurface {
   // query) or the CPU estimate of them (OcclusionEstimate); empty = not known, visibility and
   // area from the bounds alone. 0 = hidden: not visible, never captured (but see the re-test).
   std::optional<double> visible_px;
+  // The eye is under this surface, inside its water (level/underwater.h's
+  // surface_holding_eye, set by the caller each frame, mark_surface_holding_eye): the water is
+  // seen from below, where it mirrors the water itself, not what its planar capture holds.
+  // While any surface holds the eye no surface is visible or captured, whatever visible_px.
+  bool holds_eye = false;
 };
 
 struct Budget {
@@ -267,6 +275,7 @@ struct SurfacePlan {
   double priority = 0.0;
   BlendState blend;                  // of the source's captures
   std::optional<double> visible_px;  // as given
+  bool holds_eye = false;            // as given: the eye is in this surface's water
   bool operator==(const SurfacePlan&) const = default;
 };
 

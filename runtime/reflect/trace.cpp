@@ -24,6 +24,9 @@ std::string trace_line(int frame, double t_s, const CapturePlan& plan) {
                         {"visible_px", s.visible_px ? nlohmann::ordered_json(*s.visible_px)
                                                     : nlohmann::ordered_json(nullptr)},
                         {"source", s.source}});
+    // Only while the eye is in this surface's water, so traces of levels where the eye never
+    // dives keep their bytes.
+    if (s.holds_eye) surfaces.back()["underwater"] = true;
   }
   line["surfaces"] = surfaces;
   return line.dump();

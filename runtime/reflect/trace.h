@@ -5,6 +5,7 @@
 //   {"frame": int, "t": float, "captured": [group ids],
 //    "surfaces": [{"id", "group", "visible", "grade", "priority", "w", "visible_px"}]}
 // visible_px: the surface's visible water pixels the plan was given (occlusion), null if none.
+// "underwater": true only on a surface whose water holds the eye (never captured then).
 
 #include <string>
 

@@ -9,6 +9,7 @@ add_library(tarn_render STATIC
   sky_renderer.cpp
   terrain_renderer.cpp
   tone_mapper.cpp
+  underwater_pass.cpp
   water_heights.cpp
   water_renderer.cpp)
 target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level tarn_reflect tarn_sim tarn_world PRIVATE tarn_assets tarn_warnings PkgConfig::OIIO)

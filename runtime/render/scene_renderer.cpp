@@ -22,8 +22,10 @@ Result<SceneRenderer> SceneRenderer::create(const Level& level, const world::Pro
   if (!water) return water.error();
   auto tone_mapper = ToneMapper::create();
   if (!tone_mapper) return tone_mapper.error();
+  auto underwater = UnderwaterPass::create();
+  if (!underwater) return underwater.error();
   return SceneRenderer(std::move(*sky), std::move(*terrain), std::move(*props), std::move(*markers),
-                       std::move(*water), std::move(*tone_mapper));
+                       std::move(*water), std::move(*tone_mapper), std::move(*underwater));
 }
 
 void SceneRenderer::draw_opaque(const RenderView& view, const TerrainDetail& terrain_detail) const {
@@ -117,6 +119,15 @@ std::vector<uint8_t> SceneRenderer::read_water_mask() const {
   return mask;
 }
 
+std::vector<float> SceneRenderer::read_linear_rgba() const {
+  if (!hdr_) return {};
+  std::vector<float> rgba(static_cast<size_t>(hdr_->width()) * hdr_->height() * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glGetTextureImage(hdr_->color_texture(), 0, GL_RGBA, GL_FLOAT,
+                    static_cast<GLsizei>(rgba.size() * sizeof(float)), rgba.data());
+  return rgba;
+}
+
 Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
                                                  const gl::RenderTarget& target) {
   resize(target.width(), target.height());
@@ -174,6 +185,20 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   if (frame.measure_visible_px && frame.frame_index > 0) {
     report.visible_px =
         water_.take_visible_px(frame.view, frame.frame_index - 1, occlusion_readback_waits_);
+  }
+  if (frame.render.effects.underwater && frame.eye_surface) {
+    const auto& surfaces = frame.water->surfaces();
+    const auto holding = std::find_if(
+        surfaces.begin(), surfaces.end(),
+        [&](const world::WaterSimulation::Surface& s) { return s.id == *frame.eye_surface; });
+    if (holding != surfaces.end()) {
+      // The pass reads the scene with its water (colour and the water's depth) from the copy.
+      glBlitNamedFramebuffer(hdr_->framebuffer(), opaque_copy_->framebuffer(), 0, 0, size_px.x,
+                             size_px.y, 0, 0, size_px.x, size_px.y,
+                             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      underwater_.draw(*opaque_copy_, *hdr_, inputs.inverse_projection, main_view.eye_m, lighting_,
+                       holding->fog_color, holding->fog_density);
+    }
   }
   glDisable(GL_DEPTH_TEST);
   tone_mapper_.draw(*hdr_, target, lighting_.exposure);

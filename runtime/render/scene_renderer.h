@@ -21,6 +21,7 @@
 #include "render/sky_renderer.h"
 #include "render/terrain_renderer.h"
 #include "render/tone_mapper.h"
+#include "render/underwater_pass.h"
 #include "render/water_renderer.h"
 #include "world/frame_state.h"
 #include "world/prop_assets.h"
@@ -46,8 +47,13 @@ class SceneRenderer {
   // target's size, then tone-maps into target. Returns the capture timings that arrived and,
   // when the frame asks for occlusion, the visible water pixels of the view's previous frame
   // (read after this frame is drawn, without waiting unless set_occlusion_readback_waits).
+  // With the eye in a surface's water (frame.eye_surface) and the underwater effect on, the
+  // scene and its water are fogged with that surface's fog before the tone map.
   // Fails only when the GPU water cannot be set up.
   Result<world::FrameReport> render(const world::FrameState& frame, const gl::RenderTarget& target);
+  // The last render()'s scene in linear light (RGBA, 4 floats per pixel, bottom row first),
+  // before the tone map: what tests measure light in.
+  std::vector<float> read_linear_rgba() const;
   // GPU milliseconds of the captures whose timings the last render() returned, summed; 0
   // until any arrive (a frame or two after the captures), so read it as a trailing figure.
   double last_capture_gpu_ms() const { return last_capture_gpu_ms_; }
@@ -90,13 +96,15 @@ class SceneRenderer {
 
  private:
   SceneRenderer(SkyRenderer sky, TerrainRenderer terrain, PropRenderer props,
-                MarkerRenderer markers, WaterRenderer water, ToneMapper tone_mapper)
+                MarkerRenderer markers, WaterRenderer water, ToneMapper tone_mapper,
+                UnderwaterPass underwater)
       : sky_(std::move(sky)),
         terrain_(std::move(terrain)),
         props_(std::move(props)),
         marker_renderer_(std::move(markers)),
         water_(std::move(water)),
-        tone_mapper_(std::move(tone_mapper)) {}
+        tone_mapper_(std::move(tone_mapper)),
+        underwater_(std::move(underwater)) {}
   // Sky, terrain, props and markers for one view into the bound target (cleared by the caller).
   void draw_opaque(const RenderView& view, const TerrainDetail& terrain_detail) const;
   void resize(int width, int height);
@@ -112,6 +120,7 @@ class SceneRenderer {
   MarkerRenderer marker_renderer_;
   WaterRenderer water_;
   ToneMapper tone_mapper_;
+  UnderwaterPass underwater_;
   std::vector<Marker> markers_;
 
   reflect::ReflectionViewOptions mirror_;
@@ -123,7 +132,8 @@ class SceneRenderer {
   size_t last_capture_terrain_triangles_ = 0;
 
   std::unique_ptr<gl::RenderTarget> hdr_;          // the scene in linear light, sized to the output
-  std::unique_ptr<gl::RenderTarget> opaque_copy_;  // its colour and depth before water
+  std::unique_ptr<gl::RenderTarget> opaque_copy_;  // its colour and depth before water (and
+                                                   // with it, for the underwater pass)
   gl::Texture cutoff_;                             // R8: 1 where water is nearest
   gl::Framebuffer cutoff_framebuffer_;             // cutoff_ + hdr_'s depth, for testing
 };

@@ -133,10 +133,12 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
     set_grid_uniforms(program, s);
     // A sleeping surface is drawn still (detail normals only) until it wakes with its state.
     program.set("u_displacement", settings_.effects.displacement && !water.asleep(k) ? 1 : 0);
+
     if (k < reflections.size()) {
       const SurfaceReflection& r = reflections[k];
       program.set("u_fog_color", s.fog_color);
       program.set("u_fog_density", s.fog_density);
+      program.set("u_eye_under", settings_.effects.underwater && frame.eye_surface == s.id ? 1 : 0);
       program.set("u_has_a", r.texture_a != 0 ? 1 : 0);
       program.set("u_has_b", r.texture_b != 0 ? 1 : 0);
       program.set("u_reflection_vp_a", r.view_projection_a);
@@ -213,6 +215,8 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   p.set("u_detail_normals", e.detail_normals ? 1 : 0);
   p.set("u_fresnel_exponent", static_cast<float>(settings_.fresnel_exponent));
   p.set("u_distortion", static_cast<float>(settings_.distortion));
+  p.set("u_tone_balance", e.tone_balance ? 1 : 0);
+  p.set("u_tone_balance_strength", static_cast<float>(settings_.tone_balance_strength));
   p.set("u_heights_view_m", heights_view_m_);
   set_lighting_uniforms(p, view.eye_m, lighting);
   glBindTextureUnit(kSceneColorUnit, inputs.scene_color);

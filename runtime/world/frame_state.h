@@ -45,6 +45,9 @@ struct FrameState {
   double time_s =
       0.0;  // the frame's time: captures are stamped with it, the shading animates by it
   RenderSettings render;
+  // The surface whose water holds the eye (level/underwater.h), if any: it is drawn from
+  // below and the scene fogged with its fog when render.effects.underwater is on.
+  std::optional<int> eye_surface;
   reflect::CapturePlan plan;             // this frame's plan (what traces and overlays show)
   std::vector<CaptureRequest> captures;  // plan.captured_groups to render, none with reflection off
   // The water: surfaces(), and for each its heights through display_heights / heights_version.

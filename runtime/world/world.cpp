@@ -142,9 +142,12 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
                                                   static_cast<uint64_t>(kMeasuredOcclusionLagFrames)
                                           ? &*view.visible_px
                                           : nullptr;
+  reflect::mark_surface_holding_eye(reflective_surfaces_, *level_, camera.position_m);
+  std::optional<int> eye_surface;
   for (size_t k = 0; k < reflective_surfaces_.size(); ++k) {
     reflect::ReflectiveSurface& surface = reflective_surfaces_[k];
     surface.capture_px = reflect::capture_px(view_px, reflection_scale_[k]);
+    if (surface.holds_eye) eye_surface = surface.id;
     surface.visible_px.reset();
     if (measured) {
       const auto px = measured->px_by_surface.find(surface.id);
@@ -158,6 +161,7 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
   frame.camera = camera;
   frame.time_s = time_s;
   frame.render = render_;
+  frame.eye_surface = eye_surface;
   frame.plan = view.scheduler.plan(camera, reflective_surfaces_, schedule_, time_s, view_px);
   view.last_plan = frame.plan;
   if (render_.effects.reflection) {

@@ -1,6 +1,7 @@
 # tarn-bench: the benchmark suites, one file per suite (bench_<suite>.cpp), dispatched by
 # tarn_bench_main.cpp. Timings are reported (docs/benchmarks.md), never asserted.
 add_executable(tarn-bench
+  bench_effects.cpp
   bench_paint.cpp
   bench_reflections.cpp
   bench_scale.cpp
@@ -18,6 +19,8 @@ function(add_bench_smoke name script timeout_s)
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout_s})
 endfunction()
 
+# The effects suite: a row per effect and level with every reported field.
+add_bench_smoke(bench.effects_quick_writes_json effects_smoke.cmake 300)
 # The paint suite writes well-formed JSON with its dab and stroke rows.
 add_bench_smoke(bench.paint_quick_writes_json paint_smoke.cmake 120)
 # The reflections suite: five policy rows with every reported field, and a sweep over surface

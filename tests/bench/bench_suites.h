@@ -3,10 +3,13 @@
 // options and prints a Markdown table to stdout (and JSON with --json FILE); add a suite by
 // writing its file and one line in kBenchSuites (tarn_bench_main.cpp).
 
+#include <fstream>
+#include <optional>
 #include <span>
 #include <string>
 
 #include "common/command_line.h"
+#include "core/error.h"
 #include "gl/gl_context.h"
 
 namespace tarn::bench {
@@ -20,6 +23,24 @@ inline int exit_code_after_gl_errors(const gl::HeadlessContext& context) {
   return 0;
 }
 
+// --json FILE and --markdown FILE, the outputs every suite may write besides stdout.
+inline void add_output_options(CLI::App& app, std::optional<std::string>& json_file,
+                               std::optional<std::string>& markdown_file) {
+  apps::add_text(app, "--json", "FILE", json_file, "needs a file name",
+                 "write {\"rows\": [...]} as JSON");
+  apps::add_text(app, "--markdown", "FILE", markdown_file, "needs a file name",
+                 "write the table as Markdown (it is printed to stdout as well)");
+}
+
+// Writes `text` to `file` when one is given; an Error naming it when that fails.
+inline Status write_output(const std::optional<std::string>& file, const std::string& text) {
+  if (!file) return Ok{};
+  std::ofstream out(*file);
+  out << text;
+  if (!out) return Error{*file, "", "could not be written"};
+  return Ok{};
+}
+
 // Runs with the arguments after the suite name; returns the process exit code (0 ok, 1 bad
 // input, with a one-line `error: ...` on stderr).
 using SuiteMain = int (*)(std::span<const std::string> args);
@@ -30,6 +51,8 @@ struct BenchSuite {
   SuiteMain run;
 };
 
+// bench_effects.cpp: a water effect's cost, all effects on against that one off, same run.
+int run_effects_suite(std::span<const std::string> args);
 // bench_paint.cpp: the editor's brush on a big mask, stroke commits and undo memory.
 int run_paint_suite(std::span<const std::string> args);
 // bench_reflections.cpp: every reflection policy at one capture budget along a camera path:

@@ -14,6 +14,8 @@
 namespace {
 
 constexpr tarn::bench::BenchSuite kBenchSuites[] = {
+    {"effects", "a water effect's cost: frame and water-pass ms with it on and off, same run",
+     tarn::bench::run_effects_suite},
     {"paint", "the editor's brush on a 4096x4096 mask: dab, stroke commit, undo bytes",
      tarn::bench::run_paint_suite},
     {"reflections", "reflection policies side by side on a camera path: frame ms, PSNR, popping",

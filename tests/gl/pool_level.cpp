@@ -54,6 +54,12 @@ Level make_pool_level() {
   fixed.fov_deg = 50.0;
   fixed.keys.push_back({0.0, {32.0, 11.0, 62.0}, {32.0, 5.0, 26.0}});
   level.cameras["fixed"] = fixed;
+  // 2.5 m under the surface over the deep half, looking along the pool and up through the
+  // surface: the bed in the fog, and Snell's window over the far half (the underwater goldens).
+  CameraPath under;
+  under.fov_deg = 60.0;
+  under.keys.push_back({0.0, {32.0, 2.5, 33.0}, {32.0, 8.0, 20.0}});
+  level.cameras["under"] = under;
   return level;
 }
 

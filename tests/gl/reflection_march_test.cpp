@@ -56,7 +56,7 @@ class ReflectionMarch : public testing::GlTest {
     // Only the reflection (no refraction to dilute the score, an even Fresnel mix, a flat
     // still surface), and the newest capture alone.
     RenderSettings settings;
-    settings.effects = {true, false, false, false, false, false, false};
+    settings.effects = {true, false, false, false, false, false, false, false, false};
     world_->set_render_settings(settings);
     schedule_capturing(true);
   }

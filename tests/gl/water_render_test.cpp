@@ -36,7 +36,7 @@ class WaterRender : public testing::GlTest {
   // Fresnel mix, a flat still surface.
   void reflection_only(bool reflection) {
     RenderSettings settings;
-    settings.effects = {reflection, false, false, false, false, false, false};
+    settings.effects = {reflection, false, false, false, false, false, false, false, false};
     world_->set_render_settings(settings);
     // The newest capture only: with blending, a capture fades in over the next interval.
     reflect::ScheduleOptions schedule = world_->schedule();

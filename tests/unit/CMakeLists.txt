@@ -32,6 +32,7 @@ add_executable(tarn_unit_tests
   terrain_lod_test.cpp
   terrain_mesh_test.cpp
   tool_options_test.cpp
+  underwater_test.cpp
   viewer_options_test.cpp
   water_lod_test.cpp
   water_sleep_test.cpp

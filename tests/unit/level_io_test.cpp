@@ -76,6 +76,22 @@ TEST(LevelIo, RenderSettingsRoundTripAndDefaultsAreNotWritten) {
   EXPECT_TRUE(loaded->level.render.effects.reflection);
 }
 
+TEST(LevelIo, ToneBalanceStrengthRoundTripsAndIsWrittenOnlyWhenSet) {
+  ScratchDir effects_only, balanced;
+  Level level = make_small_level();
+  level.render.effects.tone_balance = false;
+  ASSERT_TRUE(save_level(level, effects_only.path()).ok());
+  const auto effects_json = nlohmann::json::parse(read_text(effects_only / "level.json"));
+  EXPECT_FALSE(effects_json["render"]["effects"]["tone_balance"]);
+  EXPECT_FALSE(effects_json["render"].contains("tone_balance_strength"));
+  level.render.tone_balance_strength = 0.8;
+  ASSERT_TRUE(save_level(level, balanced.path()).ok());
+  auto loaded = load_level(balanced.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level.render, level.render);
+  EXPECT_DOUBLE_EQ(loaded->level.render.tone_balance_strength, 0.8);
+}
+
 TEST(LevelIo, SimulationSettingsRoundTripAndDefaultsAreNotWritten) {
   ScratchDir plain, budgeted;
   Level level = make_small_level();

@@ -219,6 +219,13 @@ TEST_F(LevelValidation, FresnelExponentOutOfRange) {
   expect_refused("level.json", "render.fresnel_exponent", "must be in");
 }
 
+TEST_F(LevelValidation, ToneBalanceStrengthOutOfRangeIsRefused) {
+  json j = read_json();
+  j["render"]["tone_balance_strength"] = 1.5;
+  write_json(j);
+  expect_refused("level.json", "render.tone_balance_strength", "must be in");
+}
+
 TEST_F(LevelValidation, SimulationBudgetOutOfRangeOrUnknownIsRefused) {
   json j = read_json();
   j["simulation"]["max_cells_per_step"] = -1;

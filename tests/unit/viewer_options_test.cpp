@@ -103,6 +103,8 @@ TEST(ViewerOptions, ScheduleOverridesTraceAndEffects) {
   EXPECT_TRUE(options->effects->fog);
   EXPECT_FALSE(options->effects->refraction);
   EXPECT_FALSE(options->effects->displacement);
+  EXPECT_FALSE(options->effects->tone_balance);  // unlisted: off, the newest effects too
+  EXPECT_FALSE(options->effects->underwater);
   EXPECT_TRUE(options->overlay);
   auto plain = parse({"lvl"});
   ASSERT_TRUE(plain.ok());
@@ -115,7 +117,8 @@ TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
   const auto none = parse_effects("none");
   ASSERT_TRUE(none);
   EXPECT_FALSE(none->reflection || none->refraction || none->fresnel || none->fog ||
-               none->specular || none->detail_normals || none->displacement);
+               none->specular || none->detail_normals || none->displacement || none->tone_balance ||
+               none->underwater);
   EXPECT_FALSE(parse_effects("reflection,bloom"));
   EXPECT_FALSE(parse_effects(""));
   EXPECT_FALSE(parse_effects("fog,"));

@@ -610,6 +610,23 @@ void add_twin_lakes_cameras(Level& level, const std::vector<WaterFeature>& lakes
                jetty_clearance_m,
                {lower.x - 6.0, lower.y + 0.2, lower.z + 52.0}}},
              1.0);
+  // A dive into the lower lake and out again: from 2 m over its north-west water down to
+  // 1.5 m under the surface (about 1.8 to 7.2 s), on towards the middle, and back up, looking
+  // ahead across the lake all the way (the view from under a surface, issue 16).
+  const auto dive_stop = [&](double t_s, glm::dvec2 xz, double above_water_m, glm::dvec3 look) {
+    return CameraStop{t_s, xz, lower.y + above_water_m - level.terrain.height_at_m(xz.x, xz.y),
+                      look};
+  };
+  add_camera(level, "dive",
+             {dive_stop(0.0, {lower.x - 20.0, lower.z + 20.0}, 2.0,
+                        {lower.x + 5.0, lower.y - 1.0, lower.z - 5.0}),
+              dive_stop(3.0, {lower.x - 12.0, lower.z + 12.0}, -1.5,
+                        {lower.x + 10.0, lower.y - 2.0, lower.z - 8.0}),
+              dive_stop(6.0, {lower.x - 4.0, lower.z + 4.0}, -1.5,
+                        {lower.x + 15.0, lower.y - 1.5, lower.z - 10.0}),
+              dive_stop(9.0, {lower.x + 4.0, lower.z - 4.0}, 2.0,
+                        {lower.x + 20.0, lower.y, lower.z - 12.0})},
+             0.5);
   // A slow drift high over the south edge, the whole map in view.
   add_overview_camera(level, {256.0, 250.0}, {256.0, 560.0}, {226.0, 560.0}, 400.0, 12.0);
 }

@@ -43,6 +43,7 @@ int run_schedule(const ScheduleToolOptions& o) {
   for (int frame = 0; frame < o.frames; ++frame) {
     const double t_s = frame * o.dt_s;
     const CameraState camera = camera_on_path(**path, t_s, aspect, far_m);
+    reflect::mark_surface_holding_eye(surfaces, level, camera.position_m);
     if (!o.no_occlusion) {
       const std::vector<double> visible_px = occlusion.visible_px(camera, {o.width, o.height});
       for (size_t k = 0; k < surfaces.size(); ++k)

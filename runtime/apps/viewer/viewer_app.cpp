@@ -34,6 +34,14 @@ namespace tarn::viewer {
 
 namespace {
 
+// The GLFW key that toggles kWaterEffectFlags[k]: '1'..'9' for the first nine, '0' for the
+// tenth, then F2, F3, ... (F1 is the HUD).
+int effect_key(size_t k) {
+  if (k < 9) return GLFW_KEY_1 + static_cast<int>(k);
+  if (k == 9) return GLFW_KEY_0;
+  return GLFW_KEY_F1 + static_cast<int>(k - 8);
+}
+
 using apps::report;
 
 // A ripple from a click or --drop: a bump this wide and high, clearly visible from the
@@ -488,7 +496,7 @@ int Viewer::run_window() {
       std::fflush(stdout);
     }
     for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
-      if (!pressed(GLFW_KEY_1 + static_cast<int>(k))) continue;
+      if (!pressed(effect_key(k))) continue;
       RenderSettings settings = world->render_settings();
       bool& flag = settings.effects.*kWaterEffectFlags[k].flag;
       flag = !flag;

@@ -21,6 +21,6 @@ for sheet in "${sheets[@]}"; do
   "$viewer" "${viewer_args[@]}" --headless --size 640x360 --effects "$off" \
     --screenshot "$scratch/off.png" >/dev/null
   montage -label "$name on" "$scratch/on.png" -label "$name off" "$scratch/off.png" \
-    -tile 2x1 -geometry +4+4 -pointsize 18 "$out/water-effect-$name.png"
+    -tile 2x1 -geometry +4+4 -font DejaVu-Sans -pointsize 18 "$out/water-effect-$name.png"
   echo "wrote $out/water-effect-$name.png"
 done

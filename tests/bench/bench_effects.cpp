@@ -83,7 +83,9 @@ Result<Row> measure(const Case& c, const EffectsOptions& o) {
   if (!loaded) return loaded.error();
   const Level& level = loaded->level;
   world::PropAssets assets;
-  auto world = world::World::create(level, assets, {.level_folder = loaded->folder});
+  world::WorldOptions world_options;
+  world_options.level_folder = loaded->folder;
+  auto world = world::World::create(level, assets, world_options);
   if (!world) return world.error();
   auto renderer = render::SceneRenderer::create(level, assets, loaded->folder);
   if (!renderer) return renderer.error();

@@ -5,6 +5,8 @@ set(TARN_SHADER_FILES
   common/terrain_material.glsl
   common/terrain_shading.glsl
   common/flow.glsl
+  common/tone_balance.glsl
+  common/underwater.glsl
   common/water_mask.glsl
   fullscreen.vert
   marker.frag
@@ -21,6 +23,7 @@ set(TARN_SHADER_FILES
   terrain_lod.frag
   terrain_lod.vert
   tone_map.frag
+  underwater_fog.frag
   water.frag
   water.vert
   water_cutoff.frag

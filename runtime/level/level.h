@@ -177,6 +177,12 @@ struct WaterEffects {
   // Water faded out where it is shallow (no hard line at the terrain) and a foam band along
   // the simulated waterline.
   bool shoreline = true;
+  // Reflection-refraction tone balance (2007 thesis): the refraction brightened under dark
+  // reflections and darkened under bright ones, by render.tone_balance_strength.
+  bool tone_balance = true;
+  // The view from under a surface (level/underwater.h): fog over the ray's path under water,
+  // the surface from below (Snell's window, total internal reflection outside it).
+  bool underwater = true;
   bool operator==(const WaterEffects&) const = default;
 };
 
@@ -193,7 +199,7 @@ struct WaterEffectFlag {
     return text;
   }
 };
-inline constexpr std::array<WaterEffectFlag, 9> kWaterEffectFlags = {
+inline constexpr std::array<WaterEffectFlag, 11> kWaterEffectFlags = {
     {{"reflection", &WaterEffects::reflection},
      {"refraction", &WaterEffects::refraction},
      {"fresnel", &WaterEffects::fresnel},
@@ -202,7 +208,9 @@ inline constexpr std::array<WaterEffectFlag, 9> kWaterEffectFlags = {
      {"detail_normals", &WaterEffects::detail_normals},
      {"displacement", &WaterEffects::displacement},
      {"terrain_materials", &WaterEffects::terrain_materials},
-     {"shoreline", &WaterEffects::shoreline}}};
+     {"shoreline", &WaterEffects::shoreline},
+     {"tone_balance", &WaterEffects::tone_balance},
+     {"underwater", &WaterEffects::underwater}}};
 
 // The terrain's procedural layers (effect terrain_materials, docs/water-rendering.md): grass
 // below, dry grass on high ground, rock where the ground is steeper than rock_slope_deg,
@@ -227,6 +235,9 @@ struct RenderSettings {
   TerrainMaterial terrain_material;
   double fresnel_exponent = 5.0;  // Schlick's power; 5 is the physical fit
   double distortion = 0.04;       // lookup offset per unit of normal tilt, in screen fractions
+  // How far the tone balance moves the refraction's brightness, [0, 1]: 0 leaves it as it is,
+  // 1 doubles it under a black reflection and darkens it to nothing under a bright one.
+  double tone_balance_strength = 0.5;
   bool operator==(const RenderSettings&) const = default;
 };
 

@@ -266,6 +266,7 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
     m.vector<2>("detail_scales_m", t.detail_scales_m);
     m.finish();
   }
+  r.number("tone_balance_strength", s.tone_balance_strength);
   r.finish();
   return s;
 }
@@ -739,6 +740,10 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
     put("wet_band_m", m.wet_band_m, defaults.wet_band_m);
     put("detail_scales_m", m.detail_scales_m, defaults.detail_scales_m);
     if (!material.empty()) root["render"]["terrain_material"] = material;
+    // Written only when set, like share_px: render sections saved before it keep their bytes.
+    if (level.render.tone_balance_strength != RenderSettings{}.tone_balance_strength) {
+      root["render"]["tone_balance_strength"] = level.render.tone_balance_strength;
+    }
   }
   // Likewise: old levels keep their bytes.
   if (level.simulation != SimulationSettings{}) {

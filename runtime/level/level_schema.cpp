@@ -182,6 +182,7 @@ void check_render(const Checker& c, const RenderSettings& r) {
   c.in(kShoreBandRangeM, m.shore_band_m, at + ".shore_band_m");
   c.in(kWetBandRangeM, m.wet_band_m, at + ".wet_band_m");
   c.in(kDetailScaleRangeM, m.detail_scales_m, at + ".detail_scales_m");
+  c.in(kToneBalanceStrengthRange, r.tone_balance_strength, "render.tone_balance_strength");
 }
 
 void check_simulation(const Checker& c, const SimulationSettings& s) {

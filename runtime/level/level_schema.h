@@ -96,6 +96,7 @@ inline constexpr Range kRockSlopeRangeDeg{0.0, 90.0, true};
 inline constexpr Range kShoreBandRangeM{0.0, 1000.0};  // 0: no shore layer
 inline constexpr Range kWetBandRangeM{0.0, 100.0};     // 0: no wet band
 inline constexpr Range kDetailScaleRangeM{0.01, 10000.0};
+inline constexpr Range kToneBalanceStrengthRange{0.0, 1.0};
 inline constexpr Range kFieldOfViewRangeDeg{1.0, 179.0};
 
 // --- simulation budget (SimulationSettings) ---

@@ -103,6 +103,8 @@ TEST(ViewerOptions, ScheduleOverridesTraceAndEffects) {
   EXPECT_TRUE(options->effects->fog);
   EXPECT_FALSE(options->effects->refraction);
   EXPECT_FALSE(options->effects->displacement);
+  EXPECT_FALSE(options->effects->tone_balance);  // unlisted: off, the newest effects too
+  EXPECT_FALSE(options->effects->underwater);
   EXPECT_TRUE(options->overlay);
   auto plain = parse({"lvl"});
   ASSERT_TRUE(plain.ok());

@@ -150,6 +150,16 @@ void EditorSession::draw_water_rendering_settings() {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
+  if (drag_double("Foam decay /s", render.foam_decay_per_s, 0.01f, schema::kFoamDecayRangePerS.min,
+                  schema::kFoamDecayRangePerS.max, "%.2f")) {
+    changed = true;
+    coalesce = slider_edits_.continues_previous();
+  }
+  if (drag_double("Caustics depth m", render.caustics_depth_m, 0.05f,
+                  schema::kCausticsDepthRangeM.min, schema::kCausticsDepthRangeM.max, "%.2f")) {
+    changed = true;
+    coalesce = slider_edits_.continues_previous();
+  }
   if (!changed) return;
   // The shader's switches need no new scene: applied to the one on screen, the water keeps
   // its ripples and no rebuild is paid (undo and redo of them still rebuild).

@@ -145,7 +145,7 @@ struct ScheduleSettings {
 };
 
 // What the water shader does. Every effect can be switched off, for debugging and for golden
-// tests of each effect on its own (the viewer's keys 1-7 toggle them at run time).
+// tests of each effect on its own (the viewer's keys 1-9 toggle them at run time).
 struct WaterEffects {
   bool reflection = true;      // planar captures; off: the sky alone is reflected
   bool refraction = true;      // the scene under the surface, bent by the normal
@@ -154,11 +154,13 @@ struct WaterEffects {
   bool specular = true;        // the sun's highlight
   bool detail_normals = true;  // the animated fBm normal layers
   bool displacement = true;    // simulated heights raise the mesh and bend the normal
+  bool foam = true;            // whitecaps where the simulated water is excited (2007)
+  bool caustics = true;        // sunlight focused by the simulated waves onto the bed
   bool operator==(const WaterEffects&) const = default;
 };
 
 // Each effect's name in the level format and on command lines, in the order of the viewer's
-// keys 1-7.
+// keys (viewer_app.cpp, effect_key: 1-9, 0, then F2 on).
 struct WaterEffectFlag {
   const char* name;  // "detail_normals"
   bool WaterEffects::*flag;
@@ -170,19 +172,26 @@ struct WaterEffectFlag {
     return text;
   }
 };
-inline constexpr std::array<WaterEffectFlag, 7> kWaterEffectFlags = {
+inline constexpr std::array<WaterEffectFlag, 9> kWaterEffectFlags = {
     {{"reflection", &WaterEffects::reflection},
      {"refraction", &WaterEffects::refraction},
      {"fresnel", &WaterEffects::fresnel},
      {"fog", &WaterEffects::fog},
      {"specular", &WaterEffects::specular},
      {"detail_normals", &WaterEffects::detail_normals},
-     {"displacement", &WaterEffects::displacement}}};
+     {"displacement", &WaterEffects::displacement},
+     {"foam", &WaterEffects::foam},
+     {"caustics", &WaterEffects::caustics}}};
 
 struct RenderSettings {
   WaterEffects effects;
   double fresnel_exponent = 5.0;  // Schlick's power; 5 is the physical fit
   double distortion = 0.04;       // lookup offset per unit of normal tilt, in screen fractions
+  // Excitement foam's fading rate, 1/s: foam *= exp(-rate * dt) (sim/excitement_foam.h).
+  double foam_decay_per_s = 0.8;
+  // The depth below the still level (m) the caustic pattern is splatted at: where its light
+  // is focused as the bed there would see it (render/water_surface_effects.h).
+  double caustics_depth_m = 2.0;
   bool operator==(const RenderSettings&) const = default;
 };
 

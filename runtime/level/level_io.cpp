@@ -253,6 +253,8 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
   }
   r.number("fresnel_exponent", s.fresnel_exponent);
   r.number("distortion", s.distortion);
+  r.number("foam_decay_per_s", s.foam_decay_per_s);
+  r.number("caustics_depth_m", s.caustics_depth_m);
   r.finish();
   return s;
 }
@@ -651,6 +653,12 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
     root["render"] = {{"effects", effects},
                       {"fresnel_exponent", level.render.fresnel_exponent},
                       {"distortion", level.render.distortion}};
+    // Newer keys only when they differ, so a level written before them keeps its bytes.
+    const RenderSettings defaults;
+    if (level.render.foam_decay_per_s != defaults.foam_decay_per_s)
+      root["render"]["foam_decay_per_s"] = level.render.foam_decay_per_s;
+    if (level.render.caustics_depth_m != defaults.caustics_depth_m)
+      root["render"]["caustics_depth_m"] = level.render.caustics_depth_m;
   }
   // Likewise: old levels keep their bytes.
   if (level.simulation != SimulationSettings{}) {

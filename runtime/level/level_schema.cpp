@@ -172,6 +172,8 @@ void check_schedule(const Checker& c, const ScheduleSettings& s) {
 void check_render(const Checker& c, const RenderSettings& r) {
   c.in(kFresnelExponentRange, r.fresnel_exponent, "render.fresnel_exponent");
   c.in(kDistortionRange, r.distortion, "render.distortion");
+  c.in(kFoamDecayRangePerS, r.foam_decay_per_s, "render.foam_decay_per_s");
+  c.in(kCausticsDepthRangeM, r.caustics_depth_m, "render.caustics_depth_m");
 }
 
 void check_simulation(const Checker& c, const SimulationSettings& s) {

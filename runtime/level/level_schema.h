@@ -89,6 +89,8 @@ inline constexpr Range kScheduleWeightRange{0.0, 1000.0};
 inline constexpr Range kSharePxRange{0.0, 64.0};  // near-level sharing's bound, screen pixels
 inline constexpr Range kFresnelExponentRange{0.5, 16.0};
 inline constexpr Range kDistortionRange{0.0, 0.25};
+inline constexpr Range kFoamDecayRangePerS{0.01, 20.0};  // foam's fading rate, 1/s
+inline constexpr Range kCausticsDepthRangeM{0.1, 20.0};  // the caustic splat's bed depth
 inline constexpr Range kFieldOfViewRangeDeg{1.0, 179.0};
 
 // --- simulation budget (SimulationSettings) ---

@@ -76,6 +76,26 @@ TEST(LevelIo, RenderSettingsRoundTripAndDefaultsAreNotWritten) {
   EXPECT_TRUE(loaded->level.render.effects.reflection);
 }
 
+TEST(LevelIo, FoamAndCausticsSettingsAreWrittenOnlyWhenSet) {
+  ScratchDir other, tuned;
+  Level level = make_small_level();
+  // A render section for another reason leaves the foam and caustics keys out at their defaults.
+  level.render.fresnel_exponent = 3.5;
+  ASSERT_TRUE(save_level(level, other.path()).ok());
+  const auto other_json = nlohmann::json::parse(read_text(other / "level.json"));
+  EXPECT_FALSE(other_json["render"].contains("foam_decay_per_s"));
+  EXPECT_FALSE(other_json["render"].contains("caustics_depth_m"));
+  level.render.effects.foam = false;
+  level.render.foam_decay_per_s = 2.5;
+  level.render.caustics_depth_m = 0.75;
+  ASSERT_TRUE(save_level(level, tuned.path()).ok());
+  auto loaded = load_level(tuned.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_EQ(loaded->level.render, level.render);
+  EXPECT_FALSE(loaded->level.render.effects.foam);
+  EXPECT_TRUE(loaded->level.render.effects.caustics);
+}
+
 TEST(LevelIo, SimulationSettingsRoundTripAndDefaultsAreNotWritten) {
   ScratchDir plain, budgeted;
   Level level = make_small_level();

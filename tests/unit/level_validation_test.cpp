@@ -219,6 +219,18 @@ TEST_F(LevelValidation, FresnelExponentOutOfRange) {
   expect_refused("level.json", "render.fresnel_exponent", "must be in");
 }
 
+TEST_F(LevelValidation, FoamDecayAndCausticsDepthOutOfRangeAreRefused) {
+  json j = read_json();
+  j["render"]["foam_decay_per_s"] = 0.0;
+  write_json(j);
+  expect_refused("level.json", "render.foam_decay_per_s", "must be in");
+  j = read_json();
+  j["render"].erase("foam_decay_per_s");
+  j["render"]["caustics_depth_m"] = 50.0;
+  write_json(j);
+  expect_refused("level.json", "render.caustics_depth_m", "must be in");
+}
+
 TEST_F(LevelValidation, SimulationBudgetOutOfRangeOrUnknownIsRefused) {
   json j = read_json();
   j["simulation"]["max_cells_per_step"] = -1;

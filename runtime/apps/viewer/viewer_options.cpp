@@ -13,7 +13,9 @@ namespace tarn::viewer {
 std::optional<WaterEffects> parse_effects(const std::string& list) {
   WaterEffects all;
   if (list == "all") return all;
-  WaterEffects effects{false, false, false, false, false, false, false};
+  WaterEffects effects;
+  for (const WaterEffectFlag& effect : kWaterEffectFlags)
+    effects.*effect.flag = false;
   if (list == "none") return effects;
   size_t start = 0;
   while (start <= list.size()) {
@@ -91,7 +93,7 @@ void declare(CLI::App& app, ViewerOptions& o) {
                  "write the reflection plan of every frame, as tarn-schedule does");
   apps::add_value(app, "--effects", "LIST",
                   "water effects that are on: all, none, or a comma list of\n" + effect_names() +
-                      "\n(default: the level's; keys 1-7 toggle them)",
+                      "\n(default: the level's; keys 1-9 toggle them)",
                   [&o](const std::string& text) {
                     const auto effects = parse_effects(text);
                     if (!effects) return "needs all, none, or a comma list of " + effect_names();

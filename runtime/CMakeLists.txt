@@ -32,7 +32,9 @@ target_link_libraries(tarn_level PUBLIC tarn_core PRIVATE $<BUILD_INTERFACE:tarn
 # the top-level CMakeLists.txt, so -march=native does not change results through FMA.)
 add_library(tarn_sim STATIC
   sim/buoyancy.cpp
+  sim/caustics.cpp
   sim/disturbances.cpp
+  sim/excitement_foam.cpp
   sim/height_field.cpp
   sim/prop_motion.cpp
   sim/reference_step.cpp

@@ -33,6 +33,7 @@ add_executable(tarn_unit_tests
   terrain_mesh_test.cpp
   tool_options_test.cpp
   viewer_options_test.cpp
+  water_effects_rules_test.cpp
   water_lod_test.cpp
   water_sleep_test.cpp
   world_test.cpp)

@@ -5,6 +5,8 @@
 // a normal from the simulated heights and animated fBm detail layers. Linear HDR out.
 #include "common/lighting.glsl"
 #include "common/water_mask.glsl"
+#include "common/caustics.glsl"
+#include "common/foam.glsl"
 
 in vec3 v_world_pos;
 in vec3 v_normal;  // from the simulated heights
@@ -17,6 +19,7 @@ uniform float u_fog_density;  // per metre of water travelled
 uniform vec2 u_viewport_size;
 uniform mat4 u_inverse_projection;
 uniform mat4 u_view;
+uniform mat4 u_inverse_view;
 uniform float u_time_s;
 
 uniform sampler2D u_scene_color;  // the opaque pass, copied
@@ -53,6 +56,16 @@ uniform bool u_detail_normals;
 uniform float u_fresnel_exponent;
 uniform float u_distortion;
 uniform float u_heights_view_m;  // > 0: show the simulated heights, full colour at this many m
+
+// This surface's grid (as water.vert has it), for its per-cell textures (foam, caustics).
+uniform ivec2 u_grid_size;
+uniform vec2 u_origin_m;  // world x, z of cell (0, 0)
+uniform float u_cell_m;
+
+// Texture coordinates of world point xz on the surface's per-cell textures (texel = cell).
+vec2 grid_uv(vec2 xz) {
+  return ((xz - u_origin_m) / u_cell_m + 0.5) / vec2(u_grid_size);
+}
 
 const float kR0 = 0.02;  // normal-incidence reflectance of water
 
@@ -261,6 +274,13 @@ void main() {
     // Stencil cut-off: bend the lookup only onto pixels where water is in front.
     if (texture(u_cutoff, bent).r < 0.5) bent = uv;
     vec3 scene = texture(u_scene_color, bent).rgb;
+    if (u_caustics) {
+      vec3 bed_m = (u_inverse_view * vec4(view_point(bent, texture(u_scene_depth, bent).r), 1.0)).xyz;
+      vec2 still_xz = bed_m.xz - u_caustics_still_shift_per_m * (u_level_m - bed_m.y);
+      scene = apply_caustics(scene, bed_m, u_level_m, u_fog_density, grid_uv(u_origin_m),
+                             grid_uv(u_origin_m + vec2(u_grid_size - 1) * u_cell_m),
+                             grid_uv(still_xz));
+    }
     if (u_fog) {
       float scene_m = length(view_point(bent, texture(u_scene_depth, bent).r));
       float surface_m = length((u_view * vec4(v_world_pos, 1.0)).xyz);
@@ -277,6 +297,10 @@ void main() {
   vec3 color = mix(refracted, reflection, fresnel);
   if (u_specular) {
     color += kSunColor * pow(max(dot(reflect(view_dir, n), u_sun_dir), 0.0), 600.0) * 3.0;
+  }
+  if (u_foam) {
+    float noise = texture(u_detail_slopes, v_world_pos.xz / 1.7).r;
+    color = apply_foam(color, texture(u_foam_amount, grid_uv(v_world_pos.xz)).r, noise, n);
   }
   o_color = vec4(apply_haze(color, v_world_pos), 1.0);  // linear HDR
 }

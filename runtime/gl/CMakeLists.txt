@@ -1,7 +1,12 @@
 set(TARN_SHADER_FILES
+  caustics.frag
+  caustics.vert
+  common/caustics.glsl
+  common/foam.glsl
   common/lighting.glsl
   common/terrain_shading.glsl
   common/water_mask.glsl
+  foam_update.comp
   fullscreen.vert
   marker.frag
   marker.vert

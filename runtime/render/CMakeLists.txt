@@ -10,5 +10,6 @@ add_library(tarn_render STATIC
   terrain_renderer.cpp
   tone_mapper.cpp
   water_heights.cpp
-  water_renderer.cpp)
+  water_renderer.cpp
+  water_surface_effects.cpp)
 target_link_libraries(tarn_render PUBLIC tarn_gl tarn_level tarn_reflect tarn_sim tarn_world PRIVATE tarn_assets tarn_warnings PkgConfig::OIIO)

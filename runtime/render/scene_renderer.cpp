@@ -122,6 +122,7 @@ Result<world::FrameReport> SceneRenderer::render(const world::FrameState& frame,
   resize(target.width(), target.height());
   const glm::ivec2 size_px(target.width(), target.height());
   if (Status synced = water_.sync(frame); !synced) return synced.error();
+  water_.update_surface_effects(lighting_, frame);
   props_.set_poses(frame.prop_poses);
 
   ReflectionCaptures& captures = captures_[frame.view];

@@ -5,6 +5,7 @@
 
 #include "render/detail_normal_map.h"
 #include "render/terrain_renderer.h"
+#include "sim/caustics.h"
 
 namespace tarn::render {
 
@@ -30,7 +31,9 @@ enum Unit : GLuint {
   kReflectionAUnit,
   kReflectionBUnit,
   kReflectionDepthAUnit,
-  kReflectionDepthBUnit
+  kReflectionDepthBUnit,
+  kFoamUnit,
+  kCausticsUnit
 };
 // Row 3 of inverse(view_projection): dot it with (ndc, 1) and take the reciprocal for the clip
 // w of the point behind that NDC position (the march's depths in metres).
@@ -45,7 +48,9 @@ Result<WaterRenderer> WaterRenderer::create(const Level& level) {
   if (!shade) return shade.error();
   auto cutoff = gl::ShaderProgram::build("water.vert", "water_cutoff.frag");
   if (!cutoff) return cutoff.error();
-  WaterRenderer renderer(std::move(*shade), std::move(*cutoff));
+  auto surface_effects = WaterSurfaceEffects::create();
+  if (!surface_effects) return surface_effects.error();
+  WaterRenderer renderer(std::move(*shade), std::move(*cutoff), std::move(*surface_effects));
   renderer.terrain_size_m_ = glm::vec2(level.terrain.size_m);
   renderer.scene_min_m_ = glm::vec3(0.0f, static_cast<float>(level.terrain.height_m.x), 0.0f);
   renderer.scene_max_m_ = glm::vec3(renderer.terrain_size_m_.x,
@@ -100,6 +105,33 @@ Status WaterRenderer::sync(const world::FrameState& frame) {
   return heights_.sync(frame);
 }
 
+void WaterRenderer::update_surface_effects(const SceneLighting& lighting,
+                                           const world::FrameState& frame) {
+  const WaterEffects& effects = settings_.effects;
+  world::WaterSimulation& water = *frame.water;
+  surface_effects_.sync(water);
+  if (!effects.foam) surface_effects_.clear_foam();
+  if (!effects.foam && !effects.caustics) return;
+  sim::FoamRule foam_rule;
+  foam_rule.decay_per_s = static_cast<float>(settings_.foam_decay_per_s);
+  const std::array<glm::vec4, 6> planes =
+      reflect::frustum_planes(RenderView::of(frame.camera).view_projection);
+  for (size_t k = 0; k < water.surfaces().size(); ++k) {
+    const world::WaterSimulation::Surface& s = water.surfaces()[k];
+    if (effects.foam && !water.asleep(k))
+      surface_effects_.update_foam(s, heights_.texture(water, k), water.time_s(), foam_rule);
+    // Caustics only for the surfaces in view (what lies under the others is not seen).
+    const reflect::Box bounds{{s.outer_m.x, s.level_m - kMaxWaveHeightM, s.outer_m.y},
+                              {s.outer_m.z, s.level_m + kMaxWaveHeightM, s.outer_m.w}};
+    if (effects.caustics && reflect::box_intersects_frustum(planes, bounds)) {
+      const Grid& grid = grids_.at(s.id);
+      surface_effects_.splat_caustics(s, heights_.texture(water, k), lighting.sun_direction,
+                                      static_cast<float>(settings_.caustics_depth_m), vao_.get(),
+                                      grid.indices.get(), grid.index_count);
+    }
+  }
+}
+
 void WaterRenderer::set_grid_uniforms(const gl::ShaderProgram& program,
                                       const world::WaterSimulation::Surface& s) const {
   glProgramUniform1ui(program.name(), glGetUniformLocation(program.name(), "u_surface_id"),
@@ -148,6 +180,12 @@ void WaterRenderer::draw_grids(const gl::ShaderProgram& program, const RenderVie
       glBindTextureUnit(kReflectionBUnit, r.texture_b);
       glBindTextureUnit(kReflectionDepthAUnit, r.depth_a);
       glBindTextureUnit(kReflectionDepthBUnit, r.depth_b);
+      const GLuint foam = settings_.effects.foam ? surface_effects_.foam(s.id) : 0;
+      const GLuint caustics = settings_.effects.caustics ? surface_effects_.caustics(s.id) : 0;
+      program.set("u_foam", foam != 0 ? 1 : 0);
+      program.set("u_caustics", caustics != 0 ? 1 : 0);
+      glBindTextureUnit(kFoamUnit, foam);
+      glBindTextureUnit(kCausticsUnit, caustics);
     }
     GLuint query = 0;
     if (count_visible_px) {
@@ -187,6 +225,11 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   p.use();
   p.set("u_view_proj", view.view_projection);
   p.set("u_view", inputs.view);
+  p.set("u_inverse_view", glm::inverse(inputs.view));
+  p.set("u_foam_amount", static_cast<int>(kFoamUnit));
+  p.set("u_caustics_light", static_cast<int>(kCausticsUnit));
+  p.set("u_caustics_still_shift_per_m", sim::still_shift_per_m(lighting.sun_direction));
+  p.set("u_caustics_depth_m", static_cast<float>(settings_.caustics_depth_m));
   p.set("u_inverse_projection", inputs.inverse_projection);
   p.set("u_viewport_size", inputs.viewport_size);
   p.set("u_time_s", static_cast<float>(inputs.time_s));
@@ -238,7 +281,7 @@ void WaterRenderer::draw(const RenderView& view, const SceneLighting& lighting,
   draw_grids(p, view, frame, reflections, count_visible_px);
   if (count_visible_px) last_counted_ = &pending_visible_px_[frame.view].back();
   if (timed_) glEndQuery(GL_TIME_ELAPSED);
-  for (GLuint unit = kSceneColorUnit; unit <= kReflectionDepthBUnit; ++unit)
+  for (GLuint unit = kSceneColorUnit; unit <= kCausticsUnit; ++unit)
     glBindTextureUnit(unit, 0);
 }
 

@@ -16,6 +16,7 @@
 #include "render/render_view.h"
 #include "render/scene_lighting.h"
 #include "render/water_heights.h"
+#include "render/water_surface_effects.h"
 #include "world/frame_state.h"
 
 namespace tarn::render {
@@ -86,6 +87,11 @@ class WaterRenderer {
   // rebuilt when a surface's layout changes) and effect settings; carries out its GPU water
   // work. Call once per frame before drawing it.
   Status sync(const world::FrameState& frame);
+  // The frame's per-surface effect textures (excitement foam, the caustics light maps),
+  // from the heights sync() brought up; call after it, before the water is drawn. Leaves no
+  // framebuffer bound.
+  void update_surface_effects(const SceneLighting& lighting, const world::FrameState& frame);
+  const WaterSurfaceEffects& surface_effects() const { return surface_effects_; }
   // The cut-off mask: call with the scene's depth bound for testing (not writing) and an R8
   // target cleared to 0.
   void draw_cutoff(const RenderView& view, const world::FrameState& frame);
@@ -125,8 +131,11 @@ class WaterRenderer {
     gl::Buffer indices;
     GLsizei index_count = 0;
   };
-  WaterRenderer(gl::ShaderProgram shade, gl::ShaderProgram cutoff)
-      : shade_(std::move(shade)), cutoff_(std::move(cutoff)) {}
+  WaterRenderer(gl::ShaderProgram shade, gl::ShaderProgram cutoff,
+                WaterSurfaceEffects surface_effects)
+      : shade_(std::move(shade)),
+        cutoff_(std::move(cutoff)),
+        surface_effects_(std::move(surface_effects)) {}
   void set_grid_uniforms(const gl::ShaderProgram& program,
                          const world::WaterSimulation::Surface& s) const;
   // count_visible_px: the pass whose fragments the visible_pixels probe counts.
@@ -143,6 +152,7 @@ class WaterRenderer {
   gl::VertexArray vao_;        // attribute-less: vertices come from gl_VertexID and the heights
   std::map<int, Grid> grids_;  // by surface id
   WaterHeights heights_;
+  WaterSurfaceEffects surface_effects_;
   glm::vec2 terrain_size_m_{0.0f};
   glm::vec3 scene_min_m_{0.0f}, scene_max_m_{0.0f};  // the terrain's box, props' headroom above
   RenderSettings settings_;

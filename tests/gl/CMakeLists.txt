@@ -6,6 +6,7 @@ add_executable(tarn_gl_tests
   pool_level.cpp
   reflection_march_test.cpp
   terrain_cracks_test.cpp
+  water_effects_test.cpp
   water_heights_test.cpp
   water_probes_test.cpp
   water_render_test.cpp)

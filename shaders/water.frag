@@ -277,8 +277,11 @@ void main() {
     if (u_caustics) {
       vec3 bed_m = (u_inverse_view * vec4(view_point(bent, texture(u_scene_depth, bent).r), 1.0)).xyz;
       vec2 still_xz = bed_m.xz - u_caustics_still_shift_per_m * (u_level_m - bed_m.y);
-      scene = apply_caustics(scene, bed_m, u_level_m, u_fog_density, grid_uv(u_origin_m),
-                             grid_uv(u_origin_m + vec2(u_grid_size - 1) * u_cell_m),
+      // The map is lit between the outermost vertices; half a cell in from them its filtered
+      // texels are all lit.
+      scene = apply_caustics(scene, bed_m, u_level_m, u_fog_density,
+                             grid_uv(u_origin_m + 0.5 * u_cell_m),
+                             grid_uv(u_origin_m + (vec2(u_grid_size) - 1.5) * u_cell_m),
                              grid_uv(still_xz));
     }
     if (u_fog) {

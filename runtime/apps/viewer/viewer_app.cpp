@@ -34,6 +34,19 @@ namespace tarn::viewer {
 
 namespace {
 
+// The window's key for effect k of kWaterEffectFlags: 1-9 for the first nine, 0 for the
+// tenth, then F2, F3, ... (F1 is the HUD's); effect_key_name is what the HUD shows for it.
+int effect_key(size_t k) {
+  if (k < 9) return GLFW_KEY_1 + static_cast<int>(k);
+  if (k == 9) return GLFW_KEY_0;
+  return GLFW_KEY_F2 + static_cast<int>(k - 10);
+}
+std::string effect_key_name(size_t k) {
+  if (k < 9) return std::to_string(k + 1);
+  if (k == 9) return "0";
+  return "F" + std::to_string(k - 8);
+}
+
 using apps::report;
 
 // A ripple from a click or --drop: a bump this wide and high, clearly visible from the
@@ -375,8 +388,7 @@ void Viewer::draw_hud(const ViewState& view, double frame_ms, double fps,
   ImGui::TextDisabled("Tab orbit/fly  C camera paths  R reset  F1 HUD  O reflections overlay");
   std::string effects;
   for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
-    effects +=
-        std::to_string(k + 1) + (settings.effects.*kWaterEffectFlags[k].flag ? "+" : "-") + " ";
+    effects += effect_key_name(k) + (settings.effects.*kWaterEffectFlags[k].flag ? "+" : "-") + " ";
   }
   ImGui::TextDisabled("effects %s  H heights  F12 screenshot  Esc quit", effects.c_str());
   ImGui::End();
@@ -488,7 +500,7 @@ int Viewer::run_window() {
       std::fflush(stdout);
     }
     for (size_t k = 0; k < kWaterEffectFlags.size(); ++k) {
-      if (!pressed(GLFW_KEY_1 + static_cast<int>(k))) continue;
+      if (!pressed(effect_key(k))) continue;
       RenderSettings settings = world->render_settings();
       bool& flag = settings.effects.*kWaterEffectFlags[k].flag;
       flag = !flag;

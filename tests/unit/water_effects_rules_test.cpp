@@ -59,7 +59,9 @@ TEST(Caustics, RippledWaterConservesTheLightOverAFlatBed) {
   for (float depth_m : {0.5f, 2.0f, 5.0f}) {
     const LightMap map = splat_caustics(heights, 64, 64, kCellM, {kSun, depth_m, 2});
     const double ratio = map.sum() / still_light_sum(64, 64, 2);
-    EXPECT_NEAR(ratio, 1.0, 0.05) << "depth " << depth_m;
+    // The bound is 5 %; the splat keeps it within 0.1 % (the light lost is what lands
+    // past the grid's edge, and texel-centre sampling of the landed triangles).
+    EXPECT_NEAR(ratio, 1.0, 0.001) << "depth " << depth_m;
     // The ripples do make caustics: light focused and spread, not an even 1, the more so the
     // deeper the bed (the simulation's waves are metres long: gentle lenses).
     const auto [lo, hi] =
@@ -84,7 +86,7 @@ TEST(Caustics, ABulgeFocusesTheLightUnderIt) {
   const LightMap map = splat_caustics(bump, 33, 33, kCellM, {{0.0f, 1.0f, 0.0f}, 5.0f, 2});
   const float centre = map.texels[static_cast<size_t>(33) * map.width + 33];
   EXPECT_GT(centre, 1.4f);
-  EXPECT_NEAR(map.sum() / still_light_sum(33, 33, 2), 1.0, 0.01);
+  EXPECT_NEAR(map.sum() / still_light_sum(33, 33, 2), 1.0, 0.001);
 }
 
 TEST(ExcitementFoam, ExcitementMeasuresSpeedAndSlopeAgainstTheOnset) {

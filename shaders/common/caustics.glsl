@@ -9,12 +9,14 @@ uniform float u_caustics_depth_m;      // the depth the map was splatted at
 
 // Of the light on the bed, the share that is the sun's direct light (the rest, the sky's
 // ambient, is not focused by the waves).
-const float kCausticSunShare = 0.6;
+const float kCausticSunShare = 0.8;
+// Depth (m) over which the pattern fades in from the shoreline, where the water is too
+// shallow to focus the light.
+const float kCausticShoreFadeM = 0.5;
 
 // `scene` (the colour of the bed at world point bed_m, as the opaque pass lit it) with the
-// waves' caustics: brighter where they focus the sun, darker where they spread it; fainter
-// where the water is shallower than the map's depth (less focused there) and as the sunlight
-// travels through the fog. grid_uv: texture coordinates on the surface's grid (texel = cell).
+// waves' caustics: brighter where they focus the sun, darker where they spread it; faded in
+// over the shallowest half metre and as the sunlight travels down through the fog. grid_uv: texture coordinates on the surface's grid (texel = cell).
 vec3 apply_caustics(vec3 scene, vec3 bed_m, float level_m, float fog_density, vec2 grid_min_uv,
                     vec2 grid_max_uv, vec2 still_grid_uv) {
   float depth_m = level_m - bed_m.y;
@@ -22,7 +24,7 @@ vec3 apply_caustics(vec3 scene, vec3 bed_m, float level_m, float fog_density, ve
   if (any(lessThan(still_grid_uv, grid_min_uv)) || any(greaterThan(still_grid_uv, grid_max_uv)))
     return scene;
   float light = texture(u_caustics_light, still_grid_uv).r;
-  float focus = min(depth_m / u_caustics_depth_m, 1.0);
+  float focus = min(depth_m / kCausticShoreFadeM, 1.0);
   float sun_path_m = depth_m * length(vec3(u_caustics_still_shift_per_m, 1.0));
   float strength = focus * exp(-fog_density * sun_path_m);
   return scene * (1.0 + (light - 1.0) * strength * kCausticSunShare);

@@ -9,7 +9,7 @@ const vec3 kFoamAlbedo = vec3(0.82, 0.85, 0.87);
 // `color` under foam of `amount` at a point of normal n; `noise` (about unit RMS, e.g. the
 // detail slopes) breaks the cover into patches.
 vec3 apply_foam(vec3 color, float amount, float noise, vec3 n) {
-  float cover = smoothstep(0.2, 0.8, amount + 0.25 * noise);
+  float cover = smoothstep(0.25, 0.85, amount * clamp(0.55 + 0.3 * noise, 0.0, 1.0));
   vec3 lit = kFoamAlbedo * (kSunColor * max(dot(n, u_sun_dir), 0.0) + ambient_light(n));
   return mix(color, lit, cover);
 }

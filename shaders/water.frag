@@ -9,6 +9,8 @@
 #include "common/shoreline.glsl"
 #include "common/tone_balance.glsl"
 #include "common/underwater.glsl"
+#include "common/caustics.glsl"
+#include "common/foam.glsl"
 
 in vec3 v_world_pos;
 in vec3 v_normal;  // from the simulated heights
@@ -21,6 +23,7 @@ uniform float u_fog_density;  // per metre of water travelled
 uniform vec2 u_viewport_size;
 uniform mat4 u_inverse_projection;
 uniform mat4 u_view;
+uniform mat4 u_inverse_view;
 uniform float u_time_s;
 
 uniform sampler2D u_scene_color;  // the opaque pass, copied
@@ -60,6 +63,16 @@ uniform float u_heights_view_m;  // > 0: show the simulated heights, full colour
 uniform bool u_tone_balance;
 uniform float u_tone_balance_strength;  // [0, 1], see tone_balance.glsl
 uniform bool u_eye_under;  // the eye is in this surface's water: drawn as seen from below
+
+// This surface's grid (as water.vert has it), for its per-cell textures (foam, caustics).
+uniform ivec2 u_grid_size;
+uniform vec2 u_origin_m;  // world x, z of cell (0, 0)
+uniform float u_cell_m;
+
+// Texture coordinates of world point xz on the surface's per-cell textures (texel = cell).
+vec2 grid_uv(vec2 xz) {
+  return ((xz - u_origin_m) / u_cell_m + 0.5) / vec2(u_grid_size);
+}
 
 const float kR0 = 0.02;  // normal-incidence reflectance of water
 
@@ -287,6 +300,16 @@ void main() {
     // Stencil cut-off: bend the lookup only onto pixels where water is in front.
     if (texture(u_cutoff, bent).r < 0.5) bent = uv;
     vec3 scene = texture(u_scene_color, bent).rgb;
+    if (u_caustics) {
+      vec3 bed_m = (u_inverse_view * vec4(view_point(bent, texture(u_scene_depth, bent).r), 1.0)).xyz;
+      vec2 still_xz = bed_m.xz - u_caustics_still_shift_per_m * (u_level_m - bed_m.y);
+      // The map is lit between the outermost vertices; half a cell in from them its filtered
+      // texels are all lit.
+      scene = apply_caustics(scene, bed_m, u_level_m, u_fog_density,
+                             grid_uv(u_origin_m + 0.5 * u_cell_m),
+                             grid_uv(u_origin_m + (vec2(u_grid_size) - 1.5) * u_cell_m),
+                             grid_uv(still_xz));
+    }
     if (u_fog) {
       float scene_m = length(view_point(bent, texture(u_scene_depth, bent).r));
       float surface_m = length((u_view * vec4(v_world_pos, 1.0)).xyz);
@@ -318,6 +341,10 @@ void main() {
     color = apply_shoreline(color, texture(u_scene_color, uv).rgb, through_m,
                             through_m * max(-view_dir.y, 0.0), v_world_pos.xz, v_height_m,
                             u_time_s);
+  }
+  if (u_foam) {
+    float noise = texture(u_detail_slopes, v_world_pos.xz / 1.7).r;
+    color = apply_foam(color, texture(u_foam_amount, grid_uv(v_world_pos.xz)).r, noise, n);
   }
   o_color = vec4(apply_haze(color, v_world_pos), 1.0);  // linear HDR
 }

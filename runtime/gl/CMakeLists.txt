@@ -1,4 +1,8 @@
 set(TARN_SHADER_FILES
+  caustics.frag
+  caustics.vert
+  common/caustics.glsl
+  common/foam.glsl
   common/lighting.glsl
   common/noise.glsl
   common/shoreline.glsl
@@ -8,6 +12,7 @@ set(TARN_SHADER_FILES
   common/tone_balance.glsl
   common/underwater.glsl
   common/water_mask.glsl
+  foam_update.comp
   fullscreen.vert
   marker.frag
   marker.vert

@@ -183,11 +183,13 @@ struct WaterEffects {
   // The view from under a surface (level/underwater.h): fog over the ray's path under water,
   // the surface from below (Snell's window, total internal reflection outside it).
   bool underwater = true;
+  bool foam = true;            // whitecaps where the simulated water is excited (2007)
+  bool caustics = true;        // sunlight focused by the simulated waves onto the bed
   bool operator==(const WaterEffects&) const = default;
 };
 
 // Each effect's name in the level format and on command lines, in the order of the viewer's
-// keys 1-9.
+// keys (viewer_app.cpp, effect_key: 1-9, 0, then F2 on).
 struct WaterEffectFlag {
   const char* name;  // "detail_normals"
   bool WaterEffects::*flag;
@@ -199,7 +201,7 @@ struct WaterEffectFlag {
     return text;
   }
 };
-inline constexpr std::array<WaterEffectFlag, 11> kWaterEffectFlags = {
+inline constexpr std::array<WaterEffectFlag, 13> kWaterEffectFlags = {
     {{"reflection", &WaterEffects::reflection},
      {"refraction", &WaterEffects::refraction},
      {"fresnel", &WaterEffects::fresnel},
@@ -210,7 +212,9 @@ inline constexpr std::array<WaterEffectFlag, 11> kWaterEffectFlags = {
      {"terrain_materials", &WaterEffects::terrain_materials},
      {"shoreline", &WaterEffects::shoreline},
      {"tone_balance", &WaterEffects::tone_balance},
-     {"underwater", &WaterEffects::underwater}}};
+     {"underwater", &WaterEffects::underwater},
+     {"foam", &WaterEffects::foam},
+     {"caustics", &WaterEffects::caustics}}};
 
 // The terrain's procedural layers (effect terrain_materials, docs/water-rendering.md): grass
 // below, dry grass on high ground, rock where the ground is steeper than rock_slope_deg,
@@ -238,6 +242,11 @@ struct RenderSettings {
   // How far the tone balance moves the refraction's brightness, [0, 1]: 0 leaves it as it is,
   // 1 doubles it under a black reflection and darkens it to nothing under a bright one.
   double tone_balance_strength = 0.5;
+  // Excitement foam's fading rate, 1/s: foam *= exp(-rate * dt) (sim/excitement_foam.h).
+  double foam_decay_per_s = 0.8;
+  // The depth below the still level (m) the caustic pattern is splatted at: where its light
+  // is focused as the bed there would see it (render/water_surface_effects.h).
+  double caustics_depth_m = 2.0;
   bool operator==(const RenderSettings&) const = default;
 };
 

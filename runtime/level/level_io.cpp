@@ -267,6 +267,8 @@ RenderSettings parse_render(const json& j, const std::string& at, const std::str
     m.finish();
   }
   r.number("tone_balance_strength", s.tone_balance_strength);
+  r.number("foam_decay_per_s", s.foam_decay_per_s);
+  r.number("caustics_depth_m", s.caustics_depth_m);
   r.finish();
   return s;
 }
@@ -744,6 +746,12 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
     if (level.render.tone_balance_strength != RenderSettings{}.tone_balance_strength) {
       root["render"]["tone_balance_strength"] = level.render.tone_balance_strength;
     }
+    // Newer keys only when they differ, so a level written before them keeps its bytes.
+    const RenderSettings render_defaults;
+    if (level.render.foam_decay_per_s != render_defaults.foam_decay_per_s)
+      root["render"]["foam_decay_per_s"] = level.render.foam_decay_per_s;
+    if (level.render.caustics_depth_m != render_defaults.caustics_depth_m)
+      root["render"]["caustics_depth_m"] = level.render.caustics_depth_m;
   }
   // Likewise: old levels keep their bytes.
   if (level.simulation != SimulationSettings{}) {

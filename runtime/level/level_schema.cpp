@@ -183,6 +183,8 @@ void check_render(const Checker& c, const RenderSettings& r) {
   c.in(kWetBandRangeM, m.wet_band_m, at + ".wet_band_m");
   c.in(kDetailScaleRangeM, m.detail_scales_m, at + ".detail_scales_m");
   c.in(kToneBalanceStrengthRange, r.tone_balance_strength, "render.tone_balance_strength");
+  c.in(kFoamDecayRangePerS, r.foam_decay_per_s, "render.foam_decay_per_s");
+  c.in(kCausticsDepthRangeM, r.caustics_depth_m, "render.caustics_depth_m");
 }
 
 void check_simulation(const Checker& c, const SimulationSettings& s) {

@@ -97,6 +97,8 @@ inline constexpr Range kShoreBandRangeM{0.0, 1000.0};  // 0: no shore layer
 inline constexpr Range kWetBandRangeM{0.0, 100.0};     // 0: no wet band
 inline constexpr Range kDetailScaleRangeM{0.01, 10000.0};
 inline constexpr Range kToneBalanceStrengthRange{0.0, 1.0};
+inline constexpr Range kFoamDecayRangePerS{0.01, 20.0};  // foam's fading rate, 1/s
+inline constexpr Range kCausticsDepthRangeM{0.1, 20.0};  // the caustic splat's bed depth
 inline constexpr Range kFieldOfViewRangeDeg{1.0, 179.0};
 
 // --- simulation budget (SimulationSettings) ---

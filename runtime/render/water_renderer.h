@@ -18,6 +18,7 @@
 #include "render/render_view.h"
 #include "render/scene_lighting.h"
 #include "render/water_heights.h"
+#include "render/water_surface_effects.h"
 #include "world/frame_state.h"
 
 namespace tarn::render {
@@ -98,6 +99,11 @@ class WaterRenderer {
   int lod_stride(size_t index) const { return index < strides_.size() ? strides_[index] : 1; }
   // Triangles the shaded water pass drew since the last call, then starts counting again.
   size_t take_triangles() { return std::exchange(triangles_, size_t{0}); }
+  // The frame's per-surface effect textures (excitement foam, the caustics light maps),
+  // from the heights sync() brought up; call after it, before the water is drawn. Leaves no
+  // framebuffer bound.
+  void update_surface_effects(const SceneLighting& lighting, const world::FrameState& frame);
+  const WaterSurfaceEffects& surface_effects() const { return surface_effects_; }
   // The cut-off mask: call with the scene's depth bound for testing (not writing) and an R8
   // target cleared to 0.
   void draw_cutoff(const RenderView& view, const world::FrameState& frame);
@@ -143,8 +149,11 @@ class WaterRenderer {
   };
   using GridKey = std::tuple<int, int, int>;  // width, height, stride
   const Grid& grid(int width, int height, int stride);
-  WaterRenderer(gl::ShaderProgram shade, gl::ShaderProgram cutoff)
-      : shade_(std::move(shade)), cutoff_(std::move(cutoff)) {}
+  WaterRenderer(gl::ShaderProgram shade, gl::ShaderProgram cutoff,
+                WaterSurfaceEffects surface_effects)
+      : shade_(std::move(shade)),
+        cutoff_(std::move(cutoff)),
+        surface_effects_(std::move(surface_effects)) {}
   void set_grid_uniforms(const gl::ShaderProgram& program,
                          const world::WaterSimulation::Surface& s) const;
   // count_visible_px: the pass whose fragments the visible_pixels probe counts;
@@ -172,6 +181,7 @@ class WaterRenderer {
   double lod_px_ = 0.0;
   size_t triangles_ = 0;
   WaterHeights heights_;
+  WaterSurfaceEffects surface_effects_;
   glm::vec2 terrain_size_m_{0.0f};
   glm::vec3 scene_min_m_{0.0f}, scene_max_m_{0.0f};  // the terrain's box, props' headroom above
   RenderSettings settings_;

@@ -8,6 +8,7 @@ add_executable(tarn_gl_tests
   reflection_sharing_test.cpp
   terrain_cracks_test.cpp
   underwater_render_test.cpp
+  water_effects_test.cpp
   water_heights_test.cpp
   water_lod_render_test.cpp
   water_probes_test.cpp

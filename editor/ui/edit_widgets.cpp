@@ -25,8 +25,6 @@ bool drag_double(const char* label, double& value, float speed, const schema::Ra
                            ImGuiSliderFlags_AlwaysClamp);
 }
 
-}  // namespace tarn::editor
-
 bool colour_edit(const char* label, glm::dvec3& rgb) {
   float colour[3] = {static_cast<float>(rgb.r), static_cast<float>(rgb.g),
                      static_cast<float>(rgb.b)};
@@ -34,3 +32,5 @@ bool colour_edit(const char* label, glm::dvec3& rgb) {
   rgb = glm::clamp(glm::dvec3(colour[0], colour[1], colour[2]), 0.0, 1.0);
   return true;
 }
+
+}  // namespace tarn::editor

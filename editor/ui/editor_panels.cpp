@@ -164,31 +164,27 @@ void EditorSession::draw_water_rendering_settings() {
     edited(colour_edit("Dry grass", m.dry_color));
     edited(colour_edit("Rock", m.rock_color));
     edited(colour_edit("Shore", m.shore_color));
-    edited(drag_double("Rock slope (deg)", m.rock_slope_deg, 0.2f, 0.1,
-                       schema::kRockSlopeRangeDeg.max, "%.1f"));
-    edited(drag_double("Shore band (m)", m.shore_band_m, 0.05f, schema::kShoreBandRangeM.min,
-                       schema::kShoreBandRangeM.max, "%.2f"));
-    edited(drag_double("Wet band (m)", m.wet_band_m, 0.01f, schema::kWetBandRangeM.min,
-                       schema::kWetBandRangeM.max, "%.2f"));
-    edited(drag_double("Coarse detail (m)", m.detail_scales_m.x, 0.1f,
-                       schema::kDetailScaleRangeM.min, schema::kDetailScaleRangeM.max, "%.2f"));
-    edited(drag_double("Fine detail (m)", m.detail_scales_m.y, 0.01f,
-                       schema::kDetailScaleRangeM.min, schema::kDetailScaleRangeM.max, "%.2f"));
+    edited(drag_double("Rock slope (deg)", m.rock_slope_deg, 0.2f, schema::kRockSlopeRangeDeg, 1));
+    edited(drag_double("Shore band (m)", m.shore_band_m, 0.05f, schema::kShoreBandRangeM, 2));
+    edited(drag_double("Wet band (m)", m.wet_band_m, 0.01f, schema::kWetBandRangeM, 2));
+    edited(
+        drag_double("Coarse detail (m)", m.detail_scales_m.x, 0.1f, schema::kDetailScaleRangeM, 2));
+    edited(
+        drag_double("Fine detail (m)", m.detail_scales_m.y, 0.01f, schema::kDetailScaleRangeM, 2));
     ImGui::TreePop();
   }
   if (drag_double("Tone balance", render.tone_balance_strength, 0.005f,
-                  schema::kToneBalanceStrengthRange.min, schema::kToneBalanceStrengthRange.max,
-                  "%.3f")) {
+                  schema::kToneBalanceStrengthRange, 3)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Foam decay /s", render.foam_decay_per_s, 0.01f, schema::kFoamDecayRangePerS.min,
-                  schema::kFoamDecayRangePerS.max, "%.2f")) {
+  if (drag_double("Foam decay /s", render.foam_decay_per_s, 0.01f, schema::kFoamDecayRangePerS,
+                  2)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Caustics depth m", render.caustics_depth_m, 0.05f,
-                  schema::kCausticsDepthRangeM.min, schema::kCausticsDepthRangeM.max, "%.2f")) {
+  if (drag_double("Caustics depth m", render.caustics_depth_m, 0.05f, schema::kCausticsDepthRangeM,
+                  2)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }

@@ -121,7 +121,11 @@ TEST(BigMaskUndo, TheHistoryStaysWithinTheDefaultLimitDroppingTheOldestSteps) {
   const int steps = static_cast<int>(kDefaultUndoMemoryLimitBytes / whole_mask_step) + 2;
   for (int k = 0; k < steps; ++k) {
     ASSERT_TRUE(editor.select_surface(k % 2 == 0 ? 1 : 2));
-    editor.begin_stroke(BrushMode::kPaint, 2900.0);
+    // Taking the other surface's samples, as Alt+drag does (paint alone leaves them).
+    BrushSettings brush;
+    brush.radius_m = 2900.0;
+    brush.take_from_others = true;
+    editor.begin_stroke(BrushMode::kPaint, brush);
     editor.stroke_to({2048.0, 2048.0});
     ASSERT_TRUE(editor.end_stroke());
     ASSERT_GE(editor.history().undo_step().mask.memory_bytes(), whole_mask_step);

@@ -26,6 +26,7 @@ struct GroupState {
   bool out_of_view_since_b = false;
   bool scene_changed_since_b = false;
   double capture_px = 0.0;     // of the last plan, to learn a cost per pixel from reports
+  glm::vec3 eye_at_a_m{0.0f};  // camera when a was captured, for the blend's parallax
   glm::vec3 eye_at_b_m{0.0f};  // camera when b was captured, for the motion term
   glm::vec3 forward_at_b{0.0f};
   std::array<double, kIntervalHistory> intervals_s{};  // ring of recent capture intervals
@@ -61,6 +62,7 @@ struct GroupState {
       next_interval = (next_interval + 1) % kIntervalHistory;
       interval_count = std::min(interval_count + 1, kIntervalHistory);
     }
+    eye_at_a_m = eye_at_b_m;
     eye_at_b_m = camera.position_m;
     forward_at_b = forward;
     priority = 0.0;
@@ -426,6 +428,7 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
                       : std::min(options.budget.captures_per_frame, visible_groups);
   per_frame = std::max(per_frame, 1);
   const double default_interval_s = frame_s * std::max(visible_groups, 1) / per_frame;
+  const double focal_px = view_px.y > 0 ? focal_length_px(camera.projection(), view_px.y) : 0.0;
   std::vector<BlendState> blends(groups.size());
   for (size_t gi = 0; gi < groups.size(); ++gi) {
     const GroupState& state = *groups[gi].state;
@@ -441,6 +444,14 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     } else {
       blend.w =
           blend.interval_s > 0.0 ? clamp01((now_s - state.b->time_s) / blend.interval_s) : 1.0;
+      // A seen from here is off by the eye's move since it was taken, seen at the group's
+      // distance: past blend_parallax_px that error is worse than the pop it would hide, so
+      // the blend moves on to B as fast as the camera leaves A's eye.
+      if (focal_px > 0.0 && tuning.blend_parallax_px > 0.0 && groups[gi].visible) {
+        const double moved_m = glm::length(camera.position_m - state.eye_at_a_m);
+        const double parallax_px = focal_px * moved_m / std::max(groups[gi].distance_m, 1.0);
+        blend.w = std::max(blend.w, clamp01(parallax_px / tuning.blend_parallax_px - 1.0));
+      }
     }
   }
 

@@ -105,6 +105,12 @@
 //   about one interval late). T is the shortest interval, not the mean: a capture that comes
 //   before the blend has reached B jumps by (1 - w)(B - A), and with the shortest the blend
 //   has usually finished by then (pop_p99 in tarn-bench reflections 0.467 -> 0.380 on terraces).
+//   A moving eye cuts the blend short: A seen from the eye now is off by about
+//   focal_px * |eye - A's eye| / distance pixels (the group's nearest visible point), and
+//   w = max(w, clamp(that / blend_parallax_px - 1, 0, 1)), so the blend starts leaving A at
+//   blend_parallax_px of parallax and shows B alone at twice it (no view size: time alone).
+//   Shown one interval late, a capture taken from an eye metres away is worse than the pop the
+//   blend hides (docs/reflections.md: +10 dB on the many-pond drive).
 //   Shown at once: a capture made when there is nothing to blend from shows B alone (w = 1,
 //   b_alone) until the group's next capture. Nothing to blend from is: no earlier capture (the
 //   group's first, or its state was lost: the plane moved, the group left the input); the
@@ -230,7 +236,10 @@ struct SchedulerTuning {
   double blend_max_age_s = 1.0;         // a capture older than this, of a group that was out of
                                         // view since, is not blended from
   double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made
-  int occlusion_lag_frames = 0;         // how late visible_px arrives (re-test window), <= 16
+  // A blend leaves A for B once the eye has moved from A's eye by more than this many pixels
+  // of parallax at the group's distance, reaching B at twice it (0 = time alone, header: Blend).
+  double blend_parallax_px = 2.0;
+  int occlusion_lag_frames = 0;  // how late visible_px arrives (re-test window), <= 16
 };
 
 // One capture of a group: when, the main camera's view-projection at that moment (the

@@ -60,12 +60,13 @@ struct FrameLoop {
   ScheduleOptions opts;
   CameraState camera = default_camera();
   int frame = 0;
+  glm::ivec2 view_px{0, 0};  // unknown: no sharing, no parallax term in the blend
 
   FrameLoop(std::vector<ReflectiveSurface> s, ScheduleOptions o)
       : surfaces(std::move(s)), opts(o) {}
   double now_s() const { return frame * kDt; }
   CapturePlan step() {
-    CapturePlan plan = scheduler.plan(camera, surfaces, opts, now_s());
+    CapturePlan plan = scheduler.plan(camera, surfaces, opts, now_s(), view_px);
     ++frame;
     return plan;
   }
@@ -629,6 +630,32 @@ TEST(ReflectBlend, WeightRisesFromZeroToOneBetweenCaptures) {
     w = next;
   }
   EXPECT_EQ(w, 1.0);
+}
+
+// The blend leaves A as fast as the eye leaves A's eye: past blend_parallax_px (2 px) of
+// parallax at the group's distance A is worse than the pop the blend hides.
+TEST(ReflectBlend, AnEyeThatMovedFarFromAsEyeShowsBSooner) {
+  const auto blend_after_moving = [](float metres_per_frame) {
+    FrameLoop run({pond(1, 0.0f, 0, -40)}, options(SchedulePolicy::kGraded, 1));
+    run.view_px = {640, 360};
+    std::vector<double> w;
+    for (int i = 0; i < 4; ++i) {
+      run.camera.position_m.x += metres_per_frame;
+      w.push_back(group(run.step(), 1).blend.w);
+    }
+    return w;
+  };
+  // Captured every frame: T = dt, so a still eye shows A (w = 0) on each capture's frame.
+  const std::vector<double> still = blend_after_moving(0.0f);
+  EXPECT_EQ(still[2], 0.0);
+  EXPECT_EQ(still[3], 0.0);
+  // 1 cm a frame, about 0.08 px at 40 m: the time blend alone.
+  const std::vector<double> slow = blend_after_moving(0.01f);
+  EXPECT_EQ(slow[3], 0.0);
+  // 1 m a frame, about 8 px at 40 m (focal length 312 px): B at once.
+  const std::vector<double> fast = blend_after_moving(1.0f);
+  EXPECT_EQ(fast[2], 1.0);
+  EXPECT_EQ(fast[3], 1.0);
 }
 
 TEST(ReflectBlend, TheBlendTimeIsTheShortestRecentInterval) {

@@ -183,8 +183,8 @@ struct WaterEffects {
   // The view from under a surface (level/underwater.h): fog over the ray's path under water,
   // the surface from below (Snell's window, total internal reflection outside it).
   bool underwater = true;
-  bool foam = true;            // whitecaps where the simulated water is excited (2007)
-  bool caustics = true;        // sunlight focused by the simulated waves onto the bed
+  bool foam = true;      // whitecaps where the simulated water is excited (2007)
+  bool caustics = true;  // sunlight focused by the simulated waves onto the bed
   bool operator==(const WaterEffects&) const = default;
 };
 

@@ -97,14 +97,26 @@ bool has_magic(schema::ImageFormat format, const unsigned char* head, size_t siz
   return false;
 }
 
-// The file's first bytes, read without following a FIFO's open into a block (the caller has
-// checked that it is a regular file).
+// An image file opened to read its header before OpenImageIO sees it: no symlink followed,
+// and a FIFO's open does not block (the caller has checked that it is a regular file). Closed
+// when it goes; fd < 0 when it could not be opened.
+struct HeaderFile {
+  explicit HeaderFile(const fs::path& path)
+      : fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK)) {}
+  ~HeaderFile() {
+    if (fd >= 0) ::close(fd);
+  }
+  HeaderFile(const HeaderFile&) = delete;
+  HeaderFile& operator=(const HeaderFile&) = delete;
+  int fd;
+};
+
+// The file's first bytes.
 std::vector<unsigned char> read_head(const fs::path& path, size_t count) {
   std::vector<unsigned char> head(count);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
-  if (fd < 0) return {};
-  const ssize_t got = ::read(fd, head.data(), count);
-  ::close(fd);
+  const HeaderFile file(path);
+  if (file.fd < 0) return {};
+  const ssize_t got = ::read(file.fd, head.data(), count);
   head.resize(got > 0 ? static_cast<size_t>(got) : 0);
   return head;
 }
@@ -115,12 +127,9 @@ std::vector<unsigned char> read_head(const fs::path& path, size_t count) {
 // is walked here first: every attribute must lie inside the file and the data window within the
 // image side limits. Empty: fine; else the reason.
 std::string exr_header_problem(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
-  if (fd < 0) return "cannot be read";
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
+  const HeaderFile file(path);
+  if (file.fd < 0) return "cannot be read";
+  const int fd = file.fd;
   const off_t file_size = ::lseek(fd, 0, SEEK_END);
   off_t at = 8;  // magic and version
   unsigned char version[4] = {};
@@ -178,12 +187,9 @@ std::string exr_header_problem(const fs::path& path) {
 // walked here first, by their length fields alone: each must lie inside the file, up to IEND.
 // Empty: fine; else the reason.
 std::string png_chunk_problem(const fs::path& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
-  if (fd < 0) return "cannot be read";
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
+  const HeaderFile file(path);
+  if (file.fd < 0) return "cannot be read";
+  const int fd = file.fd;
   const off_t file_size = ::lseek(fd, 0, SEEK_END);
   off_t at = 8;  // the signature
   while (at < file_size) {

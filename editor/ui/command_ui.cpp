@@ -27,9 +27,10 @@ KeyChord chord_from_glfw(int glfw_key, int glfw_mods) {
   return {glfw_key, glfw_mods & kChordMods};
 }
 
-void draw_command_menu(Menu menu, const CommandBindings& commands,
+void draw_command_menu(Menu menu, const CommandBindings& commands, bool close,
                        const std::function<void(CommandId)>& after_item) {
   if (!ImGui::BeginMenu(menu_name(menu))) return;
+  if (close) ImGui::CloseCurrentPopup();  // takes effect next frame, with any submenu
   bool first = true;
   for (const Command& command : editor_commands()) {
     if (command.menu != menu) continue;

@@ -16,8 +16,11 @@ KeyChord chord_from_glfw(int glfw_key, int glfw_mods);
 // One menu of the main menu bar (call between ImGui::BeginMainMenuBar and its end): every
 // command of `menu` in the table's order, with its live label, its first chord as the shortcut
 // text, a check mark for toggles, greyed when disabled; a click runs it. `after_item`, when
-// given, is called after each item (File > Open recent follows Open...).
-void draw_command_menu(Menu menu, const CommandBindings& commands,
+// given, is called after each item (File > Open recent follows Open...). `close`: Esc was
+// pressed this frame, so an open menu closes. ImGui 1.86 closes popups on Esc only with
+// keyboard navigation on, which would hand the editor's letter keys to the widgets; without
+// this a menu left open took every key, Ctrl+Q and Esc included, until clicked away.
+void draw_command_menu(Menu menu, const CommandBindings& commands, bool close,
                        const std::function<void(CommandId)>& after_item = {});
 
 // The Help window (F1): every command with keys or a gesture, as the README lists them.

@@ -49,7 +49,7 @@ void EditorSession::draw_menu_bar() {
     }
   };
   for (Menu menu : kMenus)
-    draw_command_menu(menu, commands_, open_recent_after_open);
+    draw_command_menu(menu, commands_, escape_pressed_, open_recent_after_open);
   if (ImGui::SmallButton(sim_.playing ? "Pause" : "Play water"))
     commands_.run(CommandId::kPlayWater);
   if (ImGui::SmallButton(

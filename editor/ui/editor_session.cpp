@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // GetTopMostPopupModal: ImGui 1.86 has no public query for it
 #include <unistd.h>
 
 #include <algorithm>
@@ -63,6 +64,14 @@ bool same_camera(const CameraState& a, const CameraState& b) {
 
 bool any_popup_open() {
   return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+}
+
+// A modal dialog takes the keys; an open menu does not hold them: a command's key still runs
+// it, and Esc closes the menu (draw_menu_bar). Under a slow frame a menu's click, Esc and Ctrl+Q
+// can all arrive in one frame: keys dropped while any popup was open left the editor ignoring
+// Ctrl+Q with a menu open until it was clicked away (found by the random-input run).
+bool modal_open() {
+  return ImGui::GetTopMostPopupModal() != nullptr;
 }
 
 std::vector<InputEvent>& queue_of(GLFWwindow* window) {
@@ -309,7 +318,7 @@ void EditorSession::handle_events(const std::vector<InputEvent>& events) {
 }
 
 void EditorSession::handle_key(const InputEvent& event) {
-  if (any_popup_open()) return;  // modals take their keys through ImGui
+  if (modal_open()) return;  // a modal takes its keys through ImGui
   // Keys typed into a text field are the field's, except the commands that say otherwise.
   commands_.press(chord_from_glfw(event.code, event.mods), event.action == GLFW_REPEAT,
                   ImGui::GetIO().WantTextInput);

@@ -37,9 +37,13 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_export.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_export PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
-  # tests/e2e/editor_random_input.sh (the editor under random X input) is run by hand, not
-  # here: after this session's editor changes one of two runs of its 45 s case (seed 14)
-  # ended with the editor ignoring Ctrl+Q under a clean title (docs/reliability.md).
+  # The editor under 45 s of random X input from seed 14 (longer runs by hand: the script's
+  # SECONDS and SEED); its end saves and quits with retries, so load cannot fail it. (Out of
+  # make test for a while: a menu a random click left open took every key, Ctrl+Q included.)
+  add_test(NAME e2e.editor_random_input
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_random_input.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR} 45 14)
+  set_tests_properties(e2e.editor_random_input PROPERTIES TIMEOUT 480 RUN_SERIAL TRUE)
   add_test(NAME e2e.editor_normal_exit
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_normal_exit.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,8 @@
 #                            defines that function), exits 1
 #   frame_wait               a few frame times on llvmpipe
 #   title / until_title RE WHAT   the window title / poll it (the editor shows "level *" while dirty)
+#   until_opened WHAT        waits (60 s) for the open's timing line on stdout: the level's first
+#                            view is drawn (the title shows before that; under load it takes s)
 #   stroke Y                 a left drag across the viewport at height Y (the Paint tool is on)
 #   quit_and_expect_exit WHAT     Ctrl+Q, then the editor must exit 0 within 10 s
 #   replace_field_text TEXT  Ctrl+A in the focused text field, then types TEXT over it
@@ -58,6 +60,13 @@ until_title() {
     sleep 0.1
   done
   fail "$2 (title: '$(title)')"
+}
+until_opened() {
+  for _ in $(seq 600); do
+    grep -q '^opening [^:]*: .*drawing the first view' "$scratch/stdout" && return 0
+    sleep 0.1
+  done
+  fail "$1: the open did not finish within 60 s"
 }
 # The button stays down across several frames; the caller polls for the result.
 stroke() {

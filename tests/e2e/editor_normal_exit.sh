@@ -8,7 +8,8 @@
 #  2. a stroke, the autosave writes a copy; F5 plays it from a scratch folder under TMPDIR;
 #  3. Ctrl+Z back to the saved state removes the copy at once; Ctrl+Q quits without asking;
 #     neither the copy nor the Play folder is left;
-#  4. the next start offers nothing;
+#  4. the next start offers nothing; a menu opened with a click closes on Esc, and Ctrl+Q with
+#     a menu open quits (a menu left open used to take every key, Ctrl+Q and Esc included);
 #  5. a stroke, the autosave, SIGKILL: the next start offers the copy with its time and the
 #     mask samples it changes (and the screenshot shows the offer); Esc puts it off, Ctrl+Q
 #     quits and the crash's copy is still there.
@@ -74,7 +75,32 @@ start_editor "$scratch/level" --size 960x540 --autosave 2
 until_title '^tarn-editor — level$' "the level did not open the second time"
 sleep 1
 grep -q 'autosaved work found' "$scratch/stdout" && fail "a recovery was offered after a normal exit"
-quit_and_expect_exit "second start"
+# Whether the Edit menu is open, from a shot of the window: its drop-down covers the Erase
+# button below it, whose blue shows at (89, 55) when the menu is closed (focused or not) and the
+# drop-down's grey when it is open. Polled, as frames are slow under load.
+until_menu() {  # until_menu open|closed WHAT
+  local rgb r g b i
+  for i in $(seq 25); do
+    import -window root "$scratch/menu-$1.png"
+    rgb=$(convert "$scratch/menu-$1.png" -format '%[pixel:p{89,55}]' info:)
+    IFS=, read -r r g b <<<"$(tr -dc '0-9,' <<<"$rgb")"
+    [[ $1 == open ]] && ((b - r < 10)) && return 0
+    [[ $1 == closed ]] && ((b - r > 25)) && return 0
+    sleep 0.2
+  done
+  [[ -n ${SHOTS_DIR:-} ]] && cp "$scratch/menu-$1.png" "$SHOTS_DIR/"
+  fail "$2 (the pixel under the menu is $rgb)"
+}
+until_menu closed "the Edit menu shows before it was clicked"
+xdotool mousemove --window "$window" 69 10  # the menu bar's Edit, hovered first, then clicked
+frame_wait
+xdotool click 1
+until_menu open "a click on Edit did not open its menu"
+xdotool key --window "$window" Escape
+until_menu closed "Esc did not close the Edit menu"
+xdotool click 1  # open again: a command's key still runs with a menu open
+until_menu open "a second click on Edit did not open its menu"
+quit_and_expect_exit "second start, Ctrl+Q with the Edit menu open"
 
 # 5. A crash after an autosave: the next start offers the copy and says what it changes.
 start_editor "$scratch/level" --size 960x540 --autosave 2

@@ -71,6 +71,10 @@ folder_of_title() {
     *) echo "" ;;
   esac
 }
+# The folder the editor last saved to, from its "saved FOLDER" line: the title names only the
+# folder's last part, and a path mistyped into Save As (Ctrl+A raced a frame, so the typed path
+# was appended to the old one) makes as-N inside another folder.
+last_saved_folder() { sed -n 's/^saved //p' "$scratch/stdout" | tail -n 1; }
 # Ctrl+S, and once the `*` is gone a copy of the folder to check at the end.
 save() {
   calm
@@ -78,8 +82,8 @@ save() {
   xdotool key --window "$window" ctrl+s
   for _ in $(seq 100); do [[ $(title) == *' *' ]] || break; sleep 0.1; done
   local folder
-  folder=$(folder_of_title)
-  if [[ $(title) != *' *' && -n $folder ]]; then
+  folder=$(last_saved_folder)
+  if [[ $(title) != *' *' && -d $folder ]]; then
     saves=$((saves + 1))
     cp -r "$folder" "$scratch/saved/$saves"
   fi
@@ -92,8 +96,8 @@ save_as_new() {
   replace_field_text "$scratch/as-$save_as"
   xdotool key --window "$window" Return
   for _ in $(seq 100); do [[ $(title) == "tarn-editor — as-$save_as" ]] && break; sleep 0.1; done
-  if [[ $(title) == "tarn-editor — as-$save_as" ]]; then
-    current=$scratch/as-$save_as
+  if [[ $(title) == "tarn-editor — as-$save_as" && -d $(last_saved_folder) ]]; then
+    current=$(last_saved_folder)
     saves=$((saves + 1))
     cp -r "$current" "$scratch/saved/$saves"
   fi

@@ -442,8 +442,10 @@ CapturePlan ReflectionScheduler::plan(const CameraState& camera,
     } else if (!options.interpolate || state.b_alone) {
       blend.w = 1.0;
     } else {
-      blend.w =
+      const double ramp =
           blend.interval_s > 0.0 ? clamp01((now_s - state.b->time_s) / blend.interval_s) : 1.0;
+      const double start_w = clamp01(tuning.blend_start_w);
+      blend.w = start_w + (1.0 - start_w) * ramp;
       // A seen from here is off by the eye's move since it was taken, seen at the group's
       // distance: past blend_parallax_px that error is worse than the pop it would hide, so
       // the blend moves on to B as fast as the camera leaves A's eye.

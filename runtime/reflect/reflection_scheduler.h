@@ -110,7 +110,14 @@
 //   w = max(w, clamp(that / blend_parallax_px - 1, 0, 1)), so the blend starts leaving A at
 //   blend_parallax_px of parallax and shows B alone at twice it (no view size: time alone).
 //   Shown one interval late, a capture taken from an eye metres away is worse than the pop the
-//   blend hides (docs/reflections.md: +10 dB on the many-pond drive).
+//   blend hides (docs/reflections.md: +10 dB on the many-pond drive), and so is one taken a
+//   frame ago by a walking eye: at the default quarter pixel a capture made while the eye
+//   moves is shown at once (w = 1 on its frame), and the time blend is left to a still or
+//   nearly still eye, where A and B differ by what moved in the scene (props, the sky), not
+//   by where they were seen from. The blend is for staleness, not for delaying fresh captures:
+//   on terraces' walk, groups refreshed every frame or two showed each capture a frame late at
+//   2 px (7.7 dB under no blend, popping 3.9x). blend_start_w (default 0) starts the time
+//   blend part of the way to B: w = start + (1 - start) * clamp((now - t_B) / T, 0, 1).
 //   Shown at once: a capture made when there is nothing to blend from shows B alone (w = 1,
 //   b_alone) until the group's next capture. Nothing to blend from is: no earlier capture (the
 //   group's first, or its state was lost: the plane moved, the group left the input); the
@@ -238,7 +245,12 @@ struct SchedulerTuning {
   double default_frame_s = 1.0 / 60.0;  // frame time until two plans have been made
   // A blend leaves A for B once the eye has moved from A's eye by more than this many pixels
   // of parallax at the group's distance, reaching B at twice it (0 = time alone, header: Blend).
-  double blend_parallax_px = 2.0;
+  // A quarter pixel: a capture made while the eye walks or drives is shown at once (2 px showed
+  // each capture of terraces' walk a frame late, 7.7 dB under no blend, docs/benchmarks.md).
+  double blend_parallax_px = 0.25;
+  // Where a blend starts on its capture's frame: w = blend_start_w + (1 - blend_start_w) * the
+  // time ramp, in [0, 1] (0: show A first, 1: no time blend; header: Blend).
+  double blend_start_w = 0.0;
   int occlusion_lag_frames = 0;  // how late visible_px arrives (re-test window), <= 16
 };
 

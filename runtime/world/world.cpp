@@ -133,9 +133,19 @@ void World::step(double dt_s) {
   }
 }
 
+World::View& World::view_state(ViewId view) {
+  auto found = views_.find(view);
+  if (found != views_.end()) return found->second;
+  reflect::SchedulerTuning tuning = options_.scheduler_tuning;
+  tuning.occlusion_lag_frames = kMeasuredOcclusionLagFrames;
+  View state;
+  state.scheduler = reflect::ReflectionScheduler(tuning);
+  return views_.emplace(view, std::move(state)).first->second;
+}
+
 FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s,
                         glm::ivec2 view_px) {
-  View& view = views_[view_id];
+  View& view = view_state(view_id);
   const uint64_t frame_index = view.next_frame_index++;
   // The count of the frame kMeasuredOcclusionLagFrames ago, or none: the scheduler's re-test
   // covers exactly that lag, so an older count would miss water that came into view since.
@@ -195,7 +205,7 @@ FrameState World::frame(ViewId view_id, const CameraState& camera, double time_s
 }
 
 void World::report(ViewId view, const FrameReport& report) {
-  View& v = views_[view];
+  View& v = view_state(view);
   for (const auto& [group, ms] : report.capture_gpu_ms)
     v.scheduler.report_capture_ms(group, ms);
   if (report.visible_px &&

@@ -24,6 +24,10 @@ namespace tarn::world {
 struct WorldOptions {
   WaterSimOptions water;                     // CPU simulation by default: repeatable bit for bit
   std::filesystem::path level_folder = ".";  // the props' asset paths are relative to it
+  // The constants of each view's reflection scheduler (tarn-bench reflections --tuning). Its
+  // occlusion_lag_frames is the world's own, World::kMeasuredOcclusionLagFrames, whatever given:
+  // the world decides how late the measured counts arrive.
+  reflect::SchedulerTuning scheduler_tuning;
 };
 
 class World {
@@ -108,12 +112,13 @@ class World {
   std::vector<reflect::ReflectiveSurface> reflective_surfaces_;
   std::vector<double> reflection_scale_;  // per reflective surface, its capture resolution
   struct View {
-    reflect::ReflectionScheduler scheduler{
-        reflect::SchedulerTuning{.occlusion_lag_frames = kMeasuredOcclusionLagFrames}};
+    reflect::ReflectionScheduler scheduler;
     reflect::CapturePlan last_plan;
     uint64_t next_frame_index = 0;
     std::optional<MeasuredVisiblePx> visible_px;  // the latest measurement reported
   };
+  // The view's state, made with options_.scheduler_tuning on first use.
+  View& view_state(ViewId view);
   bool measured_occlusion_ = true;
   std::map<ViewId, View> views_;
 };

@@ -58,6 +58,7 @@ struct ReflectionsOptions {
   std::optional<double>
       share_px;  // near-level sharing's bound for the sharing runs (default: the level's)
   std::optional<std::string> json_file, markdown_file, plot_file;
+  reflect::SchedulerTuning tuning;  // every world's schedulers (--tuning KEY=VALUE)
 };
 
 struct Run {
@@ -114,6 +115,7 @@ void declare(CLI::App& app, ReflectionsOptions& o) {
   apps::add_number(app, "--share-px", "PX", o.share_px, apps::NumberRange{0.0, 64.0}, "pixels",
                    "near-level sharing's bound for every run but \"graded, own\" "
                    "(default: the\nlevel's schedule.share_px); \"graded, own\" never shares");
+  apps::add_tuning_option(app, o.tuning);
   apps::add_flag(app, "--quick", o.quick,
                  "160x90, 16 frames, warm-up 4 (a smoke run; numbers mean little)");
   apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
@@ -264,6 +266,7 @@ int run_reflections(ReflectionsOptions o) {
       run.reference = r - r % kPolicyCount;
       world::WorldOptions world_options;
       world_options.level_folder = loaded->folder;
+      world_options.scheduler_tuning = o.tuning;
       auto world = world::World::create(level, assets, world_options);
       if (!world) return apps::report(world.error());
       run.world = std::make_unique<world::World>(std::move(*world));
@@ -412,6 +415,9 @@ int run_reflections(ReflectionsOptions o) {
       json_row["captures_counted"] = row.captures_total;
       json_row["water_ms"] = row.water_ms;
       json_row["water_px"] = row.water_px;
+      // Per counted frame (from --warmup on): the water PSNR and the popping, for plots.
+      json_row["psnr_db_per_frame"] = run.psnr_db;
+      json_row["pop_per_frame"] = run.pop;
       rows.push_back(json_row);
       stats.push_back(row);
       char psnr_text[32];
@@ -432,9 +438,10 @@ int run_reflections(ReflectionsOptions o) {
   char line[512];
   std::snprintf(line, sizeof line,
                 "\n%s, camera '%s', %dx%d, %d frames at dt %.4f s (first %d left out), "
-                "%d captures per frame, %s\n",
+                "%d captures per frame, blend_parallax_px %g, blend_start_w %g, %s\n",
                 full_level.name.c_str(), camera_name.c_str(), o.width, o.height, o.frames, o.dt_s,
-                o.warmup_frames, o.captures, gl::describe_current_context().c_str());
+                o.warmup_frames, o.captures, o.tuning.blend_parallax_px, o.tuning.blend_start_w,
+                gl::describe_current_context().c_str());
   md << line;
   // The march's cost, policy by policy: the same frames, water pass GPU time per water pixel.
   if (several_lookups) {
@@ -471,6 +478,8 @@ int run_reflections(ReflectionsOptions o) {
                                   {"warmup_frames", o.warmup_frames},
                                   {"dt_s", o.dt_s},
                                   {"captures", o.captures},
+                                  {"blend_parallax_px", o.tuning.blend_parallax_px},
+                                  {"blend_start_w", o.tuning.blend_start_w},
                                   {"renderer", gl::describe_current_context()},
                                   {"rows", rows}};
     std::ofstream out(*o.json_file);

@@ -632,8 +632,8 @@ TEST(ReflectBlend, WeightRisesFromZeroToOneBetweenCaptures) {
   EXPECT_EQ(w, 1.0);
 }
 
-// The blend leaves A as fast as the eye leaves A's eye: past blend_parallax_px (2 px) of
-// parallax at the group's distance A is worse than the pop the blend hides.
+// The blend leaves A as fast as the eye leaves A's eye: past blend_parallax_px (a quarter
+// pixel) of parallax at the group's distance A is worse than the pop the blend hides.
 TEST(ReflectBlend, AnEyeThatMovedFarFromAsEyeShowsBSooner) {
   const auto blend_after_moving = [](float metres_per_frame) {
     FrameLoop run({pond(1, 0.0f, 0, -40)}, options(SchedulePolicy::kGraded, 1));
@@ -656,6 +656,34 @@ TEST(ReflectBlend, AnEyeThatMovedFarFromAsEyeShowsBSooner) {
   const std::vector<double> fast = blend_after_moving(1.0f);
   EXPECT_EQ(fast[2], 1.0);
   EXPECT_EQ(fast[3], 1.0);
+}
+
+// A group captured every frame by a walking eye: each capture is shown on its own frame, not
+// one frame late (the blend is for staleness, not for delaying fresh captures).
+TEST(ReflectBlend, ACaptureMadeWhileTheEyeWalksIsShownAtOnce) {
+  FrameLoop run({pond(1, 0.0f, 0, -40)}, options(SchedulePolicy::kGraded, 1));
+  run.view_px = {640, 360};
+  for (int i = 0; i < 6; ++i) {
+    // 10 cm a frame (3 m/s at 30 frames a second): A is off by about 0.7 px at the pond's
+    // nearest point, 49 m away (focal length 346 px).
+    run.camera.position_m.x += 0.1f;
+    const GroupPlan g = group(run.step(), 1);
+    ASSERT_TRUE(g.captured);
+    EXPECT_EQ(g.blend.w, 1.0) << "frame " << i;
+  }
+}
+
+// blend_start_w starts the time blend part of the way to B (a still eye: no parallax term).
+TEST(ReflectBlend, BlendStartWeightStartsTheTimeBlendPartWay) {
+  // Four groups, one capture per frame in rotation: T = 4 dt, as in WeightRisesFromZeroToOne.
+  std::vector<ReflectiveSurface> surfaces = five_ponds();
+  surfaces.pop_back();
+  FrameLoop run(surfaces, options(SchedulePolicy::kRoundRobin, 1));
+  run.scheduler = ReflectionScheduler(SchedulerTuning{.blend_start_w = 0.5});
+  for (int i = 0; i < 20; ++i)
+    run.step();
+  for (double w : {0.5, 0.625, 0.75, 0.875, 0.5})
+    EXPECT_DOUBLE_EQ(group(run.step(), 1).blend.w, w);
 }
 
 TEST(ReflectBlend, TheBlendTimeIsTheShortestRecentInterval) {

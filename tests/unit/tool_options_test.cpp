@@ -25,6 +25,7 @@ struct DemoOptions {
   bool fast = false;
   std::vector<std::string> tags;
   reflect::ScheduleOverrides schedule;
+  reflect::SchedulerTuning tuning;
 };
 
 void declare_demo(CLI::App& app, DemoOptions& o) {
@@ -41,6 +42,7 @@ void declare_demo(CLI::App& app, DemoOptions& o) {
       },
       Repeats::kYes);
   add_schedule_options(app, o.schedule);
+  add_tuning_option(app, o.tuning);
 }
 
 Status check_demo(const DemoOptions& o, const OptionGiven&) {
@@ -131,6 +133,34 @@ TEST(ToolOptions, AMissingValueIsNamed) {
   // As before CLI11, an option's value is the next argument, whatever it looks like.
   expect_refused({"lvl", "--count", "--fast"}, "--count",
                  "needs a whole number of things, in [1, 10]");
+}
+
+TEST(ToolOptions, TuningSetsSchedulerConstantsByName) {
+  auto line = parse({"lvl", "--tuning", "blend_parallax_px=0.5", "--tuning", "blend_start_w=1",
+                     "--tuning", "coplanar_angle_deg=2.5"});
+  ASSERT_TRUE(line.ok()) << line.error().message();
+  const reflect::SchedulerTuning& tuning = line->options.tuning;
+  EXPECT_EQ(tuning.blend_parallax_px, 0.5);
+  EXPECT_EQ(tuning.blend_start_w, 1.0);
+  EXPECT_EQ(tuning.coplanar_angle_deg, 2.5f);
+  EXPECT_EQ(tuning.distance_scale_m, reflect::SchedulerTuning{}.distance_scale_m);  // untouched
+}
+
+TEST(ToolOptions, TuningRefusesUnknownKeysValuesOutOfRangeAndRepeats) {
+  expect_refused({"lvl", "--tuning", "blend_parallax_px"}, "--tuning", "needs KEY=VALUE");
+  expect_refused({"lvl", "--tuning", "blend_start_w=1.5"}, "--tuning",
+                 "blend_start_w needs a number, in [0, 1]");
+  expect_refused({"lvl", "--tuning", "distance_scale_m=nan"}, "--tuning",
+                 "distance_scale_m needs a number, above 0");
+  expect_refused({"lvl", "--tuning", "blend_parallax_px=1", "--tuning", "blend_parallax_px=2"},
+                 "--tuning", "blend_parallax_px is given twice");
+  auto unknown = parse({"lvl", "--tuning", "occlusion_lag_frames=3"});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().place, "--tuning");
+  EXPECT_NE(unknown.error().reason.find("no tuning key occlusion_lag_frames (the keys: "),
+            std::string::npos)
+      << unknown.error().reason;
+  EXPECT_NE(unknown.error().reason.find("blend_parallax_px"), std::string::npos);
 }
 
 TEST(ToolOptions, PolicyNamesComeFromTheSchedulePolicies) {

@@ -22,6 +22,12 @@ inline constexpr NumberRange kCapturesPerFrameRange{double{schema::kMinCapturesP
 // setting of that name. The policy names come from kSchedulePolicies.
 void add_schedule_options(CLI::App& app, reflect::ScheduleOverrides& schedule);
 
+// --tuning KEY=VALUE (repeatable): sets one constant of the reflection scheduler's model
+// (reflect::SchedulerTuning) by its field name, e.g. --tuning blend_parallax_px=0.5. Each key's
+// range is checked; an unknown key, a value out of range or a key given twice is refused.
+// occlusion_lag_frames is not a key: it is how late the caller's counts arrive, not a choice.
+void add_tuning_option(CLI::App& app, reflect::SchedulerTuning& tuning);
+
 // --camera NAME: one of the level's camera paths (checked by find_camera_path once it is loaded).
 void add_camera_option(CLI::App& app, std::optional<std::string>& camera, const std::string& help);
 

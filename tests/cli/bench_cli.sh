@@ -33,6 +33,8 @@ refused "captures over the level limit" "--captures: needs a capture count, in \
 refused "repeated option" "--frames: given more than once$" reflections --frames 10 --frames 20
 refused "unknown lookup" "--lookup: must be plain, march or both$" reflections --lookup fancy
 refused "warm-up too long" "--warmup: must be smaller than --frames$" reflections --frames 10 --warmup 10
+refused "unknown tuning key" "--tuning: no tuning key foo \\(the keys: " reflections --tuning foo=1
+refused "tuning value out of range" "--tuning: blend_start_w needs a number, in \\[0, 1\\]$" reflections --tuning blend_start_w=2
 refused "flow warm-up too long" "--warmup: must be smaller than --frames$" flow --frames 10 --warmup 10
 refused "flow on a level without a flow map" ".*/pool: water.flow: the level has no flow map to measure$" \
   flow --level "$(dirname "$0")/../golden/levels/pool"

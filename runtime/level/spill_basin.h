@@ -30,8 +30,10 @@
 //   A region closed all round by walls fills to its highest ground.
 // - The basin's samples are those strictly below the spill level, 4-connected to the seed
 //   through open samples strictly below it. Samples at the spill level stay dry (the brim).
-// Cost: each sample below the spill level and of its rim is taken once (a binary heap, O(n log
-// n) in the samples visited), plus one flood of the result and one byte per map sample. A seed
+// Cost: each sample below the spill level and of its rim is taken once from a bucketed queue
+// (65536 buckets over the height range, one per 16-bit height step, each a small heap: close
+// to O(n) in the samples visited; SpillFrontier), plus one flood of the result and one byte
+// per map sample. A seed
 // high on a slope that drains into a big closed valley visits that whole valley: that valley,
 // filled to above the seed, is the lake that would stand there.
 
@@ -57,6 +59,12 @@ struct SpillBasin {
   bool empty() const { return samples.empty(); }
 };
 
+// Which priority queue the flood takes samples from. Both give the same basin, bit for bit
+// (lowest height first, ties to the smaller index): the buckets are the fast one; the binary
+// heap, the flood's first queue, is kept as the reference the tests and `tarn-bench paint`
+// compare the buckets against.
+enum class SpillFrontier { kBuckets, kBinaryHeap };
+
 struct SpillOptions {
   // The surface being grown (its samples are open water), or 0 for a new one.
   uint16_t own_id = 0;
@@ -65,6 +73,7 @@ struct SpillOptions {
   // Closed pits beyond a pass at most this deep (metres below the level) are filled along; see
   // above. Half a metre: a pond a designer makes is deeper, a heightmap's noise is not.
   double pit_depth_tolerance_m = 0.5;
+  SpillFrontier frontier = SpillFrontier::kBuckets;
 };
 
 // The basin holding the sample nearest `point_m`. nullopt when the point lies off the terrain

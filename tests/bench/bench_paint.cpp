@@ -11,7 +11,9 @@
 // - fill to spill: preview_spill and fill_to_spill (with its undo) on a cone-shaped hollow 1000
 //   samples across inside a 5 m rim (a big lake), and on one that spans the mask (its spill
 //   point the middle of an edge, so the basin is the inscribed disc, about 79 % of the samples:
-//   the priority-flood's worst case); target <= 100 ms (median).
+//   the priority-flood's worst case); target <= 100 ms (median). Beside them the flood alone
+//   (find_spill_basin) with its bucketed queue and with the binary heap it replaced, taken in
+//   turn in the same run, so their ratio holds on a loaded machine.
 // - level drag: one drag_level_to of a surface filling such a hollow, to half its spill level
 //   and back up to it (the mask rebuilt from the seed each time).
 
@@ -47,6 +49,7 @@ constexpr double kHollowSlopeMPerSample = 0.02;
 struct PaintOptions {
   std::optional<int> size;  // mask side, samples (1 m apart); default 4096, 512 with --quick
   bool quick = false;
+  bool spill_only = false;  // only the fill-to-spill and level-drag rows
   std::string json_file;
 };
 
@@ -97,6 +100,7 @@ struct SpillResult {
   size_t samples = 0;
   double spill_level_m = 0.0;
   TimingStats preview, commit, undo, drag_down, drag_up;
+  TimingStats flood_buckets, flood_heap;  // find_spill_basin alone, with each frontier
 };
 
 SpillResult measure_fill_to_spill(const std::string& name, int size, double radius_samples,
@@ -107,7 +111,19 @@ SpillResult measure_fill_to_spill(const std::string& name, int size, double radi
   const glm::dvec2 point{centre + 3.0, centre};
   SpillResult result;
   result.name = name;
-  std::vector<double> preview_ms, commit_ms, undo_ms, down_ms, up_ms;
+  std::vector<double> preview_ms, commit_ms, undo_ms, down_ms, up_ms, buckets_ms, heap_ms;
+  const Level& level = editor.level();
+  for (int r = 0; r < repeats; ++r) {
+    for (const SpillFrontier frontier : {SpillFrontier::kBinaryHeap, SpillFrontier::kBuckets}) {
+      SpillOptions options;
+      options.frontier = frontier;
+      const double ms =
+          time_ms([&] { (void)find_spill_basin(level.terrain, level.water.mask, point, options); });
+      (frontier == SpillFrontier::kBuckets ? buckets_ms : heap_ms).push_back(ms);
+    }
+  }
+  result.flood_buckets = timing_stats(std::move(buckets_ms));
+  result.flood_heap = timing_stats(std::move(heap_ms));
   for (int r = 0; r < repeats; ++r) {
     preview_ms.push_back(time_ms([&] { editor.preview_spill(point, false); }));
     LevelEditor::SpillFillResult filled;
@@ -222,12 +238,14 @@ void declare(CLI::App& app, PaintOptions& o) {
                    "a mask side in samples", "mask side in samples (default 4096)");
   apps::add_flag(app, "--quick", o.quick,
                  "a 512 mask and few repeats (a smoke run; numbers mean little)");
+  apps::add_flag(app, "--spill-only", o.spill_only,
+                 "only the fill-to-spill and level-drag rows (the brush and fill rows left out)");
   apps::add_text(app, "--json", "FILE", o.json_file, "needs a file name",
                  "also write the results as JSON");
 }
 
 const apps::ToolInterface<PaintOptions> kPaintCommandLine{
-    .usage = "tarn-bench paint [--size N] [--quick] [--json FILE]",
+    .usage = "tarn-bench paint [--size N] [--quick] [--spill-only] [--json FILE]",
     .about = "",
     .declare = declare,
 };
@@ -242,34 +260,36 @@ int run_paint(const PaintOptions& options) {
 
   std::vector<DabResult> dab_results;
   for (double radius_m : {4.0, 16.0, 64.0, 256.0}) {
-    if (2.0 * radius_m + 8.0 >= size) continue;
+    if (options.spill_only || 2.0 * radius_m + 8.0 >= size) continue;
     dab_results.push_back(measure_dabs(editor, size, radius_m, strokes, dabs));
   }
 
   const double s = size - 1.0;
   const double m = 20.0;
   std::vector<StrokeResult> stroke_results;
-  // A short drag: 40 mouse moves of 8 m, a 16 m brush.
-  stroke_results.push_back(measure_stroke(editor, "short drag", 16.0,
-                                          mouse_path({{m + 100, m + 100}, {m + 420, m + 100}}, 8.0),
-                                          repeats));
-  // Corner to corner: the mask's diagonal, mouse every 40 m (fast drag, interpolated).
-  stroke_results.push_back(measure_stroke(editor, "diagonal", 16.0,
-                                          mouse_path({{m, m}, {s - m, s - m}}, 40.0), repeats));
-  // A 64 m brush zigzagging over the whole mask, rows 100 m apart: touches every tile.
-  std::vector<glm::dvec2> zigzag;
-  for (double z = m; z <= s - m; z += 100.0) {
-    zigzag.push_back({m, z});
-    zigzag.push_back({s - m, z});
+  if (!options.spill_only) {
+    // A short drag: 40 mouse moves of 8 m, a 16 m brush.
+    stroke_results.push_back(
+        measure_stroke(editor, "short drag", 16.0,
+                       mouse_path({{m + 100, m + 100}, {m + 420, m + 100}}, 8.0), repeats));
+    // Corner to corner: the mask's diagonal, mouse every 40 m (fast drag, interpolated).
+    stroke_results.push_back(measure_stroke(editor, "diagonal", 16.0,
+                                            mouse_path({{m, m}, {s - m, s - m}}, 40.0), repeats));
+    // A 64 m brush zigzagging over the whole mask, rows 100 m apart: touches every tile.
+    std::vector<glm::dvec2> zigzag;
+    for (double z = m; z <= s - m; z += 100.0) {
+      zigzag.push_back({m, z});
+      zigzag.push_back({s - m, z});
+    }
+    stroke_results.push_back(
+        measure_stroke(editor, "whole mask", 64.0, mouse_path(zigzag, 40.0), repeats));
   }
-  stroke_results.push_back(
-      measure_stroke(editor, "whole mask", 64.0, mouse_path(zigzag, 40.0), repeats));
 
   // Fill the whole mask (every sample below the level): the largest fill there can be.
   std::vector<double> fill_ms;
   std::vector<double> fill_undo_ms;
   size_t filled = 0;
-  for (int r = 0; r < (options.quick ? 1 : 3); ++r) {
+  for (int r = 0; r < (options.spill_only ? 0 : options.quick ? 1 : 3); ++r) {
     fill_ms.push_back(time_ms([&] { filled = editor.flood_fill({s / 2, s / 2}, 1.0); }));
     fill_undo_ms.push_back(time_ms([&] { editor.undo(); }));
   }
@@ -305,10 +325,12 @@ int run_paint(const PaintOptions& options) {
                 r.name.c_str(), r.radius_m, r.undo.samples, r.undo.median_ms, r.undo.p90_ms,
                 r.undo.max_ms, r.undo.first_ms);
   }
-  std::printf("| fill whole mask (%zu samples) | – | %d | %.1f | %.1f | %.1f | %.1f | – |\n",
-              filled, fill.samples, fill.median_ms, fill.p90_ms, fill.max_ms, fill.first_ms);
-  std::printf("| undo fill | – | %d | %.2f | %.2f | %.2f | %.2f | – |\n", fill_undo.samples,
-              fill_undo.median_ms, fill_undo.p90_ms, fill_undo.max_ms, fill_undo.first_ms);
+  if (!options.spill_only) {
+    std::printf("| fill whole mask (%zu samples) | – | %d | %.1f | %.1f | %.1f | %.1f | – |\n",
+                filled, fill.samples, fill.median_ms, fill.p90_ms, fill.max_ms, fill.first_ms);
+    std::printf("| undo fill | – | %d | %.2f | %.2f | %.2f | %.2f | – |\n", fill_undo.samples,
+                fill_undo.median_ms, fill_undo.p90_ms, fill_undo.max_ms, fill_undo.first_ms);
+  }
   auto spill_row = [](const std::string& name, const char* what, size_t samples,
                       const TimingStats& t, bool judged) {
     std::printf("| %s, %s (%zu samples) | – | %d | %.1f | %.1f | %.1f | %.1f | %s |\n", what,
@@ -318,6 +340,10 @@ int run_paint(const PaintOptions& options) {
                                                 : "≤ 100 ms: missed");
   };
   for (const SpillResult& spill : spills) {
+    spill_row(spill.name, "priority flood, binary heap (before)", spill.samples, spill.flood_heap,
+              false);
+    spill_row(spill.name, "priority flood, bucketed queue", spill.samples, spill.flood_buckets,
+              true);
     spill_row(spill.name, "fill to spill: preview", spill.samples, spill.preview, true);
     spill_row(spill.name, "fill to spill: commit", spill.samples, spill.commit, true);
     spill_row(spill.name, "fill to spill: undo", spill.samples, spill.undo, false);
@@ -383,7 +409,9 @@ int run_paint(const PaintOptions& options) {
                                        {"commit", stats_json(spill.commit)},
                                        {"undo", stats_json(spill.undo)},
                                        {"level_drag_down", stats_json(spill.drag_down)},
-                                       {"level_drag_up", stats_json(spill.drag_up)}});
+                                       {"level_drag_up", stats_json(spill.drag_up)},
+                                       {"flood_bucketed_queue", stats_json(spill.flood_buckets)},
+                                       {"flood_binary_heap", stats_json(spill.flood_heap)}});
     }
     std::ofstream out(options.json_file, std::ios::binary);
     out << root.dump(2) << "\n";

@@ -3,8 +3,11 @@
 // height (within 1 cm) and the analytic set of filled samples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <functional>
+#include <random>
 #include <set>
 
 #include "level/spill_basin.h"
@@ -197,6 +200,89 @@ TEST(SpillBasin, NoBasinOffTheTerrainOrOnAnotherSurface) {
   EXPECT_FALSE(find_spill_basin(ground.terrain, ground.mask, {10.0, std::nan("")}));
   ground.mask.ids[32 * kSide + 32] = 3;
   EXPECT_FALSE(find_spill_basin(ground.terrain, ground.mask, {32.0, 32.0}));
+}
+
+// A rough random terrain of side x side samples, 1 m apart: a few hollows and mounds under
+// noise, on a 16-bit map (many equal heights, so ties decide) or a float one (world heights
+// directly), with two other surfaces' patches as walls.
+TestGround random_ground(std::mt19937& random, int side, SampleFormat format) {
+  TestGround ground;
+  ground.terrain.size_m = {side - 1.0, side - 1.0};
+  ground.terrain.height_m =
+      format == SampleFormat::kFloat ? glm::dvec2{0.0, 1.0} : glm::dvec2{-3.0, 37.0};
+  Heightmap& map = ground.terrain.heightmap;
+  map.width = map.height = side;
+  map.format = format;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Bump {
+    double x, z, radius, height_m;
+  };
+  std::vector<Bump> bumps;
+  for (int k = 0; k < 12; ++k)
+    bumps.push_back({unit(random) * side, unit(random) * side, 5.0 + unit(random) * side / 3,
+                     (unit(random) - 0.6) * 20.0});
+  const double noise_m = unit(random) * 0.8;
+  map.values.resize(static_cast<size_t>(side) * side);
+  for (int j = 0; j < side; ++j) {
+    for (int i = 0; i < side; ++i) {
+      double height_m = 15.0 + noise_m * unit(random);
+      for (const Bump& b : bumps) {
+        const double r = std::hypot(i - b.x, j - b.z) / b.radius;
+        if (r < 1.0) height_m += b.height_m * 0.5 * (1.0 + std::cos(std::numbers::pi * r));
+      }
+      float& value = map.values[static_cast<size_t>(j) * side + i];
+      if (format == SampleFormat::kFloat) {
+        value = static_cast<float>(height_m);
+      } else {
+        const double unit_value = std::clamp((height_m + 3.0) / 40.0, 0.0, 1.0);
+        value = static_cast<float>(std::round(unit_value * 65535.0) / 65535.0);
+      }
+    }
+  }
+  ground.mask.width = ground.mask.height = side;
+  ground.mask.ids.assign(map.values.size(), 0);
+  for (const uint16_t id : {uint16_t{4}, uint16_t{9}}) {
+    const int i0 = static_cast<int>(unit(random) * (side - 12));
+    const int j0 = static_cast<int>(unit(random) * (side - 12));
+    for (int j = j0; j < j0 + 10; ++j)
+      for (int i = i0; i < i0 + 10; ++i)
+        ground.mask.ids[static_cast<size_t>(j) * side + i] = id;
+  }
+  return ground;
+}
+
+TEST(SpillBasin, TheBucketedQueueFloodsExactlyAsTheBinaryHeap) {
+  std::mt19937 random(1515);
+  int filled_basins = 0;
+  for (int terrain = 0; terrain < 16; ++terrain) {
+    const SampleFormat format = terrain % 2 == 0 ? SampleFormat::kUint16 : SampleFormat::kFloat;
+    constexpr int kRandomSide = 97;
+    const TestGround ground = random_ground(random, kRandomSide, format);
+    std::uniform_real_distribution<double> coordinate(0.0, kRandomSide - 1.0);
+    for (int seed = 0; seed < 24; ++seed) {
+      const glm::dvec2 point{coordinate(random), coordinate(random)};
+      SpillOptions buckets;
+      buckets.own_id = seed % 3 == 0 ? 4 : 0;
+      buckets.other_surfaces_are_walls = seed % 5 != 0;
+      buckets.pit_depth_tolerance_m = seed % 2 == 0 ? 0.5 : 0.05;
+      SpillOptions heap = buckets;
+      buckets.frontier = SpillFrontier::kBuckets;
+      heap.frontier = SpillFrontier::kBinaryHeap;
+      SCOPED_TRACE(testing::Message() << "terrain " << terrain << ", seed " << seed << " at ("
+                                      << point.x << ", " << point.y << ")");
+      const auto from_buckets = find_spill_basin(ground.terrain, ground.mask, point, buckets);
+      const auto from_heap = find_spill_basin(ground.terrain, ground.mask, point, heap);
+      ASSERT_EQ(from_buckets.has_value(), from_heap.has_value());
+      if (!from_heap) continue;
+      EXPECT_NEAR(from_buckets->spill_level_m, from_heap->spill_level_m, 0.01);
+      EXPECT_EQ(from_buckets->spill_level_m, from_heap->spill_level_m);
+      EXPECT_EQ(from_buckets->spill_sample, from_heap->spill_sample);
+      EXPECT_EQ(from_buckets->spills_off_edge, from_heap->spills_off_edge);
+      EXPECT_EQ(from_buckets->samples, from_heap->samples);  // the same samples, in order
+      if (!from_heap->empty()) ++filled_basins;
+    }
+  }
+  EXPECT_GT(filled_basins, 100) << "the random terrains should hold hollows";
 }
 
 }  // namespace

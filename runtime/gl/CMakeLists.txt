@@ -32,6 +32,7 @@ set(TARN_SHADER_FILES
   water.frag
   water.vert
   water_cutoff.frag
+  wave_advect.comp
   wave_drop.comp
   wave_footprint.comp
   wave_obstacle.comp

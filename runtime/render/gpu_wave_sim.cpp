@@ -9,7 +9,7 @@ namespace {
 
 // wave_step.comp's local size, and the cells each invocation walks down its column.
 constexpr int kStepGroupX = 32, kStepGroupY = 2, kStepRows = 8;
-constexpr int kDropGroup = 8;  // wave_drop.comp's local size
+constexpr int kDropGroup = 8;  // wave_drop.comp's and wave_advect.comp's local size
 
 gl::Texture make_texture(GLenum format, int width, int height) {
   gl::Texture texture = gl::make_texture(GL_TEXTURE_2D);
@@ -29,7 +29,7 @@ gl::Texture make_r32f(int width, int height, const float* texels) {
 }
 
 // Image units the shaders bind (wave_*.comp).
-constexpr GLuint kInteractionUnit = 5, kDisplayUnit = 6;
+constexpr GLuint kInteractionUnit = 5, kDisplayUnit = 6, kFlowUnit = 7;
 
 // The yaw's cosine and sine, as the CPU's footprint and obstacle tests take them.
 glm::vec2 cos_sin(float yaw_rad) {
@@ -67,6 +67,12 @@ GpuWaveSim::GpuWaveSim(const sim::HeightField& initial, Programs programs)
   free_ = make_r32f(width_, height_, free.data());
   interaction_ = make_texture(GL_RG32F, width_, height_);
   glClearTexImage(interaction_.get(), 0, GL_RG, GL_FLOAT, nullptr);
+  if (!initial.flow().empty()) {
+    flow_ = make_texture(GL_RG32F, width_, height_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTextureSubImage2D(flow_.get(), 0, 0, 0, width_, height_, GL_RG, GL_FLOAT,
+                        initial.flow().data());
+  }
 }
 
 Result<GpuWaveSim> GpuWaveSim::create(const sim::HeightField& initial) {
@@ -85,8 +91,10 @@ Result<GpuWaveSim> GpuWaveSim::create(const sim::HeightField& initial) {
   if (!footprint) return footprint.error();
   auto ripples = gl::ShaderProgram::build_compute("wave_ripples.comp");
   if (!ripples) return ripples.error();
-  Programs programs{std::move(*step), std::move(*drop), std::move(*obstacle), std::move(*footprint),
-                    std::move(*ripples)};
+  auto advect = gl::ShaderProgram::build_compute("wave_advect.comp");
+  if (!advect) return advect.error();
+  Programs programs{std::move(*step),      std::move(*drop),    std::move(*obstacle),
+                    std::move(*footprint), std::move(*ripples), std::move(*advect)};
   return GpuWaveSim(initial, std::move(programs));
 }
 
@@ -179,8 +187,28 @@ void GpuWaveSim::step(double dt_s) {
     glMemoryBarrier(kAfterWrite);
     current_ = next;
   }
+  if (flow_) advect_along_flow(static_cast<float>(dt_s));
   interaction_dirty_ = interaction_dirty_ || obstacles_drawn_ || footprints_drawn_;
   obstacles_drawn_ = footprints_drawn_ = false;
+}
+
+void GpuWaveSim::advect_along_flow(float dt_s) {
+  const gl::ShaderProgram& p = programs_.advect;
+  p.use();
+  p.set("u_size", glm::ivec2(width_, height_));
+  p.set("u_cells_per_m_s", dt_s / params_.cell_m);  // as the CPU computes it, in float
+  p.set("u_read_obstacles", obstacles_drawn_ ? 1 : 0);
+  const int next = 1 - current_;
+  glBindImageTexture(0, u_[current_].get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+  glBindImageTexture(1, v_[current_].get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+  glBindImageTexture(2, free_.get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R32F);
+  glBindImageTexture(3, u_[next].get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(4, v_[next].get(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+  glBindImageTexture(kInteractionUnit, interaction_.get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
+  glBindImageTexture(kFlowUnit, flow_.get(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_RG32F);
+  glDispatchCompute(groups(width_, kDropGroup), groups(height_, kDropGroup), 1);
+  glMemoryBarrier(kAfterWrite);
+  current_ = next;
 }
 
 void GpuWaveSim::add_drop(glm::vec2 point_m, float radius_m, float amplitude_m) {
@@ -240,8 +268,8 @@ GLuint GpuWaveSim::display_texture(std::span<const sim::Ripple> ripples, double 
 
 size_t GpuWaveSim::memory_bytes() const {
   const size_t cells = static_cast<size_t>(width_) * height_;
-  // Five R32F (u and v pairs, free), the RG32F interaction texture, the display texture.
-  size_t bytes = cells * sizeof(float) * (5 + 2 + (display_ ? 1 : 0));
+  // Five R32F (u and v pairs, free), the RG32F interaction and flow textures, the display one.
+  size_t bytes = cells * sizeof(float) * (5 + 2 + (flow_ ? 2 : 0) + (display_ ? 1 : 0));
   bytes += 2 * ripple_capacity_ * sizeof(glm::vec4);
   return bytes;
 }

@@ -50,6 +50,9 @@ class GpuWaveSim {
   // Advances by dt_s in sim::substeps_for(params, dt_s) dispatches, with memory barriers
   // between them and after the last, so the textures are ready to sample or read back. The
   // first adds the interaction's displacement; every one holds its obstacles' cells at zero.
+  // When the field was made with a flow (HeightField::set_flow), one more dispatch then
+  // carries u and v along it by dt_s, as the CPU's step does (wave_advect.comp); without one
+  // there is no such dispatch and no flow texture.
   void step(double dt_s);
   int last_substeps() const { return last_substeps_; }
 
@@ -74,11 +77,12 @@ class GpuWaveSim {
 
  private:
   struct Programs {
-    gl::ShaderProgram step, drop, obstacle, footprint, ripples;
+    gl::ShaderProgram step, drop, obstacle, footprint, ripples, advect;
   };
   GpuWaveSim(const sim::HeightField& initial, Programs programs);
   std::vector<float> download(GLuint texture) const;
   void begin_interaction();
+  void advect_along_flow(float dt_s);
 
   int width_;
   int height_;
@@ -89,6 +93,7 @@ class GpuWaveSim {
   gl::Texture v_[2];
   gl::Texture free_;
   gl::Texture interaction_;  // RG32F: r obstacle, g displacement (m)
+  gl::Texture flow_;         // RG32F: m/s (x, z) per cell; none when the field has no flow
   // Drawn since the last step: obstacles (the step reads r) / footprints (it adds g).
   bool obstacles_drawn_ = false, footprints_drawn_ = false;
   bool interaction_dirty_ = false;  // holds something a step used: clear before drawing again

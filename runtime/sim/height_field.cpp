@@ -62,6 +62,26 @@ void smooth_row(const float* __restrict up, const float* __restrict u, const flo
   }
 }
 
+}  // namespace
+
+// The field's value at grid point (gx, gz), bilinear between the four cells around it; a
+// point off the grid reads its nearest point on the outer ring. Written out, not std::lerp,
+// so wave_advect.comp can compute it with the same operations in the same order.
+float bilinear_cells(const float* field, int width, int height, float gx, float gz) {
+  gx = std::min(std::max(gx, 0.0f), static_cast<float>(width - 1));
+  gz = std::min(std::max(gz, 0.0f), static_cast<float>(height - 1));
+  const int i = std::min(static_cast<int>(gx), width - 2);
+  const int j = std::min(static_cast<int>(gz), height - 2);
+  const float fx = gx - static_cast<float>(i), fz = gz - static_cast<float>(j);
+  const float* row0 = field + static_cast<size_t>(j) * width;
+  const float* row1 = row0 + width;
+  const float top = row0[i] + (row0[i + 1] - row0[i]) * fx;
+  const float bottom = row1[i] + (row1[i + 1] - row1[i]) * fx;
+  return top + (bottom - top) * fz;
+}
+
+namespace {
+
 void for_rows(ThreadPool* pool, int begin, int end, const std::function<void(int, int)>& body) {
   if (pool) {
     pool->parallel_for(begin, end, body);
@@ -115,6 +135,7 @@ void HeightField::set_pinned(int i, int j, bool pinned) {
   free_[k] = pinned ? 0.0f : 1.0f;
   if (pinned) u_[k] = v_[k] = u_next_[k] = v_next_[k] = 0.0f;
   runs_dirty_ = true;
+  flowing_dirty_ = true;
 }
 
 void HeightField::rebuild_runs() {
@@ -136,17 +157,75 @@ void HeightField::rebuild_runs() {
   runs_dirty_ = false;
 }
 
+void HeightField::set_flow(std::span<const glm::vec2> velocity_m_s) {
+  flow_.clear();
+  if (velocity_m_s.size() == static_cast<size_t>(width_) * height_) {
+    const auto still = [](glm::vec2 v) {
+      return !(std::isfinite(v.x) && std::isfinite(v.y)) || (v.x == 0.0f && v.y == 0.0f);
+    };
+    if (!std::all_of(velocity_m_s.begin(), velocity_m_s.end(), still)) {
+      flow_.resize(velocity_m_s.size());
+      std::transform(velocity_m_s.begin(), velocity_m_s.end(), flow_.begin(),
+                     [&](glm::vec2 v) { return still(v) ? glm::vec2(0.0f) : v; });
+    }
+  }
+  flowing_dirty_ = true;
+}
+
+bool HeightField::has_flow() {
+  if (flowing_dirty_) rebuild_flowing_cells();
+  return !flowing_cells_.empty();
+}
+
+void HeightField::rebuild_flowing_cells() {
+  flowing_cells_.clear();
+  for (size_t k = 0; k < flow_.size(); ++k) {
+    if (!pinned_[k] && (flow_[k].x != 0.0f || flow_[k].y != 0.0f))
+      flowing_cells_.push_back(static_cast<uint32_t>(k));
+  }
+  flowing_dirty_ = false;
+}
+
+// Semi-Lagrangian advection (Stam 1999) of u and v by the flow: a flowing cell takes the
+// values found, bilinearly, where its water was dt earlier, at x - flow dt. Every read is from
+// before the pass (the results wait in advected_), so the order of cells does not matter.
+// Cells of zero flow and pinned cells are not touched; pinned cells, at zero, are read like
+// any other, so water flowing in across a shore or the ring arrives still.
+void HeightField::advect_along_flow(float dt, ThreadPool* pool) {
+  const float cells_per_m_s = dt / params_.cell_m;  // grid cells travelled at 1 m/s
+  const auto count = static_cast<int>(flowing_cells_.size());
+  advected_.resize(2 * flowing_cells_.size());
+  for_rows(pool, 0, count, [&](int begin, int end) {
+    for (int n = begin; n < end; ++n) {
+      const uint32_t k = flowing_cells_[static_cast<size_t>(n)];
+      const glm::vec2 flow = flow_[k];
+      const float gx =
+          static_cast<float>(k % static_cast<uint32_t>(width_)) - flow.x * cells_per_m_s;
+      const float gz =
+          static_cast<float>(k / static_cast<uint32_t>(width_)) - flow.y * cells_per_m_s;
+      advected_[2 * static_cast<size_t>(n)] = bilinear_cells(u_.data(), width_, height_, gx, gz);
+      advected_[2 * static_cast<size_t>(n) + 1] =
+          bilinear_cells(v_.data(), width_, height_, gx, gz);
+    }
+  });
+  for (size_t n = 0; n < flowing_cells_.size(); ++n) {
+    u_[flowing_cells_[n]] = advected_[2 * n];
+    v_[flowing_cells_[n]] = advected_[2 * n + 1];
+  }
+}
+
 void HeightField::step(double dt_s, ThreadPool* pool) {
   const FlushToZeroScope flush_to_zero;
   last_substeps_ = substeps_for(params_, dt_s);
   const auto sub_dt = static_cast<float>(dt_s / last_substeps_);
   for (int s = 0; s < last_substeps_; ++s)
     substep(sub_dt, pool);
+  if (has_flow()) advect_along_flow(static_cast<float>(dt_s), pool);
 }
 
 void HeightField::step_many(double dt_s, int count, ThreadPool* pool) {
   const FlushToZeroScope flush_to_zero;
-  if (params_.model != Model::kWave) {
+  if (params_.model != Model::kWave || has_flow()) {
     for (int k = 0; k < count; ++k)
       step(dt_s, pool);
     return;
@@ -386,7 +465,8 @@ size_t HeightField::memory_bytes() const {
       (u_.capacity() + v_.capacity() + u_next_.capacity() + v_next_.capacity() + free_.capacity()) *
           sizeof(float) +
       pinned_.capacity() + runs_.capacity() * sizeof(runs_[0]) +
-      run_start_.capacity() * sizeof(size_t);
+      run_start_.capacity() * sizeof(size_t) + flow_.capacity() * sizeof(glm::vec2) +
+      flowing_cells_.capacity() * sizeof(uint32_t) + advected_.capacity() * sizeof(float);
   for (const std::vector<float>& band : band_scratch_)
     bytes += band.capacity() * sizeof(float);
   return bytes;

@@ -30,6 +30,11 @@ struct DropCells {
 DropCells drop_cells(glm::vec2 origin_m, float cell_m, int width, int height, glm::vec2 point_m,
                      float radius_m);
 
+// The value of a row-major width x height field (each >= 2) at grid point (gx, gz), bilinear
+// between the four cells around it; a point off the grid reads the nearest point of its outer
+// ring. The flow's advection samples u and v with it (wave_advect.comp does the same sums).
+float bilinear_cells(const float* field, int width, int height, float gx, float gz);
+
 class HeightField {
  public:
   // A width x height grid (each >= 3) whose cell (i, j) centre lies at
@@ -52,13 +57,24 @@ class HeightField {
   // Pins or frees a cell; the outer ring stays pinned whatever is asked. Pinning zeroes it.
   void set_pinned(int i, int j, bool pinned);
 
-  // Advances by dt_s, in as many sub-steps as the stability rule needs. Rows are shared out
-  // over `pool` when one is given; the result is the same bit for bit either way.
+  // The water's current (x, z per cell in m/s, row-major like heights()): the level's flow map
+  // under the surface. Each step() ends by carrying the field along it (semi-Lagrangian
+  // advection, advect_along_flow). Only free cells of non-zero flow move; an empty span, or
+  // one of zeros, leaves every step as it was bit for bit (and costs nothing). Non-finite
+  // velocities count as zero. The span must be empty or hold a value per cell.
+  void set_flow(std::span<const glm::vec2> velocity_m_s);
+  std::span<const glm::vec2> flow() const { return flow_; }
+  // Whether any free cell flows (set_pinned may change it).
+  bool has_flow();
+
+  // Advances by dt_s, in as many sub-steps as the stability rule needs, then carries the
+  // field along the flow by dt_s (when it has any). Rows are shared out over `pool` when one
+  // is given; the result is the same bit for bit either way.
   void step(double dt_s, ThreadPool* pool = nullptr);
   int last_substeps() const { return last_substeps_; }
   // `count` steps of dt_s, the same bit for bit as calling step() `count` times; the wave
-  // model does them two sub-steps per sweep over memory, which is nearly twice as fast once
-  // the grid no longer fits in cache.
+  // model without flow does them two sub-steps per sweep over memory, which is nearly twice as
+  // fast once the grid no longer fits in cache.
   void step_many(double dt_s, int count, ThreadPool* pool = nullptr);
 
   // Disturbances. A drop adds a smooth bump (cosine profile) of amplitude_m at a world
@@ -84,6 +100,8 @@ class HeightField {
   void substep(float dt_s, ThreadPool* pool);
   void rebuild_runs();
   void wave_two_substeps(float dt_s, ThreadPool* pool);
+  void rebuild_flowing_cells();
+  void advect_along_flow(float dt_s, ThreadPool* pool);
 
   int width_;
   int height_;
@@ -98,6 +116,10 @@ class HeightField {
   std::vector<size_t> run_start_;  // runs of row j: runs_[run_start_[j] .. run_start_[j + 1])
   bool runs_dirty_ = true;
   std::vector<std::vector<float>> band_scratch_;  // per thread band, for wave_two_substeps
+  std::vector<glm::vec2> flow_;                   // m/s per cell, or empty: no flow
+  std::vector<uint32_t> flowing_cells_;           // free cells of non-zero flow, row-major order
+  bool flowing_dirty_ = false;
+  std::vector<float> advected_;  // u then v of each flowing cell, for advect_along_flow
   int last_substeps_ = 0;
 };
 

@@ -50,6 +50,12 @@ Result<HeightField> make_surface_field(const Level& level, const WaterSurface& s
   auto field = HeightField::create(width, height, params, glm::vec2(lo));
   if (!field) return Error{"", place, field.error().reason};
 
+  // The level's flow under each free cell: that of the mask sample which makes it this
+  // surface's (flow on other samples is not this water's).
+  const FlowMap& flow = level.water.flow;
+  const bool has_flow_map = flow.width == mask.width && flow.height == mask.height;
+  std::vector<glm::vec2> cell_flow_m_s;
+  if (has_flow_map) cell_flow_m_s.assign(static_cast<size_t>(width) * height, glm::vec2(0.0f));
   for (int j = 0; j < height; ++j) {
     for (int i = 0; i < width; ++i) {
       const double x = lo.x + i * h;
@@ -60,8 +66,11 @@ Result<HeightField> make_surface_field(const Level& level, const WaterSurface& s
                            mask.at(si, sj) == surface.id;
       const bool under_water = terrain.height_at_m(x, z) < surface.level_m;
       field->set_pinned(i, j, !(painted && under_water));
+      if (has_flow_map && painted)
+        cell_flow_m_s[static_cast<size_t>(j) * width + i] = flow.at(si, sj);
     }
   }
+  field->set_flow(cell_flow_m_s);
   return field;
 }
 

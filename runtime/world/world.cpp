@@ -60,6 +60,20 @@ std::set<int> surfaces_with_changed_samples(const WaterMask& before, const Water
   return ids;
 }
 
+// The surfaces (by the mask's owner of each sample) whose flow differs between two flow maps
+// of the mask's grid; an empty map is still water everywhere. Their fields carry the flow.
+std::set<int> surfaces_with_changed_flow(const FlowMap& before, const FlowMap& after,
+                                         const WaterMask& mask) {
+  std::set<int> ids;
+  const auto at = [&](const FlowMap& flow, size_t k) {
+    return flow.velocity_m_s.size() == mask.ids.size() ? flow.velocity_m_s[k] : glm::vec2(0.0f);
+  };
+  for (size_t k = 0; k < mask.ids.size(); ++k) {
+    if (mask.ids[k] != 0 && at(before, k) != at(after, k)) ids.insert(mask.ids[k]);
+  }
+  return ids;
+}
+
 std::vector<const Prop*> obstacles(const std::vector<Prop>& props) {
   std::vector<const Prop*> out;
   for (const Prop& p : props) {
@@ -80,6 +94,11 @@ Status World::update_level(const Level& level, const std::filesystem::path& leve
   const bool flow_changed = level.water.flow != level_->water.flow;
   std::set<int> changed;
   if (mask_changed) changed = surfaces_with_changed_samples(level_->water.mask, level.water.mask);
+  // The simulation carries ripples along the flow: a surface whose flow changed is rebuilt.
+  if (flow_changed) {
+    changed.merge(
+        surfaces_with_changed_flow(level_->water.flow, level.water.flow, level.water.mask));
+  }
   for (const WaterSurface& s : level.water.surfaces) {
     const WaterSurface* before = level_->water.find(s.id);
     if (!before || !(*before == s)) changed.insert(s.id);

@@ -117,6 +117,41 @@ TEST_F(GpuWaveSimTest, DropMatchesTheCpuDrop) {
   EXPECT_LT(max_abs_diff(gpu->download_heights(), cpu.heights()), 1e-5f);
 }
 
+// A flow that turns across the grid (0 to 2.4 m/s, its direction changing with the row) and is
+// still over the grid's left quarter: the GPU carries the field along it as the CPU does.
+std::vector<glm::vec2> turning_flow(int width, int height) {
+  std::vector<glm::vec2> flow(static_cast<size_t>(width) * height, glm::vec2(0.0f));
+  for (int j = 0; j < height; ++j) {
+    for (int i = width / 4; i < width; ++i) {
+      const float angle = 0.05f * static_cast<float>(j);
+      const float speed = 2.4f * static_cast<float>(i - width / 4) / static_cast<float>(width);
+      flow[static_cast<size_t>(j) * width + i] =
+          speed * glm::vec2(std::cos(angle), std::sin(angle));
+    }
+  }
+  return flow;
+}
+
+TEST_F(GpuWaveSimTest, CarriesTheFieldAlongTheFlowLikeTheCpu) {
+  sim::HeightField cpu = make_field(wave_params());
+  cpu.set_flow(turning_flow(96, 80));
+  cpu.add_drop({10.0f + 2.0f * 70.0f, -4.0f + 2.0f * 20.0f}, 6.0f, 0.5f);
+  sim::HeightField still = make_field(wave_params());
+  still.add_drop({10.0f + 2.0f * 70.0f, -4.0f + 2.0f * 20.0f}, 6.0f, 0.5f);
+  auto gpu = GpuWaveSim::create(cpu);
+  ASSERT_TRUE(gpu.ok()) << gpu.error().message();
+  sim::ThreadPool pool(2);
+  for (int s = 0; s < 120; ++s) {
+    cpu.step(sim::kReferenceDtS, &pool);
+    still.step(sim::kReferenceDtS, &pool);
+    gpu->step(sim::kReferenceDtS);
+  }
+  ASSERT_GT(max_abs(cpu.heights()), 1e-3f) << "the waves should still be there";
+  ASSERT_GT(max_abs_diff(cpu.heights(), still.heights()), 1e-2f) << "the flow should move them";
+  EXPECT_LT(max_abs_diff(gpu->download_heights(), cpu.heights()), 1e-5f);
+  EXPECT_LT(max_abs_diff(gpu->download_velocities(), cpu.velocities()), 1e-4f);
+}
+
 TEST_F(GpuWaveSimTest, RefusesTheColumnsModel) {
   sim::SimParams p = wave_params();
   p.model = sim::Model::kColumns;

@@ -14,6 +14,7 @@ add_executable(tarn_unit_tests
   editor_shortcuts_test.cpp
   editor_state_test.cpp
   fill_to_spill_test.cpp
+  flow_advection_test.cpp
   flow_brush_test.cpp
   fuzz_regressions_test.cpp
   gltf_asset_test.cpp

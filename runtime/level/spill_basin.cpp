@@ -34,13 +34,13 @@ class HeapFrontier {
   std::priority_queue<FrontierEntry, std::vector<FrontierEntry>, std::greater<>> heap_;
 };
 
-// The bucketed frontier: 65536 buckets over the terrain's height range, one per step of a
-// 16-bit heightmap, each a small binary heap of its entries, and a two-level bitmap of the
-// buckets that hold any. The bucket is a non-decreasing function of the height, so the lowest
-// entry is the lowest of the first non-empty bucket: the same entry, ties included, the heap
-// above would give. A pop finds that bucket in at most 17 word reads; within a bucket only
-// entries of nearly the same height meet (on a 16-bit map, only equal heights: the heap then
-// orders them by index alone), so a push or pop costs O(log k) in a bucket of k entries
+// The bucketed frontier (not the default, see SpillFrontier): 65536 buckets over the terrain's
+// height range, one per step of a 16-bit heightmap, each a small binary heap of its entries, and a
+// two-level bitmap of the buckets that hold any. The bucket is a non-decreasing function of the
+// height, so the lowest entry is the lowest of the first non-empty bucket: the same entry, ties
+// included, the heap above would give. A pop finds that bucket in at most 17 word reads; within a
+// bucket only entries of nearly the same height meet (on a 16-bit map, only equal heights: the heap
+// then orders them by index alone), so a push or pop costs O(log k) in a bucket of k entries
 // instead of O(log n) in a heap over the whole frontier, and walks small arrays.
 class BucketFrontier {
  public:

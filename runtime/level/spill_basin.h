@@ -30,10 +30,8 @@
 //   A region closed all round by walls fills to its highest ground.
 // - The basin's samples are those strictly below the spill level, 4-connected to the seed
 //   through open samples strictly below it. Samples at the spill level stay dry (the brim).
-// Cost: each sample below the spill level and of its rim is taken once from a bucketed queue
-// (65536 buckets over the height range, one per 16-bit height step, each a small heap: close
-// to O(n) in the samples visited; SpillFrontier), plus one flood of the result and one byte
-// per map sample. A seed
+// Cost: each sample below the spill level and of its rim is taken once from a priority queue
+// (SpillFrontier), plus one flood of the result and one byte per map sample. A seed
 // high on a slope that drains into a big closed valley visits that whole valley: that valley,
 // filled to above the seed, is the lake that would stand there.
 
@@ -60,9 +58,11 @@ struct SpillBasin {
 };
 
 // Which priority queue the flood takes samples from. Both give the same basin, bit for bit
-// (lowest height first, ties to the smaller index): the buckets are the fast one; the binary
-// heap, the flood's first queue, is kept as the reference the tests and `tarn-bench paint`
-// compare the buckets against.
+// (lowest height first, ties to the smaller index; tests/unit/spill_basin_test.cpp). The
+// binary heap stays the default: on the bench's cone hollows the frontier is one ring of a
+// few thousand samples, a heap that stays in cache, and the bucketed queue (65536 buckets
+// over the height range, a small heap each) measured slower, not faster
+// (docs/benchmarks.md, "Fill to spill"); it is kept, tested, for terrains and for work on it.
 enum class SpillFrontier { kBuckets, kBinaryHeap };
 
 struct SpillOptions {
@@ -73,7 +73,7 @@ struct SpillOptions {
   // Closed pits beyond a pass at most this deep (metres below the level) are filled along; see
   // above. Half a metre: a pond a designer makes is deeper, a heightmap's noise is not.
   double pit_depth_tolerance_m = 0.5;
-  SpillFrontier frontier = SpillFrontier::kBuckets;
+  SpillFrontier frontier = SpillFrontier::kBinaryHeap;
 };
 
 // The basin holding the sample nearest `point_m`. nullopt when the point lies off the terrain

@@ -12,7 +12,7 @@
 //   samples across inside a 5 m rim (a big lake), and on one that spans the mask (its spill
 //   point the middle of an edge, so the basin is the inscribed disc, about 79 % of the samples:
 //   the priority-flood's worst case); target <= 100 ms (median). Beside them the flood alone
-//   (find_spill_basin) with its bucketed queue and with the binary heap it replaced, taken in
+//   (find_spill_basin) with the binary heap (the default) and with the bucketed queue, taken in
 //   turn in the same run, so their ratio holds on a loaded machine.
 // - level drag: one drag_level_to of a surface filling such a hollow, to half its spill level
 //   and back up to it (the mask rebuilt from the seed each time).
@@ -340,10 +340,10 @@ int run_paint(const PaintOptions& options) {
                                                 : "≤ 100 ms: missed");
   };
   for (const SpillResult& spill : spills) {
-    spill_row(spill.name, "priority flood, binary heap (before)", spill.samples, spill.flood_heap,
-              false);
+    spill_row(spill.name, "priority flood, binary heap (the default)", spill.samples,
+              spill.flood_heap, true);
     spill_row(spill.name, "priority flood, bucketed queue", spill.samples, spill.flood_buckets,
-              true);
+              false);
     spill_row(spill.name, "fill to spill: preview", spill.samples, spill.preview, true);
     spill_row(spill.name, "fill to spill: commit", spill.samples, spill.commit, true);
     spill_row(spill.name, "fill to spill: undo", spill.samples, spill.undo, false);

@@ -6,6 +6,7 @@ add_library(tarn_editor_model STATIC
   dirty_tiles.cpp
   flow_brush.cpp
   document.cpp
+  heightmap_proposal.cpp
   level_editor.cpp
   level_editor_flow.cpp
   recent_files.cpp

@@ -138,15 +138,20 @@ fs::path default_recovery_root(const char* xdg_state_home, const char* home) {
 }
 
 Result<Level> new_level_from_heightmap(const fs::path& image, const NewLevelOptions& options) {
-  const std::string shown = image.string();
-  auto heightmap = read_heightmap(image, shown);
+  auto heightmap = read_heightmap(image, image.string());
   if (!heightmap) return heightmap.error();
+  return new_level_from_heightmap(std::move(*heightmap), image, options);
+}
+
+Result<Level> new_level_from_heightmap(Heightmap heightmap, const fs::path& image,
+                                       const NewLevelOptions& options) {
+  const std::string shown = image.string();
   Level level;
   level.name = options.name;
   level.terrain.size_m = options.size_m;
   level.terrain.height_m = options.height_m;
-  level.terrain.heightmap_file = heightmap_name_for(image, heightmap->format);
-  level.terrain.heightmap = std::move(*heightmap);
+  level.terrain.heightmap_file = heightmap_name_for(image, heightmap.format);
+  level.terrain.heightmap = std::move(heightmap);
   WaterMask& mask = level.water.mask;
   mask.width = level.terrain.heightmap.width;
   mask.height = level.terrain.heightmap.height;

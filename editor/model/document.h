@@ -77,6 +77,10 @@ struct NewLevelOptions {
 // or under the source's extension when that is .png, .exr, .tif or .tiff. Errors name the image.
 Result<Level> new_level_from_heightmap(const std::filesystem::path& image,
                                        const NewLevelOptions& options);
+// The same over a heightmap already read from `image` (read_heightmap's, e.g. for the dialog's
+// proposal): `image` only names the file in messages and picks the saved file's name.
+Result<Level> new_level_from_heightmap(Heightmap heightmap, const std::filesystem::path& image,
+                                       const NewLevelOptions& options);
 
 struct RecoveryInfo {
   std::filesystem::path recovery_folder;  // a level folder (load_level reads it)

@@ -18,6 +18,12 @@ target_include_directories(tarn_editor_state PUBLIC ${PROJECT_SOURCE_DIR}/editor
 target_link_libraries(tarn_editor_state PUBLIC tarn_reflect tarn_world tarn_editor_commands
   PRIVATE tarn_warnings)
 
+# The viewport camera: orbit, top-down, zoom toward the cursor, framing the selection, flying
+# (no GL, no input library: the session feeds it pixels, keys held and dt).
+add_library(tarn_editor_camera STATIC viewport_camera.cpp)
+target_include_directories(tarn_editor_camera PUBLIC ${PROJECT_SOURCE_DIR}/editor)
+target_link_libraries(tarn_editor_camera PUBLIC tarn_level PRIVATE tarn_warnings)
+
 # Starting tarn-viewer for Play and its scratch folders (processes and files, no GL).
 add_library(tarn_editor_launcher STATIC viewer_launcher.cpp)
 target_include_directories(tarn_editor_launcher PUBLIC ${PROJECT_SOURCE_DIR}/editor)
@@ -34,6 +40,7 @@ add_executable(tarn-editor
   command_ui.cpp
   edit_widgets.cpp
   editor_app.cpp
+  editor_camera_input.cpp
   editor_flow_tool.cpp
   editor_panels.cpp
   editor_session.cpp
@@ -42,9 +49,8 @@ add_executable(tarn-editor
   schedule_panel.cpp
   surface_panel.cpp
   tarn_editor_main.cpp
-  viewport_camera.cpp
   water_tools.cpp)
-target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_commands
+target_link_libraries(tarn-editor PRIVATE tarn_editor_options tarn_editor_camera tarn_editor_commands
   tarn_editor_state tarn_editor_launcher tarn_editor_model tarn_level_export tarn_render
   tarn_reflect tarn_imgui_layer tarn_warnings)
 

@@ -129,9 +129,11 @@ enum class CommandId {
   kBrushSmaller,
   kBrushLarger,
   kBrushWheel,
+  kFlyDrag,
   kOrbitDrag,
   kPanDrag,
   kZoomWheel,
+  kFrameSelected,
   kTopDown,
   kResetView,
   kMaskTint,
@@ -179,7 +181,7 @@ inline constexpr Command kEditorCommands[] = {
      .menu = Menu::kTools},
     {.id = CommandId::kFillTool,
      .label = "Fill",
-     .keys = "F",
+     .keys = "G",  // F frames the selection, as in Unity, Unreal and Blender; G as Photoshop's fill
      .help = "Fill tool: hover a hollow to see it filled to its spill level, left click fills it "
              "(a new surface, or the selected one grown); Alt+click runs into other surfaces, "
              "Shift+click fills below the selected surface's own level",
@@ -209,11 +211,24 @@ inline constexpr Command kEditorCommands[] = {
     {.id = CommandId::kBrushSmaller, .keys = "[", .help = "Brush radius smaller", .repeats = true},
     {.id = CommandId::kBrushLarger, .keys = "]", .help = "Brush radius larger", .repeats = true},
     {.id = CommandId::kBrushWheel, .gesture = "Ctrl+Wheel", .help = "Brush radius"},
-    {.id = CommandId::kOrbitDrag,
+    {.id = CommandId::kFlyDrag,
      .gesture = "Right drag",
-     .help = "Orbit the camera (pans in top-down view)"},
+     .help = "Fly mode: look around; while the button is held W A S D move forward / left / back "
+             "/ right, Q / E down / up, Shift 4x faster (in top-down view the drag pans and "
+             "W A S D move over the map)"},
+    {.id = CommandId::kOrbitDrag,
+     .gesture = "Alt+Right drag",
+     .help = "Orbit the camera around its target (pans in top-down view)"},
     {.id = CommandId::kPanDrag, .gesture = "Middle drag, Shift+Right drag", .help = "Pan"},
-    {.id = CommandId::kZoomWheel, .gesture = "Wheel", .help = "Zoom"},
+    {.id = CommandId::kZoomWheel,
+     .gesture = "Wheel",
+     .help = "Zoom toward the point under the cursor"},
+    {.id = CommandId::kFrameSelected,
+     .label = "Frame selected",
+     .keys = "F",
+     .help = "Frame the selection: the selected prop, else the selected surface's painted water "
+             "(double-clicking a surface in the list does the same)",
+     .menu = Menu::kView},
     {.id = CommandId::kTopDown,
      .label = "Top-down",
      .keys = "T",

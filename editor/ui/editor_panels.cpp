@@ -11,6 +11,7 @@
 
 #include "ui/editor_session.h"
 #include "ui/command_ui.h"
+#include "level/level_images.h"
 #include "ui/edit_widgets.h"
 #include "ui/props_panel.h"
 #include "ui/schedule_panel.h"
@@ -94,7 +95,9 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
     ImGui::End();
     return;
   }
-  draw_surfaces_section(document_->editor(), tools_, surface_name_, slider_edits_, status_message_);
+  if (const std::optional<int> clicked = draw_surfaces_section(
+          document_->editor(), tools_, surface_name_, slider_edits_, status_message_))
+    surface_row_clicked(*clicked);
   ImGui::End();
 }
 
@@ -243,6 +246,54 @@ void EditorSession::draw_status_bar(const PixelRect& rect) {
   ImGui::End();
 }
 
+void EditorSession::update_new_level_proposal() {
+  const std::string path = heightmap_input_;
+  if (path == new_heightmap_read_path_) return;
+  // Only a path naming a file is read (not every half-typed one); each path once.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    new_heightmap_.reset();
+    new_proposal_.reset();
+    new_heightmap_error_.clear();
+    return;
+  }
+  new_heightmap_read_path_ = path;
+  auto heightmap = read_heightmap(path, path);
+  if (!heightmap) {
+    new_heightmap_.reset();
+    new_proposal_.reset();
+    new_heightmap_error_ = heightmap.error().message();
+    return;
+  }
+  new_heightmap_error_.clear();
+  new_proposal_ = propose_new_level(*heightmap, new_cell_m_);
+  new_heightmap_ = std::move(*heightmap);
+  new_height_m_[0] = new_proposal_->height_m.x;
+  new_height_m_[1] = new_proposal_->height_m.y;
+}
+
+void EditorSession::create_new_level() {
+  NewLevelOptions options;
+  options.name = new_name_input_[0] ? new_name_input_ : "Untitled";
+  options.height_m = {new_height_m_[0], new_height_m_[1]};
+  const bool proposed =
+      new_heightmap_ && new_proposal_ && new_heightmap_read_path_ == heightmap_input_;
+  if (proposed) options.size_m = new_proposal_->size_m;
+  // Not a file the dialog could read: reading it again gives the error naming it.
+  Result<Level> level =
+      proposed ? new_level_from_heightmap(std::move(*new_heightmap_), heightmap_input_, options)
+               : new_level_from_heightmap(heightmap_input_, options);
+  new_heightmap_.reset();
+  new_proposal_.reset();
+  new_heightmap_read_path_.clear();
+  if (!level) {
+    show_error(level.error().message());
+    return;
+  }
+  pending_new_level_ = std::move(*level);
+  request(Pending::kNew);
+}
+
 void EditorSession::draw_modals() {
   for (const std::string& name : modal_requests_)
     ImGui::OpenPopup(name.c_str());
@@ -262,18 +313,23 @@ void EditorSession::draw_modals() {
     ImGui::SetNextItemWidth(520.0f);
     const bool entered = ImGui::InputText("##path", path_input_, sizeof path_input_,
                                           ImGuiInputTextFlags_EnterReturnsTrue);
-    if (!recent_.levels().empty()) {
-      ImGui::TextDisabled("Recent:");
-      for (const std::filesystem::path& level : recent_.levels()) {
-        if (ImGui::Selectable(level.c_str()))
-          std::snprintf(path_input_, sizeof path_input_, "%s", level.c_str());
-      }
-    }
-    if (ImGui::Button("Open") || entered) {
-      pending_open_path_ = path_input_;
+    // Opens a path as the Open button does: the unsaved-changes question first, then the level
+    // (or its one-line error in the status line).
+    auto open_path = [this](const std::filesystem::path& path) {
+      pending_open_path_ = path;
       ImGui::CloseCurrentPopup();
       request(Pending::kOpen);
+    };
+    if (!recent_.levels().empty()) {
+      ImGui::TextDisabled("Recent (click to open):");
+      for (const std::filesystem::path& level : recent_.levels()) {
+        if (ImGui::Selectable(level.c_str())) {
+          open_path(level);
+          break;
+        }
+      }
     }
+    if (ImGui::Button("Open") || entered) open_path(path_input_);
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || escape_pressed_) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
@@ -320,28 +376,36 @@ void EditorSession::draw_modals() {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(520.0f);
     ImGui::InputText("##heightmap", heightmap_input_, sizeof heightmap_input_);
+    update_new_level_proposal();
+    if (!new_heightmap_error_.empty()) {
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "error: %s",
+                         new_heightmap_error_.c_str());
+    }
     ImGui::SetNextItemWidth(300.0f);
     ImGui::InputText("Name", new_name_input_, sizeof new_name_input_);
-    const double min_size = 1.0, max_size = schema::kTerrainSizeRangeM.max;
     ImGui::SetNextItemWidth(300.0f);
-    ImGui::DragScalarN("Size x, z (m)", ImGuiDataType_Double, new_size_m_, 2, 1.0f, &min_size,
-                       &max_size, "%.0f");
+    const double min_cell = kNewCellRangeM.min, max_cell = kNewCellRangeM.max;
+    if (ImGui::DragScalar("Cell size (m)", ImGuiDataType_Double, &new_cell_m_, 0.01f, &min_cell,
+                          &max_cell, "%.2f", ImGuiSliderFlags_AlwaysClamp) &&
+        new_proposal_) {
+      new_proposal_ = with_cell_size(*new_proposal_, new_cell_m_);
+    }
+    if (new_proposal_) {
+      ImGui::TextDisabled("%s", new_proposal_->size_text().c_str());
+    } else {
+      ImGui::TextDisabled("the size follows from the image's samples and the cell size");
+    }
     ImGui::SetNextItemWidth(300.0f);
     ImGui::DragScalarN("Height of black, white (m)", ImGuiDataType_Double, new_height_m_, 2, 0.5f,
                        nullptr, nullptr, "%.1f");
-    if (ImGui::Button("Create")) {
-      NewLevelOptions options;
-      options.name = new_name_input_[0] ? new_name_input_ : "Untitled";
-      options.size_m = {new_size_m_[0], new_size_m_[1]};
-      options.height_m = {new_height_m_[0], new_height_m_[1]};
-      auto level = new_level_from_heightmap(heightmap_input_, options);
+    if (new_proposal_) {
+      new_proposal_->height_m = {new_height_m_[0], new_height_m_[1]};
+      ImGui::TextDisabled("%s", new_proposal_->height_text().c_str());
+    }
+    // Enter creates, as Enter answers the other questions.
+    if (ImGui::Button("Create") || enter_pressed_) {
       ImGui::CloseCurrentPopup();
-      if (!level) {
-        show_error(level.error().message());
-      } else {
-        pending_new_level_ = std::move(*level);
-        request(Pending::kNew);
-      }
+      create_new_level();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || escape_pressed_) ImGui::CloseCurrentPopup();

@@ -179,6 +179,8 @@ int EditorSession::run() {
       });
     }
     handle_events(events);
+    fly_camera(frame_ms / 1000.0);
+    track_selection();
     report_dropped_undo_steps();
     update_brush_cursor();
     update_spill_preview();
@@ -291,6 +293,9 @@ void EditorSession::handle_events(const std::vector<InputEvent>& events) {
       enter_pressed_ =
           enter_pressed_ || event.code == GLFW_KEY_ENTER || event.code == GLFW_KEY_KP_ENTER;
     }
+    if (event.kind == InputEvent::Kind::kButton && event.action == GLFW_PRESS &&
+        event.code == GLFW_MOUSE_BUTTON_LEFT)
+      note_left_press(event.cursor_px);
     switch (event.kind) {
       case InputEvent::Kind::kKey:
         if (event.action != GLFW_RELEASE) handle_key(event);
@@ -310,6 +315,7 @@ void EditorSession::handle_events(const std::vector<InputEvent>& events) {
 
 void EditorSession::handle_key(const InputEvent& event) {
   if (any_popup_open()) return;  // modals take their keys through ImGui
+  if (drag_ == Drag::kFly && is_fly_key(event.code)) return;  // flying, not picking a tool
   // Keys typed into a text field are the field's, except the commands that say otherwise.
   commands_.press(chord_from_glfw(event.code, event.mods), event.action == GLFW_REPEAT,
                   ImGui::GetIO().WantTextInput);
@@ -333,6 +339,8 @@ void EditorSession::bind_commands() {
                                                              viewport_.width / viewport_.height);
                                              },
                                          .enabled = has_document});
+  commands_.bind(CommandId::kFrameSelected,
+                 {.run = [this] { frame_selected(); }, .enabled = has_document});
   commands_.bind(CommandId::kMaskTint, {.run = [this] { view_.show_mask = !view_.show_mask; },
                                         .checked = [this] { return view_.show_mask; }});
   commands_.bind(CommandId::kHeightsView, {.run =
@@ -427,7 +435,7 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
       drag_ = Drag::kNone;
       props_.move_prop_armed = false;
       if (document_) document_->editor().break_coalescing();
-    } else if ((drag_ == Drag::kRotate || drag_ == Drag::kPan) &&
+    } else if ((drag_ == Drag::kRotate || drag_ == Drag::kPan || drag_ == Drag::kFly) &&
                event.code != GLFW_MOUSE_BUTTON_LEFT) {
       drag_ = Drag::kNone;
     }
@@ -438,7 +446,9 @@ void EditorSession::handle_viewport_button(const InputEvent& event) {
     return;
   drag_last_px_ = event.cursor_px;
   if (event.code == GLFW_MOUSE_BUTTON_RIGHT) {
-    drag_ = (event.mods & GLFW_MOD_SHIFT) ? Drag::kPan : Drag::kRotate;
+    drag_ = (event.mods & GLFW_MOD_SHIFT) ? Drag::kPan
+            : (event.mods & GLFW_MOD_ALT) ? Drag::kRotate
+                                          : Drag::kFly;
     return;
   }
   if (event.code == GLFW_MOUSE_BUTTON_MIDDLE) {
@@ -551,6 +561,13 @@ void EditorSession::handle_viewport_move(glm::dvec2 cursor_px) {
     case Drag::kPan:
       camera_.pan_px(static_cast<float>(delta.x), static_cast<float>(delta.y), viewport_.height);
       break;
+    case Drag::kFly:  // looks around; the map view has nothing to look at but pans
+      if (camera_.top_down()) {
+        camera_.pan_px(static_cast<float>(delta.x), static_cast<float>(delta.y), viewport_.height);
+      } else {
+        camera_.look_px(static_cast<float>(delta.x), static_cast<float>(delta.y));
+      }
+      break;
     case Drag::kProp: {
       if (!document_ || !viewport_.contains(cursor_px)) break;
       LevelEditor& editor = document_->editor();
@@ -597,8 +614,22 @@ void EditorSession::handle_scroll(const InputEvent& event) {
   if (!viewport_.contains(event.cursor_px) || ImGui::GetIO().WantCaptureMouse) return;
   if (event.mods & GLFW_MOD_CONTROL) {
     tools_.scale_brush(std::pow(ToolState::kBrushStep, event.scroll_steps));
+    return;
+  }
+  // Toward the water or ground under the cursor; over the sky, toward the view's centre.
+  const float steps = static_cast<float>(event.scroll_steps);
+  std::optional<PlacementHit> under;
+  if (document_) {
+    const CameraState camera = camera_.camera(viewport_.width / viewport_.height);
+    const Ray ray =
+        ray_through_pixel(camera, event.cursor_px - glm::dvec2(viewport_.x, viewport_.y),
+                          {viewport_.width, viewport_.height});
+    under = pick_placement(document_->level(), ray);
+  }
+  if (under) {
+    camera_.zoom_steps_toward(steps, glm::vec3(under->point_m));
   } else {
-    camera_.zoom_steps(static_cast<float>(event.scroll_steps));
+    camera_.zoom_steps(steps);
   }
 }
 

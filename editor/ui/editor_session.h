@@ -22,6 +22,7 @@
 #include "gl/gl_context.h"
 #include "gl/render_target.h"
 #include "model/document.h"
+#include "model/heightmap_proposal.h"
 #include "model/recent_files.h"
 #include "reflect/reflection_scheduler.h"
 #include "render/scene_renderer.h"
@@ -84,7 +85,8 @@ class EditorSession {
   static constexpr world::ViewId kViewportView = 0;
   // What to do once the unsaved-changes question is answered (or a pending Save As succeeds).
   enum class Pending { kNone, kQuit, kOpen, kNew };
-  enum class Drag { kNone, kStroke, kRotate, kPan, kProp, kLevel, kFlowStroke };
+  // kFly: the right button held, looking around and flying on W A S D Q E (Shift faster).
+  enum class Drag { kNone, kStroke, kRotate, kPan, kFly, kProp, kLevel, kFlowStroke };
   // --- The Flow tool (editor_flow_tool.cpp) ---
   void begin_flow_drag(LevelEditor& editor, const std::optional<glm::dvec3>& ground_m);
   void end_flow_drag();
@@ -100,6 +102,22 @@ class EditorSession {
   void handle_viewport_button(const InputEvent& event);
   void handle_viewport_move(glm::dvec2 cursor_px);
   void handle_scroll(const InputEvent& event);
+  // --- The camera's habits (editor_camera_input.cpp) ---
+  // While the right button is held: the fly keys held now move the camera for `dt_s` seconds.
+  void fly_camera(double dt_s);
+  // True for the keys fly mode takes while the right button is held (W A S D Q E).
+  bool is_fly_key(int key) const;
+  // F: frames the selected prop when it was selected last, else the selected surface's painted
+  // water; the status line (and stdout, for scripts) says what was framed, or why nothing.
+  void frame_selected();
+  void frame_surface(int surface_id);
+  // Which of the surface and the prop was selected last (what F frames).
+  void track_selection();
+  // Left presses, for double-clicks: llvmpipe frames are slow enough that both clicks of a
+  // double-click can land in one frame, which ImGui sees as one click.
+  void note_left_press(glm::dvec2 cursor_px);
+  // A click on a row of the surface list: framed when it completes a double-click.
+  void surface_row_clicked(int surface_id);
   void update_brush_cursor();
   void sync_scene(double now_s);
   void render_viewport(int fb_width, int fb_height);
@@ -173,6 +191,9 @@ class EditorSession {
   void draw_water_rendering_settings();
   void draw_status_bar(const PixelRect& rect);
   void draw_modals();
+  // Reads the New dialog's image when its path names a file not read yet, and proposes from it.
+  void update_new_level_proposal();
+  void create_new_level();
   // The water and props back to the level's start (the Reset water button).
   void reset_water();
   // The save questions: replace another level (Save As), folder not writable (editor_session.cpp).
@@ -212,6 +233,13 @@ class EditorSession {
   ViewportCamera camera_;
   PixelRect viewport_;
   bool camera_framed_ = false;
+  // The selection as last seen, and whether the prop was the one chosen last.
+  int seen_surface_id_ = -1;
+  int seen_prop_ = -1;
+  bool prop_selected_last_ = false;
+  double last_left_press_s_ = -1e9;  // glfwGetTime() of the last left press, when not a double's
+  glm::dvec2 last_left_press_px_{0.0};
+  double double_click_s_ = -1e9;  // when the last double-click's second press came
 
   // Input.
   std::vector<InputEvent> events_;
@@ -270,8 +298,14 @@ class EditorSession {
   char export_input_[1024] = {};
   char heightmap_input_[1024] = {};
   char new_name_input_[128] = "Untitled";
-  double new_size_m_[2] = {512.0, 512.0};
+  // File > New from heightmap: the cell size and heights proposed from the image last read
+  // (heightmap_proposal.h), which the user may change before Create.
+  double new_cell_m_ = kDefaultNewCellM;
   double new_height_m_[2] = {0.0, 80.0};
+  std::string new_heightmap_read_path_;  // the path last read (or tried), so each is read once
+  std::optional<Heightmap> new_heightmap_;
+  std::optional<HeightmapProposal> new_proposal_;
+  std::string new_heightmap_error_;
   SurfaceNameField surface_name_;
   std::vector<RecoveryOffer> recoveries_;
   std::filesystem::path replace_folder_;       // Save As target awaiting "Replace level?"

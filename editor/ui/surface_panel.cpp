@@ -90,9 +90,11 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
   ImGui::PopID();
 }
 
-void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameField& name_field,
-                           EditCoalescing& slider_edits, std::string& status) {
+std::optional<int> draw_surfaces_section(LevelEditor& editor, ToolState& tools,
+                                         SurfaceNameField& name_field, EditCoalescing& slider_edits,
+                                         std::string& status) {
   const Level& level = editor.level();
+  std::optional<int> clicked;
   ImGui::BeginChild("surface list", ImVec2(0.0f, ImGui::GetTextLineHeightWithSpacing() * 6.5f),
                     true);
   for (const WaterSurface& surface : level.water.surfaces) {
@@ -104,8 +106,10 @@ void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameFie
     char label[200];
     std::snprintf(label, sizeof label, "%s  (id %d, %.1f m)", surface.name.c_str(), surface.id,
                   surface.level_m);
-    if (ImGui::Selectable(label, surface.id == editor.selected_surface_id()))
+    if (ImGui::Selectable(label, surface.id == editor.selected_surface_id())) {
       editor.select_surface(surface.id);
+      clicked = surface.id;
+    }
     ImGui::PopID();
   }
   ImGui::EndChild();
@@ -133,6 +137,7 @@ void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameFie
   } else {
     ImGui::TextDisabled("No surface selected: add one to paint water.");
   }
+  return clicked;
 }
 
 }  // namespace tarn::editor

@@ -3,6 +3,7 @@
 // Delete) and the selected surface's properties: name, level, fog, simulation and reflection
 // settings, each change one undo step (a whole slider drag is one).
 
+#include <optional>
 #include <string>
 
 #include "model/level_editor.h"
@@ -18,9 +19,11 @@ struct SurfaceNameField {
 };
 
 // The list, its buttons and the selected surface's properties. `status` takes the status
-// line's message when the section has something to say.
-void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameField& name_field,
-                           EditCoalescing& slider_edits, std::string& status);
+// line's message when the section has something to say. Returns the surface whose row was
+// clicked this frame (on a double-click the session frames it, as F does).
+std::optional<int> draw_surfaces_section(LevelEditor& editor, ToolState& tools,
+                                         SurfaceNameField& name_field, EditCoalescing& slider_edits,
+                                         std::string& status);
 
 void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
                              SurfaceNameField& name_field, EditCoalescing& slider_edits);

@@ -23,6 +23,17 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_fill_and_level_drag.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_fill_and_level_drag PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  # The camera habits and the dialogs (issue 15): F and a double-click in the surface list frame
+  # a surface; the Open dialog's Recent entries open (a gone one: its error line; unsaved work:
+  # the question first).
+  add_test(NAME e2e.editor_frame_selected
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_frame_selected.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_frame_selected PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  add_test(NAME e2e.editor_open_recent
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_open_recent.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_open_recent PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
   add_test(NAME e2e.editor_kill_during_save
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_kill_during_save.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})

@@ -44,7 +44,7 @@ frame_wait
 # The viewport spans x 240-740, y 19-515 at this size; the framed terrain fills its middle.
 cx=490 cy=260
 
-xdotool key --window "$window" f
+xdotool key --window "$window" g  # the Fill tool
 xdotool mousemove --window "$window" "$cx" "$cy"
 frame_wait
 xdotool mousemove --window "$window" $((cx + 4)) "$cy"

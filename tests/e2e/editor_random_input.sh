@@ -125,7 +125,7 @@ drag() {  # button, from, to: the button held across frames
 }
 
 start
-keys=(p e f s bracketleft bracketright t r m h space ctrl+z ctrl+z ctrl+shift+z ctrl+y F1 ctrl+n)
+keys=(p e f g s bracketleft bracketright t r m h space ctrl+z ctrl+z ctrl+shift+z ctrl+y F1 ctrl+n)
 deadline=$((SECONDS + duration_s))
 while ((SECONDS < deadline)); do
   if ! kill -0 "$editor_pid" 2>/dev/null; then

@@ -17,6 +17,7 @@ add_executable(tarn_unit_tests
   flow_brush_test.cpp
   fuzz_regressions_test.cpp
   gltf_asset_test.cpp
+  heightmap_proposal_test.cpp
   level_drag_test.cpp
   level_export_test.cpp
   level_fixture.cpp
@@ -40,11 +41,12 @@ add_executable(tarn_unit_tests
   tool_options_test.cpp
   underwater_test.cpp
   viewer_options_test.cpp
+  viewport_camera_test.cpp
   water_effects_rules_test.cpp
   water_lod_test.cpp
   water_sleep_test.cpp
   world_test.cpp)
-target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_commands tarn_editor_launcher tarn_editor_model tarn_editor_options tarn_editor_state tarn_level tarn_level_export tarn_level_tool tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_tool_cli tarn_viewer_options tarn_world tarn_warnings GTest::gtest_main
+target_link_libraries(tarn_unit_tests PRIVATE tarn_assets tarn_editor_camera tarn_editor_commands tarn_editor_launcher tarn_editor_model tarn_editor_options tarn_editor_state tarn_level tarn_level_export tarn_level_tool tarn_reflect tarn_schedule_tool tarn_sim tarn_simtool_options tarn_tool_cli tarn_viewer_options tarn_world tarn_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json PkgConfig::OIIO z)
 target_include_directories(tarn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_compile_definitions(tarn_unit_tests PRIVATE TARN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -128,6 +128,28 @@ TEST(ViewerOptions, EffectListsAllNoneAndTypos) {
   EXPECT_FALSE(parse_effects("reflection,bloom"));
   EXPECT_FALSE(parse_effects(""));
   EXPECT_FALSE(parse_effects("fog,"));
+}
+
+TEST(ViewerOptions, EffectListAllButSome) {
+  // "all,-NAME": every effect on except the named ones, the newest included.
+  const auto but_fog = parse_effects("all,-fog");
+  ASSERT_TRUE(but_fog);
+  WaterEffects expected;
+  expected.fog = false;
+  EXPECT_EQ(*but_fog, expected);
+  const auto but_two = parse_effects("all,-caustics,-reflection");
+  ASSERT_TRUE(but_two);
+  expected = WaterEffects{};
+  expected.caustics = false;
+  expected.reflection = false;
+  EXPECT_EQ(*but_two, expected);
+  // After "all" only exclusions, each a known name.
+  EXPECT_FALSE(parse_effects("all,fog"));
+  EXPECT_FALSE(parse_effects("all,-bloom"));
+  EXPECT_FALSE(parse_effects("all,-"));
+  EXPECT_FALSE(parse_effects("all,"));
+  EXPECT_FALSE(parse_effects("fog,-reflection"));
+  EXPECT_FALSE(parse_effects("-fog"));
   expect_refused({"a", "--effects", "glow"}, "--effects", "comma list");
   expect_refused({"a", "--policy", "random"}, "--policy", "graded, every-frame");
   expect_refused({"a", "--captures", "65"}, "--captures", "[0, 64]");

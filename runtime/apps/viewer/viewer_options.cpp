@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <sstream>
+#include <string_view>
+#include <vector>
 
 #include "common/shared_options.h"
 #include "core/parse_number.h"
@@ -11,21 +13,38 @@
 namespace tarn::viewer {
 
 std::optional<WaterEffects> parse_effects(const std::string& list) {
-  WaterEffects all;
-  if (list == "all") return all;
-  WaterEffects effects;
-  for (const WaterEffectFlag& effect : kWaterEffectFlags)
-    effects.*effect.flag = false;
-  if (list == "none") return effects;
+  // The comma-separated names, each checked against kWaterEffectFlags.
+  std::vector<std::string> names;
   size_t start = 0;
   while (start <= list.size()) {
     const size_t comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
+    names.push_back(list.substr(start, comma - start));
+    start = comma + 1;
+  }
+  const auto flag_named = [](std::string_view name) -> const WaterEffectFlag* {
     const auto named = std::find_if(kWaterEffectFlags.begin(), kWaterEffectFlags.end(),
                                     [&](const WaterEffectFlag& e) { return name == e.name; });
-    if (named == kWaterEffectFlags.end()) return std::nullopt;
+    return named == kWaterEffectFlags.end() ? nullptr : &*named;
+  };
+  WaterEffects effects;  // every effect on
+  if (names.front() == "all") {
+    // "all,-NAME,...": every effect but the named ones, so a case written as "all but one"
+    // stays that when effects are added.
+    for (size_t k = 1; k < names.size(); ++k) {
+      if (names[k].empty() || names[k][0] != '-') return std::nullopt;
+      const WaterEffectFlag* named = flag_named(std::string_view(names[k]).substr(1));
+      if (!named) return std::nullopt;
+      effects.*named->flag = false;
+    }
+    return effects;
+  }
+  for (const WaterEffectFlag& effect : kWaterEffectFlags)
+    effects.*effect.flag = false;
+  if (list == "none") return effects;
+  for (const std::string& name : names) {
+    const WaterEffectFlag* named = flag_named(name);
+    if (!named) return std::nullopt;
     effects.*named->flag = true;
-    start = comma + 1;
   }
   return effects;
 }
@@ -99,11 +118,13 @@ void declare(CLI::App& app, ViewerOptions& o) {
   apps::add_text(app, "--trace", "FILE.jsonl", o.trace_jsonl, "needs a FILE.jsonl path",
                  "write the reflection plan of every frame, as tarn-schedule does");
   apps::add_value(app, "--effects", "LIST",
-                  "water effects that are on: all, none, or a comma list of\n" + effect_names() +
-                      "\n(default: the level's; keys 1-9 toggle them)",
+                  "water effects that are on: all, none, all,-NAME,... (all but those),\n"
+                  "or a comma list of " +
+                      effect_names() + "\n(default: the level's; keys 1-9 toggle them)",
                   [&o](const std::string& text) {
                     const auto effects = parse_effects(text);
-                    if (!effects) return "needs all, none, or a comma list of " + effect_names();
+                    if (!effects)
+                      return "needs all, none, all,-NAME,... or a comma list of " + effect_names();
                     o.effects = *effects;
                     return std::string();
                   });

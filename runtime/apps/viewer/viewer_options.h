@@ -64,8 +64,8 @@ struct ViewerOptions {
   bool memory_report = false;
 };
 
-// "all", "none", or a comma-separated list of reflection, refraction, fresnel, fog, specular,
-// detail_normals, displacement: the effects that are on.
+// "all", "none", "all,-NAME[,-NAME...]" (every effect but the named ones), or a comma-separated
+// list of kWaterEffectFlags' names: the effects that are on. None for anything else.
 std::optional<WaterEffects> parse_effects(const std::string& list);
 
 inline constexpr double kDefaultHeadlessDtS = 1.0 / 60.0;

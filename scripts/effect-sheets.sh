@@ -8,11 +8,10 @@ viewer=build/bin/tarn-viewer
 out=docs/images
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-base=reflection,refraction,fresnel,fog,specular,detail_normals,displacement
-# name | effects with it off | level and viewer arguments
+# name | effects with it off (every effect but it) | level and viewer arguments
 sheets=(
-  "tone_balance|$base,underwater|tests/golden/levels/pool --camera fixed --frames 30 --drop 28,38"
-  "underwater|$base,tone_balance|levels/twin-lakes --camera dive --frames 6 --dt 0.5"
+  "tone_balance|all,-tone_balance|tests/golden/levels/pool --camera fixed --frames 30 --drop 28,38"
+  "underwater|all,-underwater|levels/twin-lakes --camera dive --frames 6 --dt 0.5"
 )
 for sheet in "${sheets[@]}"; do
   IFS='|' read -r name off args <<<"$sheet"

@@ -65,6 +65,17 @@ std::optional<SchedulePolicy> schedule_policy_named(std::string_view name) {
 
 int required_format_version(const Level& level) {
   if (!level.water.flow.empty()) return 2;
+  const RenderSettings& render = level.render;
+  const RenderSettings defaults;
+  for (const WaterEffectFlag& effect : kWaterEffectFlags) {
+    if (effect.since_version > 1 && render.effects.*effect.flag != defaults.effects.*effect.flag)
+      return 2;
+  }
+  if (render.terrain_material != defaults.terrain_material ||
+      render.tone_balance_strength != defaults.tone_balance_strength ||
+      render.foam_decay_per_s != defaults.foam_decay_per_s ||
+      render.caustics_depth_m != defaults.caustics_depth_m)
+    return 2;
   return 1;
 }
 

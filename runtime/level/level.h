@@ -193,6 +193,9 @@ struct WaterEffects {
 struct WaterEffectFlag {
   const char* name;  // "detail_normals"
   bool WaterEffects::*flag;
+  // The level format version that added the flag: a level that switches a version-2 flag off
+  // needs version 2, and a version-1 file lists only the version-1 flags.
+  int since_version = 1;
   // For people: "detail normals".
   std::string label() const {
     std::string text = name;
@@ -209,12 +212,12 @@ inline constexpr std::array<WaterEffectFlag, 13> kWaterEffectFlags = {
      {"specular", &WaterEffects::specular},
      {"detail_normals", &WaterEffects::detail_normals},
      {"displacement", &WaterEffects::displacement},
-     {"terrain_materials", &WaterEffects::terrain_materials},
-     {"shoreline", &WaterEffects::shoreline},
-     {"tone_balance", &WaterEffects::tone_balance},
-     {"underwater", &WaterEffects::underwater},
-     {"foam", &WaterEffects::foam},
-     {"caustics", &WaterEffects::caustics}}};
+     {"terrain_materials", &WaterEffects::terrain_materials, 2},
+     {"shoreline", &WaterEffects::shoreline, 2},
+     {"tone_balance", &WaterEffects::tone_balance, 2},
+     {"underwater", &WaterEffects::underwater, 2},
+     {"foam", &WaterEffects::foam, 2},
+     {"caustics", &WaterEffects::caustics, 2}}};
 
 // The terrain's procedural layers (effect terrain_materials, docs/water-rendering.md): grass
 // below, dry grass on high ground, rock where the ground is steeper than rock_slope_deg,
@@ -289,7 +292,9 @@ struct Level {
 // The newest level format this program reads and writes (docs/level-format.md, "Versions").
 inline constexpr int kLevelFormatVersion = 2;
 // The oldest format version that can hold `level`: 2 when it uses a version-2 feature (a
-// flow map), else 1. A save writes this number, so a level that uses nothing new keeps the
+// flow map; a render setting added with issue 16 away from its default: a version-2 effect
+// switched off, terrain_material, tone_balance_strength, foam_decay_per_s,
+// caustics_depth_m), else 1. A save writes this number, so a level that uses nothing new keeps the
 // bytes of a version-1 file. Every version-2 feature is listed here, and only here.
 int required_format_version(const Level& level);
 

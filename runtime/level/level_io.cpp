@@ -662,7 +662,8 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
   ordered_json root;
   root["format"] = kFormatName;
   // The oldest version that holds the level, so a level that uses nothing new keeps its bytes.
-  root["version"] = required_format_version(level);
+  const int version = required_format_version(level);
+  root["version"] = version;
   root["name"] = level.name;
   const Terrain& t = level.terrain;
   root["terrain"] = {{"heightmap", heightmap_file},
@@ -720,8 +721,11 @@ std::string level_json_text(const Level& level, const std::string& heightmap_fil
   // they were.
   if (level.render != RenderSettings{}) {
     ordered_json effects = ordered_json::object();
-    for (const WaterEffectFlag& effect : kWaterEffectFlags)
-      effects[effect.name] = level.render.effects.*effect.flag;
+    // A version-1 file lists the version-1 effects only, as levels saved before the newer
+    // ones did (the newer ones are then at their defaults, or the level would need 2).
+    for (const WaterEffectFlag& effect : kWaterEffectFlags) {
+      if (effect.since_version <= version) effects[effect.name] = level.render.effects.*effect.flag;
+    }
     root["render"] = {{"effects", effects},
                       {"fresnel_exponent", level.render.fresnel_exponent},
                       {"distortion", level.render.distortion}};

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
@@ -54,6 +59,70 @@ TEST(LevelFormatVersion, RequiredVersionIsOneUntilAFlowMapIsUsed) {
   level.water.flow = stream_flow(level);
   EXPECT_EQ(required_format_version(level), 2);
   EXPECT_LE(required_format_version(level), kLevelFormatVersion);
+}
+
+// Issue 16's render settings are version-2 features: each one away from its default makes
+// the level need version 2 (and its save say so); a version-1 effect switched off does not.
+TEST(LevelFormatVersion, IssueSixteenRenderSettingsNeedVersionTwo) {
+  const Level plain = make_small_level();
+  const std::vector<std::pair<std::string, std::function<void(RenderSettings&)>>> changes = {
+      {"terrain_material", [](RenderSettings& r) { r.terrain_material.wet_band_m = 0.8; }},
+      {"tone_balance_strength", [](RenderSettings& r) { r.tone_balance_strength = 0.9; }},
+      {"foam_decay_per_s", [](RenderSettings& r) { r.foam_decay_per_s = 2.0; }},
+      {"caustics_depth_m", [](RenderSettings& r) { r.caustics_depth_m = 1.0; }},
+      {"effects.terrain_materials", [](RenderSettings& r) { r.effects.terrain_materials = false; }},
+      {"effects.shoreline", [](RenderSettings& r) { r.effects.shoreline = false; }},
+      {"effects.tone_balance", [](RenderSettings& r) { r.effects.tone_balance = false; }},
+      {"effects.underwater", [](RenderSettings& r) { r.effects.underwater = false; }},
+      {"effects.foam", [](RenderSettings& r) { r.effects.foam = false; }},
+      {"effects.caustics", [](RenderSettings& r) { r.effects.caustics = false; }},
+  };
+  for (const auto& [what, change] : changes) {
+    SCOPED_TRACE(what);
+    Level level = plain;
+    change(level.render);
+    EXPECT_EQ(required_format_version(level), 2);
+    ScratchDir out;
+    ASSERT_TRUE(save_level(level, out.path(), FileTransaction::Backups::kNone).ok());
+    EXPECT_EQ(version_in(out.path()), 2);
+    auto loaded = load_level(out.path());
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+    EXPECT_EQ(loaded->level.render, level.render);
+  }
+  Level old_effect_off = plain;
+  old_effect_off.render.effects.fog = false;
+  old_effect_off.render.fresnel_exponent = 3.0;
+  EXPECT_EQ(required_format_version(old_effect_off), 1);
+}
+
+// A version-1 render section as levels had it before issue 16 (the first seven effects only)
+// saves back byte for byte: the newer effects are not added to a version-1 file.
+TEST(LevelFormatVersion, VersionOneRenderSectionKeepsItsBytes) {
+  ScratchDir folder;
+  Level level = make_small_level();
+  ASSERT_TRUE(save_level(level, folder.path(), FileTransaction::Backups::kNone).ok());
+  json j = json::parse(read_text(folder / "level.json"));
+  ASSERT_EQ(j["version"], 1);
+  nlohmann::ordered_json render = {{"effects",
+                                    {{"reflection", true},
+                                     {"refraction", true},
+                                     {"fresnel", true},
+                                     {"fog", false},
+                                     {"specular", true},
+                                     {"detail_normals", true},
+                                     {"displacement", true}}},
+                                   {"fresnel_exponent", 4.0},
+                                   {"distortion", 0.04}};
+  nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(read_text(folder / "level.json"));
+  ordered["render"] = render;
+  write_text(folder / "level.json", ordered.dump(2) + "\n");
+  const std::string before = read_text(folder / "level.json");
+  auto loaded = load_level(folder.path());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message();
+  EXPECT_FALSE(loaded->level.render.effects.fog);
+  ScratchDir out;
+  ASSERT_TRUE(save_level(loaded->level, out.path(), FileTransaction::Backups::kNone).ok());
+  EXPECT_EQ(read_text(out / "level.json"), before);
 }
 
 // Every sample level and the golden levels: load, save into a fresh folder, and every file is

@@ -1,5 +1,6 @@
 #version 450 core
-// The editor's mask overlay, pass 2: each surface's samples tinted in its own colour (the
+// The editor's mask overlay, pass 2: the terrain view (slope shading, then contour lines),
+// under each surface's samples tinted in its own colour (the
 // selected one outlined; where the ground stands at or above the surface's level, so no water
 // shows, dimmer and hatched across), the Fill tool's ghost water (pale, striped) with its spill point
 // ringed, and the brush circle, over the terrain positions of pass 1.
@@ -22,7 +23,39 @@ uniform sampler2D levels;   // R32F 256 x 256: surface id's level (m) at (id % 2
 uniform int show_preview;
 uniform vec2 spill_point_m;
 uniform float spill_marker_radius_m;
+// The terrain view (editor/model/terrain_view.h decides; this only draws).
+uniform int show_contours;
+uniform int show_slope;
+uniform float contour_interval_m;
+uniform int major_contour_every;
+uniform float full_slope_rad;  // slope shading is full from this slope up
 out vec4 color;
+
+// `src` blended over `dst` (straight alpha); over(vec4(0), src) is src.
+vec4 over(vec4 dst, vec4 src) {
+  float a = src.a + dst.a * (1.0 - src.a);
+  if (a <= 0.0) return vec4(0.0);
+  return vec4((src.rgb * src.a + dst.rgb * dst.a * (1.0 - src.a)) / a, a);
+}
+
+// Contour lines of the ground height `y`: about one pixel wide (two for every
+// major_contour_every-th), fading out where they would crowd closer than four pixels.
+vec4 contours(float y, float y_per_pixel) {
+  float metres_per_pixel = max(y_per_pixel, 1e-5);
+  float crowding = 1.0 - smoothstep(0.125, 0.25, metres_per_pixel / contour_interval_m);
+  float index = floor(y / contour_interval_m + 0.5);
+  bool major = int(mod(index, float(major_contour_every))) == 0;
+  float distance_px = abs(y - index * contour_interval_m) / metres_per_pixel;
+  float half_width_px = major ? 1.0 : 0.5;
+  float line = 1.0 - smoothstep(half_width_px, half_width_px + 1.0, distance_px);
+  return vec4(vec3(0.12, 0.07, 0.03), line * crowding * (major ? 0.85 : 0.55));
+}
+
+// Steep ground: clear when flat, yellow to red as the slope nears full_slope_rad.
+vec4 slope_shade(float cos_slope) {
+  float t = clamp(acos(clamp(cos_slope, 0.0, 1.0)) / full_slope_rad, 0.0, 1.0);
+  return vec4(mix(vec3(1.0, 0.85, 0.2), vec3(0.9, 0.1, 0.08), t), 0.6 * t);
+}
 
 // A ring about two pixels wide at `radius_m` around `center_m`: its coverage at `xz`.
 float ring(vec2 xz, vec2 center_m, float radius_m) {
@@ -45,26 +78,30 @@ uint id_at(ivec2 texel) {
 
 void main() {
   vec4 world = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
+  float y_per_pixel = fwidth(world.y);  // before any branch: derivatives need every pixel
   if (world.a == 0.0) discard;  // sky
   vec2 xz = world.xz;
   vec4 c = vec4(0.0);
+  if (show_slope != 0) c = over(c, slope_shade(world.a - 1.0));
+  if (show_contours != 0) c = over(c, contours(world.y, y_per_pixel));
   if (show_mask != 0) {
     ivec2 texel = ivec2(floor(xz / terrain_size_m * vec2(mask_size - 1) + 0.5));
     uint id = id_at(texel);
     if (id != 0u) {
       bool selected = int(id) == selected_id;
-      c = vec4(tint(id), selected ? mask_opacity : mask_opacity * 0.45);
+      vec4 t = vec4(tint(id), selected ? mask_opacity : mask_opacity * 0.45);
       float level_m = texelFetch(levels, ivec2(int(id % 256u), int(id / 256u)), 0).r;
       if (world.y >= level_m) {
         // Painted but dry: hatched against the ghost water's stripes, a quarter as strong between.
         float hatch = step(5.0, mod(gl_FragCoord.x - gl_FragCoord.y, 6.0));
-        c.a *= mix(0.25, 1.0, hatch);
+        t.a *= mix(0.25, 1.0, hatch);
       }
       // The selected surface's shore: a sample with a neighbour of another id.
       if (selected && (id_at(texel + ivec2(1, 0)) != id || id_at(texel - ivec2(1, 0)) != id ||
                        id_at(texel + ivec2(0, 1)) != id || id_at(texel - ivec2(0, 1)) != id)) {
-        c = vec4(mix(tint(id), vec3(1.0), 0.5), min(1.0, mask_opacity + 0.4));
+        t = vec4(mix(tint(id), vec3(1.0), 0.5), min(1.0, mask_opacity + 0.4));
       }
+      c = over(c, t);
     }
   }
   if (show_preview != 0) {

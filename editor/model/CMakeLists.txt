@@ -3,12 +3,14 @@
 # sanitizers with the unit tests.
 add_library(tarn_editor_model STATIC
   brush.cpp
+  controls.cpp
   dirty_tiles.cpp
   flow_brush.cpp
   document.cpp
   level_editor.cpp
   level_editor_flow.cpp
   recent_files.cpp
+  terrain_view.cpp
   undo_history.cpp)
 target_include_directories(tarn_editor_model PUBLIC ${PROJECT_SOURCE_DIR}/editor)
 target_link_libraries(tarn_editor_model PUBLIC tarn_level tarn_sim tarn_reflect tarn_world tarn_core

@@ -34,6 +34,12 @@ bool surface_is_valid(const WaterSurface& s) {
   return schema::validate_surface(s, "surface", "").ok();
 }
 
+// The prop's name in an undo step: its asset file's name ("crate.glb").
+std::string prop_name(const Prop& prop) {
+  const size_t slash = prop.asset.find_last_of('/');
+  return slash == std::string::npos ? prop.asset : prop.asset.substr(slash + 1);
+}
+
 // Whether `surfaces` over the level's terrain and current mask stay within the simulation's
 // cell budget (one pass over the mask).
 bool within_simulation_budget(const Level& level, const std::vector<WaterSurface>& surfaces) {
@@ -264,7 +270,7 @@ bool LevelEditor::end_stroke() {
     return false;
   }
   EditStep step;
-  step.label = stroke.mode == BrushMode::kPaint ? "Paint" : "Erase";
+  step.label = surface_step_label(stroke.mode == BrushMode::kPaint ? "Paint" : "Erase", stroke.id);
   step.mask = stroke.snapshot.take_delta(level_.water.mask);
   if (step.mask.empty()) return false;  // e.g. painted and erased back within one stroke
   history_.push(std::move(step));
@@ -348,7 +354,7 @@ size_t LevelEditor::flood_fill(glm::dvec2 point_m, double water_level_m) {
     return 0;
   }
   EditStep step;
-  step.label = "Fill";
+  step.label = surface_step_label("Fill", fill_id);
   step.mask = snapshot.take_delta(mask);
   history_.push(std::move(step));
   coalesce_open_ = false;
@@ -440,7 +446,7 @@ LevelEditor::SpillFillResult LevelEditor::fill_to_spill(glm::dvec2 point_m,
     return refuse(SpillRefusal::kOverCellBudget);
   }
   EditStep step;
-  step.label = "Fill to spill (" + surface_name + ")";
+  step.label = step_label("Fill to spill", surface_name);
   step.mask = snapshot.take_delta(mask);
   step.surfaces_before = level_.water.surfaces;
   step.surfaces_after = surfaces;
@@ -594,7 +600,7 @@ bool LevelEditor::end_level_drag() {
   }
   EditStep step;
   const WaterSurface* surface = level_.water.find(drag.surface_id);
-  step.label = "Drag level (" + (surface ? surface->name : std::string("?")) + ")";
+  step.label = step_label("Drag level", surface ? surface->name : std::to_string(drag.surface_id));
   step.mask = start.snapshot.take_delta(level_.water.mask);
   if (step.mask.empty() && start.surfaces == level_.water.surfaces) return false;
   step.surfaces_before = std::move(start.surfaces);
@@ -625,11 +631,16 @@ bool LevelEditor::set_level_from_ground(glm::dvec2 point_m) {
   std::vector<WaterSurface> after = level_.water.surfaces;
   for (WaterSurface& s : after)
     if (s.id == changed.id) s = changed;
-  return edit_surfaces("Set level (" + changed.name + ") from the ground", std::move(after), false,
-                       changed.id, kNoCoalescing);
+  return edit_surfaces(step_label("Set level", changed.name) + " from the ground", std::move(after),
+                       false, changed.id, kNoCoalescing);
 }
 
 // --- Surfaces ---
+
+std::string LevelEditor::surface_step_label(std::string_view verb, int id) const {
+  const WaterSurface* surface = level_.water.find(id);
+  return step_label(verb, surface ? surface->name : "surface " + std::to_string(id));
+}
 
 bool LevelEditor::edit_surfaces(const std::string& label, std::vector<WaterSurface> after,
                                 bool coalesce, int coalesce_surface, int coalesce_kind) {
@@ -705,17 +716,20 @@ int LevelEditor::add_surface(double level_m) {
   const int id = surface->id;
   std::vector<WaterSurface> after = level_.water.surfaces;
   after.push_back(*surface);
-  edit_surfaces("New surface", std::move(after), false, id, kNoCoalescing);
+  edit_surfaces(step_label("New surface", surface->name), std::move(after), false, id,
+                kNoCoalescing);
   selected_id_ = id;
   return id;
 }
 
 bool LevelEditor::rename_surface(int id, const std::string& name) {
-  if (!level_.water.find(id)) return false;
+  const WaterSurface* current = level_.water.find(id);
+  if (!current) return false;
+  const std::string label = step_label("Rename surface", current->name + " to " + name);
   std::vector<WaterSurface> after = level_.water.surfaces;
   for (WaterSurface& s : after)
     if (s.id == id) s.name = name;
-  return edit_surfaces("Rename surface", std::move(after), false, id, kNoCoalescing);
+  return edit_surfaces(label, std::move(after), false, id, kNoCoalescing);
 }
 
 bool LevelEditor::delete_surface(int id) {
@@ -742,7 +756,7 @@ bool LevelEditor::delete_surface(int id) {
     }
   }
   EditStep step;
-  step.label = "Delete surface";
+  step.label = step_label("Delete surface", level_.water.find(id)->name);
   step.mask = snapshot.take_delta(mask);
   step.surfaces_before = level_.water.surfaces;
   std::vector<WaterSurface> after = level_.water.surfaces;
@@ -804,10 +818,11 @@ bool LevelEditor::set_surface_kind(int id, const WaterSurface& settings, bool co
   // A smaller cell grows the surface's grid: refused when the level's grids would exceed the
   // budget (the bounds only need the mask pass when the cell size moves).
   if (cell_changed && !within_simulation_budget(level_, after)) return false;
-  static const char* const kLabels[] = {"Edit surface", "Set level",       "Edit surface",
-                                        "Edit fog",     "Edit simulation", "Edit reflection"};
-  const char* label = kind >= 0 && kind <= kReflectionEdit ? kLabels[kind] : "Edit surface";
-  return edit_surfaces(label, std::move(after), coalesce, id, kind);
+  // By CoalesceKind: kNoCoalescing, kLevelEdit, kFogEdit, kSimEdit, kReflectionEdit.
+  static const char* const kLabels[] = {"Edit surface", "Set level", "Edit fog", "Edit simulation",
+                                        "Edit reflection"};
+  const char* verb = kind >= 0 && kind <= kReflectionEdit ? kLabels[kind] : "Edit surface";
+  return edit_surfaces(step_label(verb, changed.name), std::move(after), coalesce, id, kind);
 }
 
 bool LevelEditor::set_schedule(const ScheduleSettings& schedule, bool coalesce) {
@@ -842,7 +857,7 @@ int LevelEditor::add_prop(const Prop& prop) {
   std::vector<Prop> after = level_.props;
   after.push_back(prop);
   EditStep step;
-  step.label = "Place prop";
+  step.label = step_label("Place prop", prop_name(prop));
   step.props_before = level_.props;
   step.props_after = after;
   record(std::move(step), false, 0, kNoCoalescing);
@@ -859,7 +874,7 @@ bool LevelEditor::set_prop(size_t index, const Prop& prop, bool coalesce) {
   std::vector<Prop> after = level_.props;
   after[index] = prop;
   EditStep step;
-  step.label = "Edit prop";
+  step.label = step_label("Edit prop", prop_name(prop));
   step.props_before = level_.props;
   step.props_after = after;
   record(std::move(step), coalesce, static_cast<int>(index) + 1, kPropEdit);
@@ -874,7 +889,7 @@ bool LevelEditor::delete_prop(size_t index) {
   std::vector<Prop> after = level_.props;
   after.erase(after.begin() + static_cast<std::ptrdiff_t>(index));
   EditStep step;
-  step.label = "Delete prop";
+  step.label = step_label("Delete prop", prop_name(level_.props[index]));
   step.props_before = level_.props;
   step.props_after = after;
   record(std::move(step), false, 0, kNoCoalescing);
@@ -907,7 +922,7 @@ bool LevelEditor::can_redo() const {
 
 std::string LevelEditor::undo_label() const {
   if (stroke_ && !stroke_->changed.empty())
-    return stroke_->mode == BrushMode::kPaint ? "Paint" : "Erase";
+    return surface_step_label(stroke_->mode == BrushMode::kPaint ? "Paint" : "Erase", stroke_->id);
   return history_.can_undo() ? history_.undo_step().label : std::string();
 }
 

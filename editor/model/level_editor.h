@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -299,6 +300,8 @@ class LevelEditor {
   void note_mask_change(const SampleRect& rect);
   void fix_selection();
   WaterSurface* find_surface(int id);
+  // step_label(verb, the name of surface `id`), "surface <id>" when there is none.
+  std::string surface_step_label(std::string_view verb, int id) const;
   bool set_surface_kind(int id, const WaterSurface& settings, bool coalesce, int kind);
   bool edit_surfaces(const std::string& label, std::vector<WaterSurface> after, bool coalesce,
                      int coalesce_surface, int coalesce_kind);

@@ -67,8 +67,7 @@ bool LevelEditor::end_flow_stroke() {
     }
   }
   EditStep step;
-  const WaterSurface* surface = level_.water.find(stroke.id);
-  step.label = "Paint flow on " + (surface ? surface->name : std::to_string(stroke.id));
+  step.label = surface_step_label("Paint flow", stroke.id);
   step.flow = std::move(delta);
   history_.push(std::move(step));
   coalesce_open_ = false;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "level/level.h"
@@ -81,9 +82,15 @@ struct FlowDelta {
 // the map for a delta that `created` it; `mask` gives its size).
 void apply_flow_delta(FlowMap& flow, const WaterMask& mask, const FlowDelta& delta, bool forward);
 
+// An undo step's label: what it did and to what, "Paint (Pond 3)", "Set level (North lake)",
+// "Place prop (crate.glb)", so "undid ..." and the Edit menu name the surface or prop.
+inline std::string step_label(std::string_view verb, std::string_view what) {
+  return std::string(verb) + " (" + std::string(what) + ")";
+}
+
 // One undo step.
 struct EditStep {
-  std::string label;  // for menus: "Paint", "Erase", "Fill", "Rename surface", ...
+  std::string label;  // for menus and the status line: step_label(), or "Edit schedule"
   MaskDelta mask;
   std::optional<std::vector<WaterSurface>> surfaces_before, surfaces_after;
   std::optional<ScheduleSettings> schedule_before, schedule_after;

@@ -12,8 +12,8 @@ target_include_directories(tarn_editor_commands PUBLIC ${PROJECT_SOURCE_DIR}/edi
 target_link_libraries(tarn_editor_commands PRIVATE tarn_warnings)
 
 # The plain state the panels and tools share (tool and brush, view toggles, props, the water and
-# schedule previews): no GL, no ImGui.
-add_library(tarn_editor_state STATIC busy_stages.cpp editor_state.cpp)
+# schedule previews, the status line): no GL, no ImGui.
+add_library(tarn_editor_state STATIC busy_stages.cpp editor_state.cpp status_line.cpp)
 target_include_directories(tarn_editor_state PUBLIC ${PROJECT_SOURCE_DIR}/editor)
 target_link_libraries(tarn_editor_state PUBLIC tarn_reflect tarn_world tarn_editor_commands
   PRIVATE tarn_warnings)

@@ -136,6 +136,7 @@ enum class CommandId {
   kResetView,
   kMaskTint,
   kHeightsView,
+  kTerrainView,
   kPlayWater,
   kCancel,
   kUndo,
@@ -234,6 +235,13 @@ inline constexpr Command kEditorCommands[] = {
      .keys = "H",
      .help = "Heights view on / off: the water coloured by its simulated height (red up, blue "
              "down, 5 cm at full colour)",
+     .menu = Menu::kView},
+    {.id = CommandId::kTerrainView,
+     .label = "Terrain view",
+     .keys = "C",
+     .help = "Terrain view on / off: contour lines at the chosen interval (every fifth stronger) "
+             "and slope shading (red at 45 degrees and steeper); the interval is set under Mask "
+             "tint",
      .menu = Menu::kView},
     {.id = CommandId::kPlayWater,
      .label = "Play",  // "Pause" while playing (bound by the UI)

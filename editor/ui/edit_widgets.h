@@ -7,7 +7,9 @@
 #include <glm/glm.hpp>
 
 #include "level/level_schema.h"
+#include "model/controls.h"
 #include "model/slider_range.h"
+#include "ui/status_line.h"
 
 namespace tarn::editor {
 
@@ -35,5 +37,19 @@ bool drag_double(const char* label, double& value, float speed, const schema::Ra
 
 // ImGui::ColorEdit3 over a linear RGB colour of doubles (components 0..1).
 bool colour_edit(const char* label, glm::dvec3& rgb);
+
+// The controls of model/controls.h: labelled "Wave speed (m/s)", the tooltip its unit, range
+// and what it does. A drag stays inside the range; a value typed outside it (Ctrl+click) is
+// clamped, or kept as it was for NaN, and `status` says so (limit_typed_value). True when the
+// value changed.
+bool drag_control(ControlId id, double& value, float speed, StatusLine& status);
+bool slider_control(ControlId id, double& value, StatusLine& status, bool logarithmic = false);
+bool slider_control(ControlId id, float& value, StatusLine& status);
+bool slider_control(ControlId id, int& value, StatusLine& status);
+// colour_edit labelled and with the tooltip of a colour control (ControlId::kFogColour, ...).
+bool colour_control(ControlId id, const char* label, glm::dvec3& rgb);
+// The last item's tooltip, when hovered: `text`, or a control's unit, range and help.
+void item_tooltip(const char* text);
+void item_tooltip(const Control& control);
 
 }  // namespace tarn::editor

@@ -38,18 +38,7 @@ void EditorSession::end_flow_drag() {
 
 void EditorSession::draw_flow_speed_slider() {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-  double speed = tools_.flow_speed_m_s;
-  const double min = 0.0, max = schema::kMaxFlowSpeedMPerS;
-  if (ImGui::SliderScalar("Flow speed (m/s)", ImGuiDataType_Double, &speed, &min, &max, "%.2f",
-                          ImGuiSliderFlags_AlwaysClamp)) {
-    tools_.flow_speed_m_s = speed;
-  }
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip(
-        "Speed the Flow brush paints along the drag, in m/s, 0..%.0f (0 paints still water; "
-        "streams run 0.2..3)",
-        schema::kMaxFlowSpeedMPerS);
-  }
+  slider_control(ControlId::kFlowSpeed, tools_.flow_speed_m_s, status_);
 }
 
 }  // namespace tarn::editor

@@ -69,23 +69,19 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
     if (active)
       ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
     if (ImGui::Button(command_button_label(commands_, tool).c_str())) commands_.run(tool);
+    item_tooltip(std::string(command(tool).help).c_str());
     if (active) ImGui::PopStyleColor();
   }
-  {
-    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-    double radius = tools_.brush_radius_m;
-    const double min = ToolState::kMinBrushRadiusM, max = ToolState::kMaxBrushRadiusM;
-    if (ImGui::SliderScalar("Brush radius (m)", ImGuiDataType_Double, &radius, &min, &max, "%.1f",
-                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
-      tools_.brush_radius_m = radius;
-    }
-  }
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  slider_control(ControlId::kBrushRadius, tools_.brush_radius_m, status_, true);
   draw_brush_settings();
   if (tools_.tool == Tool::kFlow) draw_flow_speed_slider();
   ImGui::Checkbox(command_button_label(commands_, CommandId::kMaskTint).c_str(), &view_.show_mask);
+  item_tooltip(std::string(command(CommandId::kMaskTint).help).c_str());
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::SliderFloat("##opacity", &view_.mask_opacity, 0.1f, 0.9f, "opacity %.2f");
+  slider_control(ControlId::kMaskOpacity, view_.mask_opacity, status_);
+  draw_terrain_view_settings();
 
   ImGui::Separator();
   ImGui::TextUnformatted("Surfaces");
@@ -94,8 +90,24 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
     ImGui::End();
     return;
   }
-  draw_surfaces_section(document_->editor(), tools_, surface_name_, slider_edits_, status_message_);
+  draw_surfaces_section(document_->editor(), tools_, surface_name_, slider_edits_, status_);
   ImGui::End();
+}
+
+void EditorSession::draw_terrain_view_settings() {
+  TerrainView& terrain = view_.terrain;
+  bool on = terrain.on;
+  if (ImGui::Checkbox(command_button_label(commands_, CommandId::kTerrainView).c_str(), &on))
+    commands_.run(CommandId::kTerrainView);
+  item_tooltip(std::string(command(CommandId::kTerrainView).help).c_str());
+  if (!terrain.on) return;
+  ImGui::Checkbox("Contours", &terrain.contours);
+  item_tooltip("Lines of equal ground height, every fifth stronger");
+  ImGui::SameLine();
+  ImGui::Checkbox("Slope", &terrain.slope_shading);
+  item_tooltip("Steep ground shaded red: clear when flat, full at 45 degrees and steeper");
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+  drag_control(ControlId::kContourInterval, terrain.contour_interval_m, 0.05f, status_);
 }
 
 void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
@@ -112,18 +124,18 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("after each stroke or edit; the tint shows strokes at once meanwhile");
   ImGui::PushItemWidth(ImGui::GetContentRegionAvail().x * 0.5f);
-  ImGui::SliderFloat("Ripple radius (m)", &sim_.ripple_radius_m, 0.5f, 20.0f, "%.1f");
-  ImGui::SliderFloat("Ripple height (m)", &sim_.ripple_amplitude_m, 0.05f, 3.0f, "%.2f");
+  slider_control(ControlId::kRippleRadius, sim_.ripple_radius_m, status_);
+  slider_control(ControlId::kRippleHeight, sim_.ripple_amplitude_m, status_);
   const std::string select_hint =
       command_button_label(commands_, CommandId::kSelectTool, "Select tool") +
       ": click water to drop a ripple.";
   ImGui::TextWrapped("%s", select_hint.c_str());
 
-  if (document_) draw_props_panel(props_, *document_, slider_edits_, status_message_);
+  if (document_) draw_props_panel(props_, *document_, slider_edits_, status_);
 
   ImGui::Separator();
   ImGui::TextUnformatted("Reflection schedule");
-  if (document_) draw_schedule_settings(document_->editor(), schedule_, slider_edits_);
+  if (document_) draw_schedule_settings(document_->editor(), schedule_, status_, slider_edits_);
   draw_water_rendering_settings();
   ImGui::PopItemWidth();
   ImGui::End();
@@ -141,13 +153,16 @@ void EditorSession::draw_water_rendering_settings() {
     if (k % 2 == 1) ImGui::SameLine(ImGui::GetContentRegionAvail().x * 0.5f);
     if (ImGui::Checkbox(label.c_str(), &(render.effects.*kWaterEffectFlags[k].flag)))
       changed = true;
+    item_tooltip(("The level's " + std::string(kWaterEffectFlags[k].name) +
+                  " effect on / off (tarn-viewer starts with it; key " + std::to_string(k + 1) +
+                  " in the viewer for the first ten)")
+                     .c_str());
   }
-  if (drag_double("Fresnel exponent", render.fresnel_exponent, 0.05f, schema::kFresnelExponentRange,
-                  2)) {
+  if (drag_control(ControlId::kFresnelExponent, render.fresnel_exponent, 0.05f, status_)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Distortion", render.distortion, 0.001f, schema::kDistortionRange, 3)) {
+  if (drag_control(ControlId::kDistortion, render.distortion, 0.001f, status_)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
@@ -160,31 +175,26 @@ void EditorSession::draw_water_rendering_settings() {
       changed = true;
       coalesce = slider_edits_.continues_previous();
     };
-    edited(colour_edit("Grass", m.grass_color));
-    edited(colour_edit("Dry grass", m.dry_color));
-    edited(colour_edit("Rock", m.rock_color));
-    edited(colour_edit("Shore", m.shore_color));
-    edited(drag_double("Rock slope (deg)", m.rock_slope_deg, 0.2f, schema::kRockSlopeRangeDeg, 1));
-    edited(drag_double("Shore band (m)", m.shore_band_m, 0.05f, schema::kShoreBandRangeM, 2));
-    edited(drag_double("Wet band (m)", m.wet_band_m, 0.01f, schema::kWetBandRangeM, 2));
-    edited(
-        drag_double("Coarse detail (m)", m.detail_scales_m.x, 0.1f, schema::kDetailScaleRangeM, 2));
-    edited(
-        drag_double("Fine detail (m)", m.detail_scales_m.y, 0.01f, schema::kDetailScaleRangeM, 2));
+    edited(colour_control(ControlId::kTerrainColour, "Grass", m.grass_color));
+    edited(colour_control(ControlId::kTerrainColour, "Dry grass", m.dry_color));
+    edited(colour_control(ControlId::kTerrainColour, "Rock", m.rock_color));
+    edited(colour_control(ControlId::kTerrainColour, "Shore", m.shore_color));
+    edited(drag_control(ControlId::kRockSlope, m.rock_slope_deg, 0.2f, status_));
+    edited(drag_control(ControlId::kShoreBand, m.shore_band_m, 0.05f, status_));
+    edited(drag_control(ControlId::kWetBand, m.wet_band_m, 0.01f, status_));
+    edited(drag_control(ControlId::kCoarseDetail, m.detail_scales_m.x, 0.1f, status_));
+    edited(drag_control(ControlId::kFineDetail, m.detail_scales_m.y, 0.01f, status_));
     ImGui::TreePop();
   }
-  if (drag_double("Tone balance", render.tone_balance_strength, 0.005f,
-                  schema::kToneBalanceStrengthRange, 3)) {
+  if (drag_control(ControlId::kToneBalance, render.tone_balance_strength, 0.005f, status_)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Foam decay /s", render.foam_decay_per_s, 0.01f, schema::kFoamDecayRangePerS,
-                  2)) {
+  if (drag_control(ControlId::kFoamDecay, render.foam_decay_per_s, 0.01f, status_)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
-  if (drag_double("Caustics depth m", render.caustics_depth_m, 0.05f, schema::kCausticsDepthRangeM,
-                  2)) {
+  if (drag_control(ControlId::kCausticsDepth, render.caustics_depth_m, 0.05f, status_)) {
     changed = true;
     coalesce = slider_edits_.continues_previous();
   }
@@ -232,12 +242,18 @@ void EditorSession::draw_status_bar(const PixelRect& rect) {
   }
   ImGui::SameLine(0.0f, 16.0f);
   ImGui::Text("%.1f ms/frame", frame_ms_smoothed_);
-  if (!status_message_.empty()) {
+  if (document_ && view_.terrain.on && view_.terrain.contours) {
     ImGui::SameLine(0.0f, 16.0f);
-    if (status_message_.starts_with("error")) {
-      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", status_message_.c_str());
+    ImGui::Text("contours every %s m", format_control_value(control(ControlId::kContourInterval),
+                                                            view_.terrain.contour_interval_m)
+                                           .c_str());
+  }
+  if (!status_.text().empty()) {
+    ImGui::SameLine(0.0f, 16.0f);
+    if (status_.is_error()) {
+      ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", status_.text().c_str());
     } else {
-      ImGui::TextUnformatted(status_message_.c_str());
+      ImGui::TextUnformatted(status_.text().c_str());
     }
   }
   ImGui::End();

@@ -202,7 +202,8 @@ int EditorSession::run() {
       autosave(now_s);
       sync_scene(now_s);
     }
-    launcher_.reap();
+    viewer_running_ = launcher_.reap();
+    status_.update(status_causes());
     update_title();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -341,6 +342,8 @@ void EditorSession::bind_commands() {
                                                  scene_needs_render_ = true;
                                                },
                                            .checked = [this] { return view_.show_heights; }});
+  commands_.bind(CommandId::kTerrainView, {.run = [this] { view_.terrain.on = !view_.terrain.on; },
+                                           .checked = [this] { return view_.terrain.on; }});
   commands_.bind(CommandId::kPlayWater,
                  {.run = [this] { sim_.playing = !sim_.playing; },
                   .live_label = [this] { return std::string(sim_.playing ? "Pause" : "Play"); }});
@@ -806,6 +809,7 @@ void EditorSession::render_viewport(int fb_width, int fb_height) {
   style.show_mask = view_.show_mask;
   style.selected_surface_id = document_->editor().selected_surface_id();
   style.mask_opacity = view_.mask_opacity;
+  style.terrain = view_.terrain;
   if (spill_preview_.valid && spill_preview_.fill && !spill_preview_.fill->basin.empty() &&
       !any_popup_open()) {
     const Terrain& terrain = document_->level().terrain;
@@ -922,6 +926,8 @@ void EditorSession::set_document(Document document) {
   camera_framed_ = false;
   tools_.tool = Tool::kPaint;  // a drag over the terrain paints the first surface at once
   tools_.place_surface_armed = false;
+  view_.terrain.contour_interval_m =
+      default_contour_interval_m(document_->level().terrain.height_m);
   surface_name_.surface_id = -1;
   props_ = {};  // the new level's assets and props, scanned when the panel next shows
   schedule_.clear();
@@ -1092,7 +1098,8 @@ void EditorSession::play() {
     show_error(pid.error().message());
     return;
   }
-  set_status("tarn-viewer playing " + folder.string());
+  viewer_running_ = launcher_.reap();
+  set_status_while("tarn-viewer playing " + folder.string(), StatusCause::kViewerPlaying);
   std::printf("playing %s in tarn-viewer (pid %d)\n", folder.c_str(), static_cast<int>(*pid));
   std::fflush(stdout);
 }
@@ -1206,7 +1213,19 @@ void EditorSession::show_error(const std::string& message) {
 }
 
 void EditorSession::set_status(const std::string& message) {
-  status_message_ = message;
+  status_.show(message);
+}
+
+void EditorSession::set_status_while(const std::string& message, StatusCause cause) {
+  status_.show_while(message, cause);
+}
+
+StatusCauses EditorSession::status_causes() const {
+  return {.viewer_playing = viewer_running_ > 0,
+          .placing_surface = tools_.place_surface_armed,
+          .placing_prop = props_.place_prop_armed,
+          .moving_prop = props_.move_prop_armed || drag_ == Drag::kProp,
+          .level_drag = drag_ == Drag::kLevel};
 }
 
 void EditorSession::update_title() {

@@ -34,6 +34,7 @@
 #include "ui/surface_panel.h"
 #include "ui/edit_widgets.h"
 #include "ui/mask_overlay.h"
+#include "ui/status_line.h"
 #include "ui/viewer_launcher.h"
 #include "ui/viewport_camera.h"
 
@@ -141,6 +142,10 @@ class EditorSession {
   void autosave(double now_s);
   void show_error(const std::string& message);
   void set_status(const std::string& message);
+  // A message that goes once `cause` ends (status_line.h).
+  void set_status_while(const std::string& message, StatusCause cause);
+  // Once a frame: which causes of status messages still hold.
+  StatusCauses status_causes() const;
   void update_spill_preview();
   void clear_spill_preview();
   // The status bar's readout of the Fill tool's preview: spill level and size, or why none.
@@ -171,6 +176,8 @@ class EditorSession {
   void draw_tools_and_surfaces_panel(const PixelRect& rect);
   void draw_simulation_and_schedule_panel(const PixelRect& rect);
   void draw_water_rendering_settings();
+  // The terrain view's switches and contour interval (under Mask tint).
+  void draw_terrain_view_settings();
   void draw_status_bar(const PixelRect& rect);
   void draw_modals();
   // The water and props back to the level's start (the Reset water button).
@@ -186,7 +193,8 @@ class EditorSession {
   SessionConfig session_config_;
   RecentFiles recent_;
   ViewerLauncher launcher_;
-  PlayScratch play_scratch_;  // unsaved levels played from here; removed on exit
+  size_t viewer_running_ = 0;  // viewers Play started that still run (launcher_.reap())
+  PlayScratch play_scratch_;   // unsaved levels played from here; removed on exit
   std::optional<Document> document_;
   // Long work (open, save) staged between frames; input is ignored while it is active.
   BusyStages busy_;
@@ -265,7 +273,7 @@ class EditorSession {
   bool quit_ = false;
   std::vector<std::string> modal_requests_;  // popups to open this frame
   std::string error_message_;
-  std::string status_message_;
+  StatusLine status_;  // set_status / set_status_while; causes checked once a frame
   char path_input_[1024] = {};
   char export_input_[1024] = {};
   char heightmap_input_[1024] = {};

@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "model/controls.h"
+#include "model/terrain_view.h"
 #include "reflect/reflection_scheduler.h"
 #include "ui/commands.h"
 #include "world/fixed_step.h"
@@ -28,21 +30,21 @@ inline constexpr std::pair<CommandId, Tool> kToolCommands[] = {
 
 // The viewport tool and its brush, and whether the next click adds a surface.
 struct ToolState {
-  // Brush radius limits and the factor one [ or ] (or wheel step with Ctrl) changes it by.
-  static constexpr double kMinBrushRadiusM = 0.5;
-  static constexpr double kMaxBrushRadiusM = 200.0;
+  // Brush radius limits (model/controls.h) and the factor one [ or ] (or wheel step with Ctrl)
+  // changes it by.
+  static constexpr double kMinBrushRadiusM = kBrushRadiusRangeM.min;
+  static constexpr double kMaxBrushRadiusM = kBrushRadiusRangeM.max;
   static constexpr double kBrushStep = 1.2;
 
   Tool tool = Tool::kPaint;  // at start a drag over the terrain paints the first surface
   double brush_radius_m = 6.0;
   // Strength and falloff on the binary mask (BrushSettings, level_editor.h): the chance a
   // covered sample is painted per stroke, and the share of the radius painted at full strength.
-  static constexpr double kMinBrushStrength = 0.05;
   double brush_strength = 1.0;
   double brush_hardness = 1.0;
   bool place_surface_armed = false;   // the next viewport click adds a surface there
   double new_surface_offset_m = 1.0;  // above the clicked ground
-  double flow_speed_m_s = 1.0;        // what the Flow tool paints, 0..schema::kMaxFlowSpeedMPerS
+  double flow_speed_m_s = 1.0;        // what the Flow tool paints, in kFlowSpeedRangeMPerS
 
   void scale_brush(double factor) {
     brush_radius_m = std::clamp(brush_radius_m * factor, kMinBrushRadiusM, kMaxBrushRadiusM);
@@ -54,6 +56,7 @@ struct ViewToggles {
   bool show_mask = true;
   bool show_heights = false;  // the water coloured by its simulated height (H)
   float mask_opacity = 0.45f;
+  TerrainView terrain;  // contours and slope shading (C); its interval is set per level opened
   bool help_open = false;
 };
 

@@ -60,6 +60,9 @@ Result<MaskOverlay> MaskOverlay::create(const Level& level) {
   glEnableVertexArrayAttrib(vao, 0);
   glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
   glVertexArrayAttribBinding(vao, 0, 0);
+  glEnableVertexArrayAttrib(vao, 1);  // the normal, for the terrain view's slope shading
+  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float));
+  glVertexArrayAttribBinding(vao, 1, 0);
 
   const WaterMask& mask = level.water.mask;
   overlay.mask_size_ = {mask.width, mask.height};
@@ -166,7 +169,9 @@ void MaskOverlay::render_positions(const CameraState& camera, int width, int hei
 }
 
 void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) const {
-  if (!positions_ || (!style.show_mask && !brush.visible && !style.show_preview)) return;
+  if (!positions_ ||
+      (!style.show_mask && !brush.visible && !style.show_preview && !style.terrain.on))
+    return;
   const GLuint program = tint_program_->name();
   glUseProgram(program);
   glUniform1i(uniform(program, "positions"), 0);
@@ -184,6 +189,15 @@ void MaskOverlay::draw(const OverlayStyle& style, const BrushOutline& brush) con
   glUniform1i(uniform(program, "show_preview"), style.show_preview ? 1 : 0);
   glUniform2f(uniform(program, "spill_point_m"), style.spill_point_m.x, style.spill_point_m.y);
   glUniform1f(uniform(program, "spill_marker_radius_m"), style.spill_marker_radius_m);
+  // The terrain view as the model set it (terrain_view.h): the shader only draws it.
+  const TerrainView& terrain = style.terrain;
+  glUniform1i(uniform(program, "show_contours"), terrain.on && terrain.contours ? 1 : 0);
+  glUniform1i(uniform(program, "show_slope"), terrain.on && terrain.slope_shading ? 1 : 0);
+  glUniform1f(uniform(program, "contour_interval_m"),
+              static_cast<float>(terrain.contour_interval_m));
+  glUniform1i(uniform(program, "major_contour_every"), TerrainView::kMajorContourEvery);
+  glUniform1f(uniform(program, "full_slope_rad"),
+              static_cast<float>(glm::radians(TerrainView::kFullSlopeDeg)));
   glBindTextureUnit(0, positions_->color_texture());
   glBindTextureUnit(1, mask_.get());
   glBindTextureUnit(2, preview_.get());

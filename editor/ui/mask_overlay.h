@@ -1,8 +1,9 @@
 #pragma once
-// The editor's own layer over the rendered scene: the water mask tinted per surface (the
-// selected one stronger, with its shore outlined) and the brush circle where the cursor meets
-// the terrain. The mask is re-uploaded in parts while painting, so a stroke shows at once,
-// before the water itself is rebuilt from the mask.
+// The editor's own layer over the rendered scene: the terrain view (contour lines and slope
+// shading, as TerrainView says), the water mask tinted per surface (the selected one stronger,
+// with its shore outlined) and the brush circle where the cursor meets the terrain. The mask is
+// re-uploaded in parts while painting, so a stroke shows at once, before the water itself is
+// rebuilt from the mask.
 //
 // Two passes, so painting stays cheap on a software rasteriser: when the camera moves, a copy
 // of the terrain mesh is drawn once into a buffer of world positions per pixel (with its own
@@ -21,6 +22,7 @@
 #include "gl/shader_program.h"
 #include "level/level.h"
 #include "model/brush.h"
+#include "model/terrain_view.h"
 
 namespace tarn::editor {
 
@@ -39,6 +41,7 @@ struct OverlayStyle {
   bool show_preview = false;
   glm::vec2 spill_point_m{0.0f};  // world x, z
   float spill_marker_radius_m = 1.0f;
+  TerrainView terrain;  // contour lines and slope shading under the tint, when on
 };
 
 class MaskOverlay {

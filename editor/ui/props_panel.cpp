@@ -32,7 +32,7 @@ void scan_assets(PropTools& props, const Document& document) {
 }
 
 void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slider_edits,
-                      std::string& status) {
+                      StatusLine& status) {
   ImGui::Separator();
   if (!ImGui::CollapsingHeader("Props")) return;
   LevelEditor& editor = document.editor();
@@ -56,7 +56,9 @@ void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slid
   if (ImGui::Button(props.place_prop_armed ? "Click terrain or water..." : "Place prop")) {
     props.place_prop_armed = !props.place_prop_armed;
     props.move_prop_armed = false;
-    if (props.place_prop_armed) status.assign("click the terrain or water where the prop goes");
+    if (props.place_prop_armed)
+      status.show_while("click the terrain or water where the prop goes",
+                        StatusCause::kPlacingProp);
   }
   if (!can_place) ImGui::EndDisabled();
 
@@ -75,36 +77,41 @@ void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slid
   const auto index = static_cast<size_t>(props.selected_prop);
   Prop prop = level_props[index];
   bool changed = false, coalesce = false;
-  const double lo = schema::kPositionRangeM.min, hi = schema::kPositionRangeM.max;
-  if (ImGui::DragScalarN("Position (m)", ImGuiDataType_Double, &prop.position_m.x, 3, 0.1f, &lo,
-                         &hi, "%.2f")) {
+  const Control& position = control(ControlId::kPropPosition);
+  const double lo = position.range->min, hi = position.range->max;
+  if (ImGui::DragScalarN(control_label(position).c_str(), ImGuiDataType_Double, &prop.position_m.x,
+                         3, 0.1f, &lo, &hi, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
-  if (drag_double("Yaw (deg)", prop.yaw_deg, 0.5f, schema::kYawRangeDeg, 1)) {
+  item_tooltip(position);
+  if (drag_control(ControlId::kPropYaw, prop.yaw_deg, 0.5f, status)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
-  if (drag_double("Scale", prop.scale, 0.01f, schema::kPropScaleRange, 2)) {
+  if (drag_control(ControlId::kPropScale, prop.scale, 0.01f, status)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
   changed |= ImGui::Checkbox("Floating", &prop.floating);
+  item_tooltip("Bobs on the water: buoyancy from floaters through its bounding box");
   ImGui::SameLine();
   changed |= ImGui::Checkbox("Obstacle", &prop.obstacle);
+  item_tooltip("Pins the water cells under it: waves reflect off it");
   if (changed) editor.set_prop(index, prop, coalesce);
   if (ImGui::Button(props.move_prop_armed ? "Drag it in the view..." : "Move with mouse")) {
     props.move_prop_armed = !props.move_prop_armed;
     props.place_prop_armed = false;
     if (props.move_prop_armed)
-      status.assign("left-drag in the view to move the prop over ground and water");
+      status.show_while("left-drag in the view to move the prop over ground and water",
+                        StatusCause::kMovingProp);
   }
   ImGui::SameLine();
   if (ImGui::Button("Delete prop")) {
     editor.delete_prop(index);
     props.selected_prop = -1;
     props.move_prop_armed = false;
-    status.assign("deleted the prop (Ctrl+Z brings it back)");
+    status.show("deleted the prop (Ctrl+Z brings it back)");
   }
 }
 

@@ -13,7 +13,7 @@ namespace tarn::editor {
 
 // `status` takes the status line's message when the panel has something to say.
 void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slider_edits,
-                      std::string& status);
+                      StatusLine& status);
 
 // The .gltf/.glb files under the document's folder, sorted (none for an untitled level).
 void scan_assets(PropTools& props, const Document& document);

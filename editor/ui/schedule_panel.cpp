@@ -63,40 +63,45 @@ void draw_priority_plot(const SchedulePreview& preview) {
 
 }  // namespace
 
-void draw_schedule_settings(LevelEditor& editor, const SchedulePreview& preview,
+void draw_schedule_settings(LevelEditor& editor, const SchedulePreview& preview, StatusLine& status,
                             EditCoalescing& slider_edits) {
   ScheduleSettings schedule = editor.level().schedule;
   bool changed = false, coalesce = false;
   int policy = static_cast<int>(schedule.policy);
-  if (ImGui::Combo("Policy", &policy, "graded\0every-frame\0round-robin\0nearest\0")) {
+  const bool policy_changed =
+      ImGui::Combo("Policy", &policy, "graded\0every-frame\0round-robin\0nearest\0");
+  item_tooltip(
+      "Which reflections are captured each frame: graded by priority within the budget, every "
+      "surface group every frame, in turn, or the nearest first");
+  if (policy_changed) {
     schedule.policy = static_cast<SchedulePolicy>(policy);
     changed = true;
   }
-  if (ImGui::SliderInt("Captures/frame", &schedule.captures_per_frame, schema::kMinCapturesPerFrame,
-                       schema::kMaxCapturesPerFrame, "%d", ImGuiSliderFlags_AlwaysClamp)) {
+  if (slider_control(ControlId::kCapturesPerFrame, schedule.captures_per_frame, status)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
-  if (drag_double("Budget (ms)", schedule.budget_ms, 0.05f, schema::kBudgetRangeMs, 2)) {
+  if (drag_control(ControlId::kBudget, schedule.budget_ms, 0.05f, status)) {
     changed = true;
     coalesce = slider_edits.continues_previous();
   }
   ImGui::TextDisabled("budget 0 = count only");
   struct Weight {
-    const char* label;
+    ControlId control;
     double* value;
   };
-  const Weight weights[] = {{"Distance weight", &schedule.weights.distance},
-                            {"Angle weight", &schedule.weights.angle},
-                            {"Area weight", &schedule.weights.area},
-                            {"Staleness weight", &schedule.weights.staleness}};
+  const Weight weights[] = {{ControlId::kDistanceWeight, &schedule.weights.distance},
+                            {ControlId::kAngleWeight, &schedule.weights.angle},
+                            {ControlId::kAreaWeight, &schedule.weights.area},
+                            {ControlId::kStalenessWeight, &schedule.weights.staleness}};
   for (const Weight& weight : weights) {
-    if (drag_double(weight.label, *weight.value, 0.01f, schema::kScheduleWeightRange, 2)) {
+    if (drag_control(weight.control, *weight.value, 0.01f, status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
   }
   if (ImGui::Checkbox("Interpolate captures", &schedule.interpolate)) changed = true;
+  item_tooltip("Blend each surface's two latest captures, so a new capture fades in");
   if (changed) editor.set_schedule(schedule, coalesce);
   draw_priority_plot(preview);
 }

@@ -9,7 +9,7 @@
 
 namespace tarn::editor {
 
-void draw_schedule_settings(LevelEditor& editor, const SchedulePreview& preview,
+void draw_schedule_settings(LevelEditor& editor, const SchedulePreview& preview, StatusLine& status,
                             EditCoalescing& slider_edits);
 
 }  // namespace tarn::editor

@@ -10,11 +10,9 @@
 
 namespace tarn::editor {
 
-// How far above (or below) the clicked ground a new surface's level starts, metres.
-constexpr schema::Range kNewSurfaceOffsetRangeM{-20.0, 50.0};
-
 void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
-                             SurfaceNameField& name_field, EditCoalescing& slider_edits) {
+                             SurfaceNameField& name_field, EditCoalescing& slider_edits,
+                             StatusLine& status) {
   // A copy: an edit replaces the level's surface list, which `selected` points into.
   WaterSurface surface = selected;
   const int id = surface.id;
@@ -26,23 +24,17 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
     name_field.surface_id = id;
   }
   ImGui::InputText("Name", name_field.text, sizeof name_field.text);
+  item_tooltip("The surface's name, in the list, the status line and undo (Enter renames)");
   if (ImGui::IsItemDeactivatedAfterEdit() && name_field.text[0] != '\0')
     editor.rename_surface(id, name_field.text);
 
-  if (drag_double("Level (m)", surface.level_m, 0.05f, schema::kHeightRangeM, 2))
+  if (drag_control(ControlId::kSurfaceLevel, surface.level_m, 0.05f, status))
     editor.set_surface_level(id, surface.level_m, slider_edits.continues_previous());
 
   if (ImGui::CollapsingHeader("Fog", ImGuiTreeNodeFlags_DefaultOpen)) {
-    float color[3] = {static_cast<float>(surface.fog.color.r),
-                      static_cast<float>(surface.fog.color.g),
-                      static_cast<float>(surface.fog.color.b)};
-    bool changed = false;
-    if (ImGui::ColorEdit3("Colour", color, ImGuiColorEditFlags_Float)) {
-      surface.fog.color = glm::dvec3(color[0], color[1], color[2]);
-      changed = true;
-    }
+    bool changed = colour_control(ControlId::kFogColour, "Colour", surface.fog.color);
     bool coalesce = changed && slider_edits.continues_previous();
-    if (drag_double("Density (/m)", surface.fog.density, 0.002f, schema::kFogDensityRangePerM, 3)) {
+    if (drag_control(ControlId::kFogDensity, surface.fog.density, 0.002f, status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
@@ -52,35 +44,38 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
   if (ImGui::CollapsingHeader("Simulation", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool changed = false, coalesce = false;
     int model = surface.sim.model == SimModel::kWave ? 0 : 1;
-    if (ImGui::Combo("Model", &model, "wave\0columns\0")) {
+    const bool model_changed = ImGui::Combo("Model", &model, "wave\0columns\0");
+    item_tooltip("wave: the 9-point wave equation; columns: water columns on springs, smoothed");
+    if (model_changed) {
       surface.sim.model = model == 0 ? SimModel::kWave : SimModel::kColumns;
       changed = true;
     }
-    if (drag_double("Cell (m)", surface.sim.cell_m, 0.01f, schema::kCellSizeRangeM, 2)) {
+    if (drag_control(ControlId::kCellSize, surface.sim.cell_m, 0.01f, status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
-    if (drag_double("Wave speed (m/s)", surface.sim.wave_speed, 0.05f, schema::kWaveSpeedRangeMPerS,
-                    2)) {
+    if (drag_control(ControlId::kWaveSpeed, surface.sim.wave_speed, 0.05f, status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
-    if (drag_double("Damping", surface.sim.damping, 0.0005f, schema::kDampingRange, 4)) {
+    if (drag_control(ControlId::kDamping, surface.sim.damping, 0.0005f, status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
     if (changed) editor.set_sim(id, surface.sim, coalesce);
-    ImGui::TextDisabled("stable while dt < cell / speed");
+    // The editor's and the viewer's step (world::FixedStep's), with this surface's numbers.
+    ImGui::TextDisabled("%s", stability_hint(surface.sim, world::FixedStep{}.step_s).c_str());
+    item_tooltip("The Courant number of one 1/60 s step; above the limit the step is split");
   }
 
   if (ImGui::CollapsingHeader("Reflection", ImGuiTreeNodeFlags_DefaultOpen)) {
     bool changed = false, coalesce = false;
-    if (drag_double("Importance", surface.reflection.importance, 0.01f, schema::kImportanceRange,
-                    2)) {
+    if (drag_control(ControlId::kReflectionImportance, surface.reflection.importance, 0.01f,
+                     status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
-    if (drag_double("Scale", surface.reflection.scale, 0.005f, schema::kReflectionScaleRange, 2)) {
+    if (drag_control(ControlId::kReflectionScale, surface.reflection.scale, 0.005f, status)) {
       changed = true;
       coalesce = slider_edits.continues_previous();
     }
@@ -91,7 +86,7 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
 }
 
 void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameField& name_field,
-                           EditCoalescing& slider_edits, std::string& status) {
+                           EditCoalescing& slider_edits, StatusLine& status) {
   const Level& level = editor.level();
   ImGui::BeginChild("surface list", ImVec2(0.0f, ImGui::GetTextLineHeightWithSpacing() * 6.5f),
                     true);
@@ -111,25 +106,27 @@ void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameFie
   ImGui::EndChild();
   if (ImGui::Button(tools.place_surface_armed ? "Click the terrain..." : "New surface")) {
     tools.place_surface_armed = !tools.place_surface_armed;
-    if (tools.place_surface_armed) status.assign("click the terrain where the new surface goes");
+    if (tools.place_surface_armed)
+      status.show_while("click the terrain where the new surface goes (Esc cancels)",
+                        StatusCause::kPlacingSurface);
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Adds a surface at the clicked ground height plus the offset");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(60.0f);
-  drag_double("offset (m)", tools.new_surface_offset_m, 0.05f, kNewSurfaceOffsetRangeM, 2);
+  drag_control(ControlId::kNewSurfaceOffset, tools.new_surface_offset_m, 0.05f, status);
   if (const WaterSurface* selected = editor.selected_surface()) {
     ImGui::SameLine();
     if (ImGui::Button("Delete")) {
       const std::string name = selected->name;
       editor.delete_surface(selected->id);
-      status.assign("deleted " + name + " (Ctrl+Z brings it back)");
+      status.show("deleted " + name + " (Ctrl+Z brings it back)");
     }
   }
 
   ImGui::Separator();
   if (const WaterSurface* selected = editor.selected_surface()) {
-    draw_surface_properties(*selected, editor, name_field, slider_edits);
+    draw_surface_properties(*selected, editor, name_field, slider_edits, status);
   } else {
     ImGui::TextDisabled("No surface selected: add one to paint water.");
   }

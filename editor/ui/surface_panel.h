@@ -20,9 +20,11 @@ struct SurfaceNameField {
 // The list, its buttons and the selected surface's properties. `status` takes the status
 // line's message when the section has something to say.
 void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameField& name_field,
-                           EditCoalescing& slider_edits, std::string& status);
+                           EditCoalescing& slider_edits, StatusLine& status);
 
+// `status` says when a typed value was clamped to its range.
 void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
-                             SurfaceNameField& name_field, EditCoalescing& slider_edits);
+                             SurfaceNameField& name_field, EditCoalescing& slider_edits,
+                             StatusLine& status);
 
 }  // namespace tarn::editor

@@ -45,9 +45,11 @@ void EditorSession::start_level_drag(const InputEvent& event) {
       std::clamp((range_m.y - range_m.x) / std::max(viewport_.height, 1.0f), 0.005, 1.0);
   level_drag_start_px_ = event.cursor_px;
   drag_ = Drag::kLevel;
-  set_status("dragging " + surface->name + "'s level from " +
-             metres(editor.level_drag()->start_level_m) + "; it stops at the spill level " +
-             metres(editor.level_drag()->spill_level_m) + " (Shift runs over it)");
+  set_status_while("dragging " + surface->name + "'s level from " +
+                       metres(editor.level_drag()->start_level_m) +
+                       "; it stops at the spill level " +
+                       metres(editor.level_drag()->spill_level_m) + " (Shift runs over it)",
+                   StatusCause::kLevelDrag);
 }
 
 void EditorSession::update_level_drag(glm::dvec2 cursor_px) {
@@ -65,7 +67,7 @@ void EditorSession::update_level_drag(glm::dvec2 cursor_px) {
     message += ": over the spill level, merging with what it floods (" +
                std::to_string(drag.taken_from_others) + " samples change owner)";
   }
-  set_status(message);
+  set_status_while(message, StatusCause::kLevelDrag);
 }
 
 void EditorSession::finish_level_drag() {
@@ -143,24 +145,9 @@ void EditorSession::end_paint_stroke() {
 
 void EditorSession::draw_brush_settings() {
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-  double strength = tools_.brush_strength;
-  const double min_strength = ToolState::kMinBrushStrength, max_one = 1.0, zero = 0.0;
-  if (ImGui::SliderScalar("Strength", ImGuiDataType_Double, &strength, &min_strength, &max_one,
-                          "%.2f", ImGuiSliderFlags_AlwaysClamp))
-    tools_.brush_strength = strength;
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "The chance each covered sample is painted per stroke, 0.05 to 1 (1: every sample).\n"
-        "The mask is on or off per sample: more strokes fill the gaps.");
+  slider_control(ControlId::kBrushStrength, tools_.brush_strength, status_);
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-  double hardness = tools_.brush_hardness;
-  if (ImGui::SliderScalar("Hardness", ImGuiDataType_Double, &hardness, &zero, &max_one, "%.2f",
-                          ImGuiSliderFlags_AlwaysClamp))
-    tools_.brush_hardness = hardness;
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "Falloff: the share of the radius painted at full strength, 0 to 1; beyond it the\n"
-        "chance falls linearly to 0 at the rim (1: a hard-edged disc).");
+  slider_control(ControlId::kBrushHardness, tools_.brush_hardness, status_);
 }
 
 std::string EditorSession::dry_samples_readout() {

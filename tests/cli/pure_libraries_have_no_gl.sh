@@ -12,7 +12,7 @@ src=$1
 pattern='#include *[<"](epoxy/|GL/|GLES|EGL/|GLFW/|imgui|gl/|render/)'
 if grep -rnE "$pattern" "$src"/runtime/{assets,core,level,sim,reflect,world} "$src"/runtime/apps/schedule "$src"/runtime/apps/common \
   "$src"/runtime/apps/simtool/sim_options.* "$src"/runtime/apps/viewer/viewer_options.* \
-  "$src"/editor/model "$src"/editor/ui/{commands,editor_options,editor_state,viewer_launcher,viewport_camera}.*; then
+  "$src"/editor/model "$src"/editor/ui/{commands,editor_options,editor_state,status_line,viewer_launcher,viewport_camera}.*; then
   echo "a pure library includes GL, windowing or UI code (above)" >&2
   exit 1
 fi

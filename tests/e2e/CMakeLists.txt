@@ -23,6 +23,11 @@ if(TARGET tarn-editor)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_fill_and_level_drag.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e.editor_fill_and_level_drag PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+  # The terrain view (C): contours and slope shading change the viewport, C again restores it.
+  add_test(NAME e2e.editor_terrain_view
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_terrain_view.sh
+            $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e.editor_terrain_view PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
   add_test(NAME e2e.editor_kill_during_save
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/editor_kill_during_save.sh
             $<TARGET_FILE_DIR:tarn-editor> ${PROJECT_SOURCE_DIR})

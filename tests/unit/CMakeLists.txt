@@ -7,6 +7,7 @@ add_executable(tarn_unit_tests
   document_recovery_test.cpp
   editor_big_mask_test.cpp
   editor_commands_test.cpp
+  editor_feedback_test.cpp
   editor_edits_save_test.cpp
   editor_model_property_test.cpp
   editor_model_test.cpp

@@ -46,7 +46,7 @@ TEST(EditorCommands, EveryChordRunsExactlyOneCommand) {
       EXPECT_EQ(command_for_chord(chord), command.id) << chord_text(chord);
     }
   }
-  EXPECT_EQ(chords, 24u);  // every key the README lists, [ and ] apart, redo's two
+  EXPECT_EQ(chords, 25u);  // every key the README lists, [ and ] apart, redo's two
   EXPECT_FALSE(command_for_chord({'Q', 0}));          // Q alone is not Ctrl+Q
   EXPECT_FALSE(command_for_chord({'P', kModCtrl}));   // nor is Ctrl+P Paint
   EXPECT_FALSE(command_for_chord({'Z', kModShift}));  // nor Shift+Z undo

@@ -315,7 +315,7 @@ TEST(EditorUndo, AStrokeIsOneUndoStep) {
   EXPECT_TRUE(editor.stroke_active());
   EXPECT_TRUE(editor.end_stroke());
   EXPECT_EQ(editor.history().size(), 1u);
-  EXPECT_EQ(editor.undo_label(), "Paint");
+  EXPECT_EQ(editor.undo_label(), "Paint (A)");
   ASSERT_TRUE(editor.undo());
   EXPECT_EQ(editor.level(), original);
   EXPECT_FALSE(editor.can_undo());
@@ -481,7 +481,7 @@ TEST(EditorFill, FillsTheConnectedRegionBelowTheLevelWithOtherSurfacesAsWalls) {
       ASSERT_EQ(id_at(editor, i, j), expected) << i << ", " << j;
     }
   }
-  EXPECT_EQ(editor.undo_label(), "Fill");
+  EXPECT_EQ(editor.undo_label(), "Fill (A)");
 }
 
 TEST(EditorFill, TerrainAtOrAboveTheLevelIsNotFilled) {
@@ -1023,7 +1023,7 @@ TEST(EditorProps, PlaceMoveAndDeleteAreUndoableStepsAndADragIsOne) {
   crate.floating = true;
   const int index = editor.add_prop(crate);
   ASSERT_EQ(index, 0);
-  EXPECT_EQ(editor.undo_label(), "Place prop");
+  EXPECT_EQ(editor.undo_label(), "Place prop (crate.glb)");
   // A mouse drag: many moves, one step that goes back to where the drag started.
   for (int k = 1; k <= 20; ++k) {
     Prop moved = editor.level().props[0];

@@ -84,7 +84,7 @@ TEST(FlowBrush, OneStrokeIsOneUndoStepAndUndoingTheFirstTakesTheMapAway) {
   editor.flow_stroke_to({6.0, 4.0});
   editor.flow_stroke_to({6.0, 10.0});  // turns: the second segment paints +z
   ASSERT_TRUE(editor.end_flow_stroke());
-  EXPECT_EQ(editor.undo_label(), "Paint flow on A");
+  EXPECT_EQ(editor.undo_label(), "Paint flow (A)");
   EXPECT_EQ(editor.level().water.flow.at(6, 9), glm::vec2(0.0f, 1.0f));
   const Level one_stroke = editor.level();
 

@@ -118,6 +118,7 @@ void EditorSession::draw_simulation_and_schedule_panel(const PixelRect& rect) {
     commands_.run(CommandId::kPlayWater);
   ImGui::SameLine();
   if (ImGui::Button("Reset water")) commands_.run(CommandId::kResetWater);
+  item_tooltip(std::string(command(CommandId::kResetWater).help).c_str());
   ImGui::SameLine();
   ImGui::Text("t = %.1f s", sim_.time_s);
   ImGui::TextDisabled("last edit taken by the world in %.0f ms", scene_build_ms_);

@@ -38,6 +38,7 @@ void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slid
   LevelEditor& editor = document.editor();
   if (!props.assets_scanned) scan_assets(props, document);
   if (ImGui::Button("Rescan")) scan_assets(props, document);
+  item_tooltip("Lists the .gltf and .glb files under the level folder again");
   ImGui::SameLine();
   if (document.has_folder()) {
     ImGui::TextDisabled("%zu .gltf/.glb in the level folder", props.asset_files.size());
@@ -53,7 +54,10 @@ void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slid
   ImGui::EndChild();
   const bool can_place = props.selected_asset >= 0;
   if (!can_place) ImGui::BeginDisabled();
-  if (ImGui::Button(props.place_prop_armed ? "Click terrain or water..." : "Place prop")) {
+  const bool place_pressed =
+      ImGui::Button(props.place_prop_armed ? "Click terrain or water..." : "Place prop");
+  item_tooltip("The next click on terrain or water places the chosen asset (on water, floating)");
+  if (place_pressed) {
     props.place_prop_armed = !props.place_prop_armed;
     props.move_prop_armed = false;
     if (props.place_prop_armed)
@@ -99,7 +103,10 @@ void draw_props_panel(PropTools& props, Document& document, EditCoalescing& slid
   changed |= ImGui::Checkbox("Obstacle", &prop.obstacle);
   item_tooltip("Pins the water cells under it: waves reflect off it");
   if (changed) editor.set_prop(index, prop, coalesce);
-  if (ImGui::Button(props.move_prop_armed ? "Drag it in the view..." : "Move with mouse")) {
+  const bool move_pressed =
+      ImGui::Button(props.move_prop_armed ? "Drag it in the view..." : "Move with mouse");
+  item_tooltip("The next left drag in the view moves the prop over ground and water");
+  if (move_pressed) {
     props.move_prop_armed = !props.move_prop_armed;
     props.place_prop_armed = false;
     if (props.move_prop_armed)

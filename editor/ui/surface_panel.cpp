@@ -64,7 +64,9 @@ void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
     }
     if (changed) editor.set_sim(id, surface.sim, coalesce);
     // The editor's and the viewer's step (world::FixedStep's), with this surface's numbers.
+    ImGui::PushTextWrapPos(0.0f);  // the hint is longer than the panel is wide
     ImGui::TextDisabled("%s", stability_hint(surface.sim, world::FixedStep{}.step_s).c_str());
+    ImGui::PopTextWrapPos();
     item_tooltip("The Courant number of one 1/60 s step; above the limit the step is split");
   }
 
@@ -117,7 +119,9 @@ void draw_surfaces_section(LevelEditor& editor, ToolState& tools, SurfaceNameFie
   drag_control(ControlId::kNewSurfaceOffset, tools.new_surface_offset_m, 0.05f, status);
   if (const WaterSurface* selected = editor.selected_surface()) {
     ImGui::SameLine();
-    if (ImGui::Button("Delete")) {
+    const bool delete_pressed = ImGui::Button("Delete");
+    item_tooltip("Removes the selected surface and its water (Ctrl+Z brings it back)");
+    if (delete_pressed) {
       const std::string name = selected->name;
       editor.delete_surface(selected->id);
       status.show("deleted " + name + " (Ctrl+Z brings it back)");

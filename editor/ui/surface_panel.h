@@ -23,9 +23,11 @@ struct SurfaceNameField {
 // clicked this frame (on a double-click the session frames it, as F does).
 std::optional<int> draw_surfaces_section(LevelEditor& editor, ToolState& tools,
                                          SurfaceNameField& name_field, EditCoalescing& slider_edits,
-                                         std::string& status);
+                                         StatusLine& status);
 
+// `status` says when a typed value was clamped to its range.
 void draw_surface_properties(const WaterSurface& selected, LevelEditor& editor,
-                             SurfaceNameField& name_field, EditCoalescing& slider_edits);
+                             SurfaceNameField& name_field, EditCoalescing& slider_edits,
+                             StatusLine& status);
 
 }  // namespace tarn::editor

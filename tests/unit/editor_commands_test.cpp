@@ -46,7 +46,7 @@ TEST(EditorCommands, EveryChordRunsExactlyOneCommand) {
       EXPECT_EQ(command_for_chord(chord), command.id) << chord_text(chord);
     }
   }
-  EXPECT_EQ(chords, 25u);  // every key the README lists, [ and ] apart, redo's two
+  EXPECT_EQ(chords, 26u);  // every key the README lists, [ and ] apart, redo's two
   // F frames the selection, as in Unity, Unreal and Blender; the Fill tool moved to G.
   EXPECT_EQ(command_for_chord({'F', 0}), CommandId::kFrameSelected);
   EXPECT_EQ(command_for_chord({'G', 0}), CommandId::kFillTool);

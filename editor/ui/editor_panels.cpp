@@ -91,8 +91,8 @@ void EditorSession::draw_tools_and_surfaces_panel(const PixelRect& rect) {
     ImGui::End();
     return;
   }
-  if (const std::optional<int> clicked = draw_surfaces_section(
-          document_->editor(), tools_, surface_name_, slider_edits_, status_))
+  if (const std::optional<int> clicked =
+          draw_surfaces_section(document_->editor(), tools_, surface_name_, slider_edits_, status_))
     surface_row_clicked(*clicked);
   ImGui::End();
 }

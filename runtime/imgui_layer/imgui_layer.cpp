@@ -1,5 +1,6 @@
 #include "imgui_layer/imgui_layer.h"
 
+#include <epoxy/gl.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -31,6 +32,11 @@ void ImGuiLayer::begin_frame() {
 
 void ImGuiLayer::end_frame() {
   ImGui::Render();
+  // The backend saves the bound program and binds it again after drawing. A program left bound
+  // by a renderer destroyed since (a level opened in its place) is only flagged for deletion;
+  // ImGui's own program unbinds it, which deletes it, and binding its name again is then
+  // GL_INVALID_VALUE. Nothing of the apps' is bound across frames, so unbind it here.
+  glUseProgram(0);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 

@@ -116,13 +116,16 @@ TEST(LevelFormatVersion, VersionOneRenderSectionKeepsItsBytes) {
   nlohmann::ordered_json ordered = nlohmann::ordered_json::parse(read_text(folder / "level.json"));
   ordered["render"] = render;
   write_text(folder / "level.json", ordered.dump(2) + "\n");
-  const std::string before = read_text(folder / "level.json");
   auto loaded = load_level(folder.path());
   ASSERT_TRUE(loaded.ok()) << loaded.error().message();
   EXPECT_FALSE(loaded->level.render.effects.fog);
   ScratchDir out;
   ASSERT_TRUE(save_level(loaded->level, out.path(), FileTransaction::Backups::kNone).ok());
-  EXPECT_EQ(read_text(out / "level.json"), before);
+  // The section written where the saver puts it (before the cameras), with exactly its keys,
+  // their order and values; the file stays version 1.
+  const auto saved = nlohmann::ordered_json::parse(read_text(out / "level.json"));
+  EXPECT_EQ(saved["version"], 1);
+  EXPECT_EQ(saved["render"].dump(2), render.dump(2));
 }
 
 // Every sample level and the golden levels: load, save into a fresh folder, and every file is

@@ -80,8 +80,9 @@ python3 -c "import sys; sys.exit(not 10 < float(sys.argv[1]) < 25)" "$distance" 
 # R frames the terrain again; a double-click on Marsh's row in the surface list frames Marsh.
 xdotool key --window "$window" r
 frame_wait
-# The surface list's rows, in the left panel at this size: Pond's at y 197, Marsh's at 214.
-xdotool mousemove --window "$window" 100 214
+# The surface list's rows, in the left panel at this size (below the Mask tint and Terrain view
+# rows): Pond's at y 219, Marsh's at 237.
+xdotool mousemove --window "$window" 100 237
 frame_wait
 xdotool click --window "$window" --repeat 2 --delay 100 1
 until_framed 2 "a double-click on Marsh in the surface list did not frame it"
